@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(instructflow VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 23)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(IFL_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(IFL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(IFL_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(IFL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(IflWarnings)
+include(IflDependencies)
+include(IflModules)
+
+if(IFL_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+endif()
+
+# Modules, lowest layer first. Each folder declares its target with ifl_add_module(),
+# naming the modules it may depend on; docs/ARCHITECTURE.md explains the layering and the
+# `architecture.layering` test checks that every #include respects it.
+add_subdirectory(src/core)
+add_subdirectory(src/sim)
+add_subdirectory(src/cli)
+
+if(IFL_BUILD_TESTS)
+  add_subdirectory(tests)
+  ifl_add_layering_test()
+endif()
+if(IFL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# Google Benchmark programs; run them from the release preset (see README "Benchmarks").

@@ -1,0 +1,27 @@
+# Every third-party dependency comes from Debian packages installed by scripts/setup.sh.
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(CURL REQUIRED)
+find_package(SQLite3 REQUIRED)
+# libmujoco-dev's exported target lists /usr/include/libqhull_r; libqhull-dev provides it.
+find_package(mujoco REQUIRED)
+pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+# Pin Debian's interpreter: the pyenv shims on PATH would otherwise be found first.
+set(PYBIND11_FINDPYTHON ON)
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the policy worker embeds")
+find_package(Python 3.11 EXACT REQUIRED COMPONENTS Interpreter Development.Embed)
+find_package(pybind11 CONFIG REQUIRED)
+
+if(IFL_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(IFL_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

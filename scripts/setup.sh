@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs every dependency from Debian's packages, then configures and builds (preset `dev`,
+# into build/). Idempotent and non-interactive: packages already present are not reinstalled.
+#
+#   scripts/setup.sh            # install what is missing, configure, build
+#   IFL_WERROR=ON scripts/setup.sh   # as CI does: warnings are errors
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libcli11-dev
+  libmujoco-dev libqhull-dev
+  python3 python3-dev pybind11-dev libseccomp-dev
+  libcurl4-openssl-dev libsqlite3-dev libcpp-httplib-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#packages[@]} Debian packages present"
+fi
+
+cmake --preset dev -DIFL_WERROR="${IFL_WERROR:-OFF}"
+cmake --build --preset dev -j "$(nproc)"
+echo "setup: built into build/ (try: build/instructflow --help)"

@@ -1,0 +1,22 @@
+#include "cli/commands.h"
+
+#include <fmt/core.h>
+
+#include <cstdio>
+
+namespace ifl::cli {
+
+// Command factories, one per file (command_<name>.cc).
+// (none yet: the foundation issue adds `scene` and `check`)
+
+const std::vector<Command>& Commands() {
+  static const std::vector<Command> commands = {};
+  return commands;
+}
+
+int Fail(const std::string& message) {
+  fmt::print(stderr, "instructflow: error: {}\n", message);
+  return 2;
+}
+
+}  // namespace ifl::cli

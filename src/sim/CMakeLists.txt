@@ -1,0 +1,3 @@
+ifl_add_module(NAME sim
+  MODULES core
+  LIBS mujoco::mujoco)
