@@ -1,3 +1,9 @@
 add_executable(instructflow main.cc commands.cc)
 target_include_directories(instructflow PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(instructflow PRIVATE ifl_build_flags ifl::core ifl::sim CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(instructflow PRIVATE ifl_build_flags CLI11::CLI11 spdlog::spdlog)
+# The CLI sits on top: it may use every module that exists.
+foreach(module IN LISTS IFL_MODULE_ORDER)
+  if(TARGET ifl_${module})
+    target_link_libraries(instructflow PRIVATE ifl::${module})
+  endif()
+endforeach()

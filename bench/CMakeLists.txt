@@ -1,1 +1,0 @@
-# Google Benchmark programs; run them from the release preset (see README "Benchmarks").

@@ -1,0 +1,2 @@
+ifl_add_module(NAME program
+  MODULES core)
