@@ -30,10 +30,23 @@ struct ArmFrames {
 ArmFrames ForwardKinematicsFrames(const Joints& q);
 // World pose of the tool tip.
 Pose ForwardKinematics(const Joints& q);
+// The same tip pose from the standard UR DH parameters the inverse kinematics is derived from
+// (d1 0.163, a2 -0.425, a3 -0.392, d4 0.134, d5 0.100, d6 0.0823 + kTipLength). Equal to
+// ForwardKinematics up to rounding; kept separate so tests can hold the two models together.
+Pose ForwardKinematicsDh(const Joints& q);
+
+// The eight analytic branches, indexed 4 * shoulder + 2 * wrist + elbow (each bit 0 or 1; see
+// docs/kinematics.md for the sign conventions). An entry is empty when that branch cannot
+// reach the pose or has no representative within the limits; otherwise it holds the
+// representative within limits nearest `seed`. At a wrist singularity (sin q5 ~ 0) q6 is free
+// and takes the seed's value. Non-finite input gives no solution.
+inline constexpr int kIkBranchCount = 8;
+using IkBranches = std::array<std::optional<Joints>, kIkBranchCount>;
+IkBranches InverseKinematicsBranches(const Pose& tip, const Joints& seed = kHomeJoints);
 
 // Every joint solution within the limits that puts the tip at `tip` (at most 8 branches; for
 // each branch the representative within limits nearest `seed`, angles differing by 2*pi being
-// the same pose).
+// the same pose; branches that coincide, e.g. at a singularity, are listed once).
 std::vector<Joints> InverseKinematicsAll(const Pose& tip, const Joints& seed = kHomeJoints);
 // The solution nearest `seed` (Euclidean in joint space), or nullopt when the pose is out of
 // reach or every branch violates the limits.

@@ -1,0 +1,3 @@
+ifl_add_test(NAME sim_ur5e_test
+  SRCS ur5e_test.cc
+  DEPS ifl::sim)
