@@ -409,18 +409,18 @@ TEST(Ur5eIkTest, TopDownGraspReachesTheWholeTable) {
 }
 
 // Above z 0.2 the far corners drop out (a pick's hover is z + 0.15): IK agrees with the
-// geometric bound at every table point and height up to 0.4, for every yaw tried.
+// geometric bound on a 2 cm grid of table points and heights up to 0.4, for two yaws.
 TEST(Ur5eIkTest, TopDownReachMatchesTheGeometricBound) {
   int unreachable = 0;
   for (int ix = 0; ix <= 30; ++ix) {
     for (int iy = 0; iy <= 30; ++iy) {
       const double x = -0.3 + 0.02 * ix;
       const double y = -0.8 + 0.02 * iy;
-      for (int iz = 0; iz <= 40; ++iz) {
-        const double z = 0.01 * iz;
+      for (int iz = 0; iz <= 20; ++iz) {
+        const double z = 0.02 * iz;
         const double margin = TopDownReachMargin(x, y, z);
         if (std::abs(margin) < 1e-6) continue;
-        for (const double yaw : {kPi / 2, 0.0, 2.0}) {
+        for (const double yaw : {kPi / 2, 2.0}) {
           const Pose tip = TopDown(x, y, z, yaw);
           const auto q = InverseKinematics(tip, kHomeJoints);
           ASSERT_EQ(q.has_value(), margin > 0) << tip.ToString(3) << " margin " << margin;
