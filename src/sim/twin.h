@@ -31,6 +31,14 @@ struct TwinOptions {
   double pick_offset = -0.005;    // tip z relative to the pick target
   double place_offset = 0.02;     // tip z relative to the place target
   double settle_max_time = 1.0;   // s of simulated time after a release
+  // Settling ends early once every free object moves slower than these for
+  // `settle_rest_steps` consecutive physics steps.
+  double rest_linear_speed = 0.005;   // m/s
+  double rest_angular_speed = 0.05;   // rad/s
+  int settle_rest_steps = 6;
+  // A checker geom counts as colliding when MuJoCo's contact distance is below -this
+  // (PyBullet's "distance <= 0" with a 0.1 mm tolerance against exactly touching faces).
+  double collision_tolerance = 1e-4;  // m
   std::string log_prefix = "[Twin]";
 };
 
@@ -54,6 +62,20 @@ struct WorldState {
   }
 };
 
+// Execution mode (the paper's "real" run of a found plan): the same primitives with full
+// physics at every step, and optional seeded Gaussian actuation noise on place poses.
+struct ExecutionOptions {
+  double place_noise_stddev = 0.0;  // m, per axis x and y
+  double joint_speed = 1.5;         // rad/s of the fastest joint while moving between waypoints
+};
+
+struct ExecutionResult {
+  std::vector<std::vector<Violation>> step_violations;  // one entry per executed action
+  WorldState final_state;
+};
+
+class Twin;
+
 class TwinModel {
  public:
   static Result<std::shared_ptr<const TwinModel>> Build(const Scene& scene,
@@ -68,7 +90,26 @@ class TwinModel {
   const mjModel_* model() const { return model_; }
 
  private:
+  friend class Twin;
+  friend ExecutionResult Execute(const TwinModel& model, const Plan& plan,
+                                 const ExecutionOptions& options, Rng& rng);
+  // Indices into the MuJoCo model, resolved once at build time.
+  struct ObjectLayout {
+    int body = -1;
+    int qpos = -1;  // free joint address, -1 for fixed objects (bowls)
+    int qvel = -1;
+    int geom_begin = 0, geom_end = 0;  // [begin, end) geom ids
+    bool movable = false;
+  };
+  struct CheckerGeom {
+    int geom = -1;
+    const char* checker = "";  // "gripper finger" or "robot arm body"
+  };
   TwinModel() = default;
+  std::vector<ObjectLayout> layout_;
+  std::vector<CheckerGeom> robot_geoms_;
+  int mocap_wrist2_ = -1, mocap_wrist3_ = -1, mocap_gripper_ = -1;
+  std::vector<double> qpos_init_;  // initial qpos (objects at their scene poses)
   Scene scene_;
   TwinOptions options_;
   std::string mjcf_;
@@ -87,19 +128,34 @@ class Twin final : public PlanSimulator {
   WorldState State() const;
 
  private:
+  friend ExecutionResult Execute(const TwinModel& model, const Plan& plan,
+                                 const ExecutionOptions& options, Rng& rng);
+  struct Attachment {
+    int object = -1;  // index into the scene's objects
+    Pose tip_T_obj;
+  };
+  // Execution mode: `physics_model` is a private copy of the model whose robot geoms collide.
+  Twin(std::shared_ptr<const TwinModel> model, mjModel_* physics_model);
+
+  // One arm motion to a tip pose (IK from the current joints). False on IK failure, with a
+  // violation appended.
+  bool MoveTo(const Pose& tip, int index, std::vector<Violation>& out);
+  void CollectCollisions(int index, std::vector<Violation>& out);
+  void PlaceRobot(const Joints& q);  // mocap poses of the robot links + carried objects
+  void Settle();
+  double ObjectSpeedSq(int object, bool angular) const;
+  Pose ObjectPose(int object) const;
+  void SetObjectPose(int object, const Pose& pose);
+  std::vector<Violation> Pick(const Vec3& target, int index);
+  std::vector<Violation> Place(const Vec3& target, int index);
+
   std::shared_ptr<const TwinModel> model_;
+  const mjModel_* m_ = nullptr;       // model_->model(), or the execution copy
+  mjModel_* owned_model_ = nullptr;   // the execution copy, if any
   mjData_* data_ = nullptr;
-};
-
-// Execution mode (the paper's "real" run of a found plan): the same primitives with full
-// physics at every step, and optional seeded Gaussian actuation noise on place poses.
-struct ExecutionOptions {
-  double place_noise_stddev = 0.0;  // m, per axis x and y
-};
-
-struct ExecutionResult {
-  std::vector<std::vector<Violation>> step_violations;  // one entry per executed action
-  WorldState final_state;
+  double exec_joint_speed_ = 0.0;     // execution mode only
+  Joints joints_ = kHomeJoints;
+  std::vector<Attachment> attachments_;
 };
 
 ExecutionResult Execute(const TwinModel& model, const Plan& plan, const ExecutionOptions& options,

@@ -1,0 +1,681 @@
+// The MuJoCo twin of the Arrange-Blocks tabletop: MJCF generation, kinematic robot,
+// targeted narrow-phase collision queries, settling and the pick/place primitives.
+// See docs/twin.md for the geometry and the parameters.
+#include "sim/twin.h"
+
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "core/check.h"
+
+namespace ifl::sim {
+namespace {
+
+using Vec3Array = std::array<double, 3>;
+
+// Physics.
+constexpr double kTimestep = 0.002;        // s (PRoC3S: 1/480); 2*dt is the stiffest solref
+constexpr double kContactTimeConst = 0.004;  // s, solref[0]: 0.07 mm sink instead of 1.4 mm
+constexpr double kBlockFriction = 0.5;     // PyBullet default lateral friction
+constexpr double kBowlFriction = 1.0;      // bowl.urdf
+constexpr double kTableFriction = 1.0;     // pybullet_data plane
+constexpr int kStackSize = 200000;         // mjtNums (1.6 MB) instead of the 11 MB default
+
+// Gripper (protocol §2.4), in the gripper-base frame (tool0 * T(0,0,0.015) * Rz(-pi/2)).
+constexpr double kGripperBaseOffset = 0.015;
+constexpr double kGripperTipOffset = 0.16;  // gripper base -> tool tip
+constexpr double kPadOpen = 0.085;          // stroke, inner faces at +-0.0425 along x
+constexpr Vec3Array kPadHalf = {0.0025, 0.010, 0.0175};
+constexpr Vec3Array kPalmHalf = {0.010, 0.015, 0.015};
+constexpr double kPalmZ = 0.09;
+// Wrist links (mesh AABBs of protocol §2.3 as boxes), in the link frames of ur5e.h.
+constexpr Vec3Array kWrist2Half = {0.0395, 0.055, 0.0425};
+constexpr Vec3Array kWrist2Centre = {0.0, 0.0, 0.100};  // around the wrist_3 joint origin
+constexpr Vec3Array kWrist3Half = {0.0375, 0.023, 0.041};
+constexpr Vec3Array kWrist3Centre = {0.0, 0.0823 - 0.023, 0.0};  // up to the tool0 flange
+
+// Bowl (protocol §2.5): a shallow dish from convex boxes, in the frame of the reported pose
+// (the dish's horizontal centre, 2 cm above the mesh bottom).
+constexpr double kBowlBottomZ = -0.020;
+constexpr double kBowlRimZ = 0.015;
+constexpr double kBowlBaseHalf = 0.035;      // flat floor, half width
+constexpr double kBowlRimRadius = 0.055;     // inner wall radius at the rim
+constexpr double kBowlWallHalfThick = 0.0015;
+constexpr int kBowlWalls = 8;
+
+// Pick/place orientation: roll 0, pitch pi, yaw pi/2 (top-down).
+constexpr double kRotScale = 0.1;  // PRoC3S pose distance: |dp| + 0.1 * angle
+
+std::once_flag g_handler_once;
+
+void ThrowingError(const char* message) {
+  throw std::runtime_error(std::string("MuJoCo error: ") + message);
+}
+void PrintingWarning(const char* message) { std::fprintf(stderr, "MuJoCo warning: %s\n", message); }
+
+void InstallHandlers() {
+  std::call_once(g_handler_once, [] {
+    mju_user_error = ThrowingError;
+    mju_user_warning = PrintingWarning;
+  });
+}
+
+std::string XmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string Num(double v) { return fmt::format("{:.17g}", v); }
+std::string Vec(const Vec3& v) { return fmt::format("{} {} {}", Num(v.x()), Num(v.y()), Num(v.z())); }
+std::string QuatStr(const Quat& q) {
+  return fmt::format("{} {} {} {}", Num(q.w()), Num(q.x()), Num(q.y()), Num(q.z()));
+}
+std::string RgbaStr(const Rgba& c) {
+  return fmt::format("{} {} {} {}", Num(c[0]), Num(c[1]), Num(c[2]), Num(c[3]));
+}
+Vec3 V(const Vec3Array& a) { return Vec3(a[0], a[1], a[2]); }
+
+bool Finite(const Pose& p) {
+  return p.position.allFinite() && p.orientation.coeffs().allFinite() &&
+         std::abs(p.orientation.norm() - 1.0) < 1e-6;
+}
+
+Pose GripperBase(const Pose& tool0) {
+  return tool0 * Pose{Vec3(0, 0, kGripperBaseOffset),
+                      Quat(Eigen::AngleAxisd(-kPi / 2, Vec3::UnitZ()))};
+}
+
+Pose TopDownTip(const Vec3& p) { return Pose::FromXyzRpy(p.x(), p.y(), p.z(), 0.0, kPi, kPi / 2); }
+
+void AppendBowlGeoms(std::string& x, const std::string& name, const Rgba& rgba) {
+  const std::string common = fmt::format(
+      "contype=\"1\" conaffinity=\"1\" friction=\"{} 0.005 0.0001\" rgba=\"{}\"",
+      Num(kBowlFriction), RgbaStr(rgba));
+  const double floor_half_z = 0.0025;
+  x += fmt::format(
+      "      <geom name=\"{}/floor\" type=\"box\" size=\"{} {} {}\" pos=\"0 0 {}\" {}/>\n", name,
+      Num(kBowlBaseHalf), Num(kBowlBaseHalf), Num(floor_half_z), Num(kBowlBottomZ + floor_half_z),
+      common);
+  // Walls: from the floor edge (radius kBowlBaseHalf at the floor top) out to the rim.
+  const double z0 = kBowlBottomZ + 2 * floor_half_z, z1 = kBowlRimZ;
+  const double r0 = kBowlBaseHalf, r1 = kBowlRimRadius;
+  const double tilt = std::atan2(r1 - r0, z1 - z0);  // from vertical, outwards
+  const double half_len = 0.5 * std::hypot(r1 - r0, z1 - z0);
+  const double mid_r = 0.5 * (r0 + r1);
+  // Octagon side at the outer radius, a little longer so neighbouring walls overlap.
+  const double half_tangent = 1.08 * r1 * std::tan(kPi / kBowlWalls);
+  for (int i = 0; i < kBowlWalls; ++i) {
+    const double theta = 2 * kPi * i / kBowlWalls;
+    const Quat q = Quat(Eigen::AngleAxisd(theta, Vec3::UnitZ())) *
+                   Quat(Eigen::AngleAxisd(tilt, Vec3::UnitY()));
+    // Wall centre on the slope, shifted outwards by half the thickness along the wall normal.
+    const Vec3 normal = q * Vec3::UnitX();
+    const Vec3 centre = Vec3(mid_r * std::cos(theta), mid_r * std::sin(theta), 0.5 * (z0 + z1)) +
+                        kBowlWallHalfThick * normal;
+    x += fmt::format(
+        "      <geom name=\"{}/wall{}\" type=\"box\" size=\"{} {} {}\" pos=\"{}\" quat=\"{}\" "
+        "{}/>\n",
+        name, i, Num(kBowlWallHalfThick), Num(half_tangent), Num(half_len), Vec(centre),
+        QuatStr(q), common);
+  }
+}
+
+std::string GenerateMjcf(const Scene& scene) {
+  std::string x;
+  x += "<mujoco model=\"instructflow_twin\">\n";
+  x += "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
+  x += fmt::format("  <size nstack=\"{}\"/>\n", kStackSize);
+  x += fmt::format(
+      "  <option timestep=\"{}\" gravity=\"0 0 -9.8\" cone=\"elliptic\" integrator=\"Euler\"/>\n",
+      Num(kTimestep));
+  x += "  <default>\n";
+  x += fmt::format("    <geom condim=\"3\" solref=\"{} 1\" solimp=\"0.95 0.99 0.001\"/>\n",
+                   Num(kContactTimeConst));
+  x += "  </default>\n";
+  x += "  <worldbody>\n";
+  // The table: the infinite plane z = 0 (the workspace slab and the ground of PRoC3S).
+  x += fmt::format(
+      "    <geom name=\"table\" type=\"plane\" size=\"1 1 0.01\" rgba=\"0.2 0.2 0.2 1\" "
+      "friction=\"{} 0.005 0.0001\"/>\n",
+      Num(kTableFriction));
+  for (const auto& f : scene.fixtures) {
+    x += fmt::format(
+        "    <geom name=\"fixture/{}\" type=\"box\" size=\"{}\" pos=\"{}\" quat=\"{}\" rgba=\"{}\" "
+        "contype=\"{}\" conaffinity=\"{}\"/>\n",
+        XmlEscape(f.name), Vec(f.half_extents), Vec(f.pose.position), QuatStr(f.pose.orientation),
+        RgbaStr(f.rgba), f.collides ? 1 : 0, f.collides ? 1 : 0);
+  }
+  for (const auto& o : scene.objects) {
+    const std::string name = XmlEscape(o.name);
+    x += fmt::format("    <body name=\"{}\" pos=\"{}\" quat=\"{}\">\n", name, Vec(o.pose.position),
+                     QuatStr(o.pose.orientation));
+    if (o.kind == ObjectKind::kBlock) {
+      x += fmt::format("      <freejoint name=\"{}\"/>\n", name);
+      const double h = kBlockSize / 2;
+      x += fmt::format(
+          "      <geom name=\"{}\" type=\"box\" size=\"{} {} {}\" mass=\"{}\" rgba=\"{}\" "
+          "friction=\"{} 0.005 0.0001\"/>\n",
+          name, Num(h), Num(h), Num(h), Num(kBlockMass), RgbaStr(o.rgba), Num(kBlockFriction));
+    } else {
+      AppendBowlGeoms(x, name, o.rgba);
+    }
+    x += "    </body>\n";
+  }
+  // The kinematic robot: mocap bodies whose geoms take no part in contact dynamics (contype 0);
+  // the twin queries them against the objects with MuJoCo's narrow phase.
+  const auto box = [&](const std::string& name, const Vec3Array& half, const Vec3& pos) {
+    x += fmt::format(
+        "      <geom name=\"{}\" type=\"box\" size=\"{}\" pos=\"{}\" contype=\"0\" "
+        "conaffinity=\"0\" group=\"1\" rgba=\"0.7 0.7 0.75 1\"/>\n",
+        name, Vec(V(half)), Vec(pos));
+  };
+  x += "    <body name=\"robot/wrist2\" mocap=\"true\">\n";
+  box("robot/wrist2", kWrist2Half, V(kWrist2Centre));
+  x += "    </body>\n";
+  x += "    <body name=\"robot/wrist3\" mocap=\"true\">\n";
+  box("robot/wrist3", kWrist3Half, V(kWrist3Centre));
+  x += "    </body>\n";
+  x += "    <body name=\"robot/gripper\" mocap=\"true\">\n";
+  const double pad_x = kPadOpen / 2 + kPadHalf[0];
+  const double pad_z = kGripperTipOffset - kPadHalf[2];
+  box("robot/left_pad", kPadHalf, Vec3(pad_x, 0, pad_z));
+  box("robot/right_pad", kPadHalf, Vec3(-pad_x, 0, pad_z));
+  box("robot/palm_bar", kPalmHalf, Vec3(0, 0, kPalmZ));
+  x += "    </body>\n";
+  x += "  </worldbody>\n";
+  x += "</mujoco>\n";
+  return x;
+}
+
+mjModel* LoadFromString(const std::string& xml, std::string& error) {
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  const char* kFile = "twin.xml";
+  if (mj_makeEmptyFileVFS(&vfs, kFile, static_cast<int>(xml.size())) != 0) {
+    error = "cannot create the in-memory model file";
+    return nullptr;
+  }
+  const int idx = mj_findFileVFS(&vfs, kFile);
+  std::memcpy(vfs.filedata[idx], xml.data(), xml.size());
+  char err[1024] = "";
+  mjModel* m = nullptr;
+  try {
+    m = mj_loadXML(kFile, &vfs, err, sizeof(err));
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  mj_deleteVFS(&vfs);
+  if (m == nullptr && error.empty()) error = err;
+  return m;
+}
+
+double PoseDistance(const Pose& a, const Pose& b) {
+  return (a.position - b.position).norm() + kRotScale * AngleBetween(a.orientation, b.orientation);
+}
+
+Violation MakeViolation(ViolationKind kind, std::string message, int index,
+                        std::vector<std::string> entities = {},
+                        std::map<std::string, double> values = {}) {
+  values["step"] = index;
+  return Violation{kind, std::move(message), std::move(entities), std::move(values)};
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// TwinModel
+
+Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
+                                                          const TwinOptions& options) {
+  InstallHandlers();
+  std::map<std::string, int> seen;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const auto& o = scene.objects[i];
+    const std::string where = fmt::format("scene.objects[{}]", i);
+    if (o.name.empty()) return MakeError(ErrorCode::kInvalidArgument, "object without a name", where);
+    if (!seen.emplace(o.name, static_cast<int>(i)).second) {
+      return MakeError(ErrorCode::kInvalidArgument, fmt::format("duplicate object name '{}'", o.name),
+                       where);
+    }
+    if (!Finite(o.pose)) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("object '{}' has a non-finite or non-unit pose", o.name), where);
+    }
+  }
+  for (std::size_t i = 0; i < scene.fixtures.size(); ++i) {
+    const auto& f = scene.fixtures[i];
+    if (!Finite(f.pose) || !f.half_extents.allFinite() || (f.half_extents.array() <= 0).any()) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("fixture '{}' needs a finite pose and positive half extents",
+                                   f.name),
+                       fmt::format("scene.fixtures[{}]", i));
+    }
+  }
+  if (!(options.settle_max_time >= 0) || !(options.drift_threshold >= 0) ||
+      !(options.attach_radius >= 0) || options.settle_rest_steps < 1) {
+    return MakeError(ErrorCode::kInvalidArgument, "invalid twin options");
+  }
+
+  std::shared_ptr<TwinModel> tm(new TwinModel());
+  tm->scene_ = scene;
+  tm->options_ = options;
+  tm->mjcf_ = GenerateMjcf(scene);
+  std::string error;
+  tm->model_ = LoadFromString(tm->mjcf_, error);
+  if (tm->model_ == nullptr) {
+    return MakeError(ErrorCode::kInternal, "MuJoCo rejected the generated model: " + error);
+  }
+  mjModel* m = tm->model_;
+  for (const auto& o : scene.objects) {
+    ObjectLayout l;
+    l.body = mj_name2id(m, mjOBJ_BODY, o.name.c_str());
+    IFL_CHECK(l.body >= 0, "body {} missing in the generated model", o.name);
+    l.geom_begin = m->body_geomadr[l.body];
+    l.geom_end = l.geom_begin + m->body_geomnum[l.body];
+    if (m->body_jntnum[l.body] == 1) {
+      const int j = m->body_jntadr[l.body];
+      l.qpos = m->jnt_qposadr[j];
+      l.qvel = m->jnt_dofadr[j];
+      l.movable = true;
+    }
+    tm->layout_.push_back(l);
+  }
+  const auto geom = [&](const char* name) {
+    const int g = mj_name2id(m, mjOBJ_GEOM, name);
+    IFL_CHECK(g >= 0, "geom {} missing", name);
+    return g;
+  };
+  tm->robot_geoms_ = {{geom("robot/left_pad"), "gripper finger"},
+                      {geom("robot/right_pad"), "gripper finger"},
+                      {geom("robot/palm_bar"), "gripper finger"},
+                      {geom("robot/wrist2"), "robot arm body"},
+                      {geom("robot/wrist3"), "robot arm body"}};
+  const auto mocap = [&](const char* name) {
+    const int b = mj_name2id(m, mjOBJ_BODY, name);
+    IFL_CHECK(b >= 0 && m->body_mocapid[b] >= 0, "mocap body {} missing", name);
+    return m->body_mocapid[b];
+  };
+  tm->mocap_wrist2_ = mocap("robot/wrist2");
+  tm->mocap_wrist3_ = mocap("robot/wrist3");
+  tm->mocap_gripper_ = mocap("robot/gripper");
+  tm->qpos_init_.assign(m->qpos0, m->qpos0 + m->nq);
+  return std::shared_ptr<const TwinModel>(std::move(tm));
+}
+
+TwinModel::~TwinModel() {
+  if (model_ != nullptr) mj_deleteModel(model_);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Twin
+
+Twin::Twin(std::shared_ptr<const TwinModel> model) : Twin(std::move(model), nullptr) {}
+
+Twin::Twin(std::shared_ptr<const TwinModel> model, mjModel_* physics_model)
+    : model_(std::move(model)), owned_model_(physics_model) {
+  IFL_CHECK(model_ != nullptr, "Twin needs a model");
+  m_ = owned_model_ != nullptr ? owned_model_ : model_->model_;
+  data_ = mj_makeData(m_);
+  IFL_CHECK(data_ != nullptr, "mj_makeData failed");
+  Reset();
+}
+
+Twin::~Twin() {
+  if (data_ != nullptr) mj_deleteData(data_);
+  if (owned_model_ != nullptr) mj_deleteModel(owned_model_);
+}
+
+void Twin::Reset() {
+  // mj_resetData clears time, velocities, warm start, actuation, applied forces and the
+  // contact/solver buffers, so no state of an earlier sample survives.
+  mj_resetData(m_, data_);
+  std::copy(model_->qpos_init_.begin(), model_->qpos_init_.end(), data_->qpos);
+  attachments_.clear();
+  joints_ = kHomeJoints;
+  PlaceRobot(joints_);
+}
+
+Pose Twin::ObjectPose(int object) const {
+  const auto& l = model_->layout_[object];
+  if (!l.movable) return model_->scene_.objects[object].pose;
+  const double* q = data_->qpos + l.qpos;
+  return Pose{Vec3(q[0], q[1], q[2]), Quat(q[3], q[4], q[5], q[6]).normalized()};
+}
+
+void Twin::SetObjectPose(int object, const Pose& pose) {
+  const auto& l = model_->layout_[object];
+  IFL_CHECK(l.movable, "only free objects can be moved");
+  double* q = data_->qpos + l.qpos;
+  q[0] = pose.position.x();
+  q[1] = pose.position.y();
+  q[2] = pose.position.z();
+  q[3] = pose.orientation.w();
+  q[4] = pose.orientation.x();
+  q[5] = pose.orientation.y();
+  q[6] = pose.orientation.z();
+  std::fill(data_->qvel + l.qvel, data_->qvel + l.qvel + 6, 0.0);
+}
+
+void Twin::PlaceRobot(const Joints& q) {
+  const ArmFrames f = ForwardKinematicsFrames(q);
+  const auto set = [&](int id, const Pose& p) {
+    double* pos = data_->mocap_pos + 3 * id;
+    double* quat = data_->mocap_quat + 4 * id;
+    pos[0] = p.position.x();
+    pos[1] = p.position.y();
+    pos[2] = p.position.z();
+    quat[0] = p.orientation.w();
+    quat[1] = p.orientation.x();
+    quat[2] = p.orientation.y();
+    quat[3] = p.orientation.z();
+  };
+  set(model_->mocap_wrist2_, f.wrist2);
+  set(model_->mocap_wrist3_, f.wrist3);
+  set(model_->mocap_gripper_, GripperBase(f.tool0));
+  for (const auto& a : attachments_) SetObjectPose(a.object, f.tip * a.tip_T_obj);
+}
+
+double Twin::ObjectSpeedSq(int object, bool angular) const {
+  const auto& l = model_->layout_[object];
+  if (!l.movable) return 0.0;
+  const double* v = data_->qvel + l.qvel + (angular ? 3 : 0);
+  return v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+}
+
+void Twin::Settle() {
+  const auto& opt = model_->options_;
+  const int max_steps = static_cast<int>(std::ceil(opt.settle_max_time / m_->opt.timestep - 1e-9));
+  const double lin_sq = opt.rest_linear_speed * opt.rest_linear_speed;
+  const double ang_sq = opt.rest_angular_speed * opt.rest_angular_speed;
+  const int n = static_cast<int>(model_->layout_.size());
+  int at_rest = 0;
+  for (int s = 0; s < max_steps; ++s) {
+    mj_step(m_, data_);
+    bool rest = true;
+    for (int i = 0; i < n && rest; ++i) {
+      rest = ObjectSpeedSq(i, false) <= lin_sq && ObjectSpeedSq(i, true) <= ang_sq;
+    }
+    at_rest = rest ? at_rest + 1 : 0;
+    if (at_rest >= opt.settle_rest_steps) break;
+  }
+}
+
+void Twin::CollectCollisions(int index, std::vector<Violation>& out) {
+  const mjModel* m = m_;
+  mjData* d = data_;
+  mj_kinematics(m, d);  // object geoms at the current qpos, robot geoms at the mocap poses
+  struct Checker {
+    int geom;
+    const char* name;
+  };
+  std::vector<Checker> checkers;
+  checkers.reserve(8);
+  for (const auto& c : model_->robot_geoms_) checkers.push_back({c.geom, c.checker});
+  int held = -1;
+  if (!attachments_.empty()) {
+    held = attachments_.back().object;
+    const auto& l = model_->layout_[held];
+    for (int g = l.geom_begin; g < l.geom_end; ++g) checkers.push_back({g, "held object"});
+  }
+  const double tol = model_->options_.collision_tolerance;
+  mjContact contacts[mjMAXCONPAIR];
+  const int n = static_cast<int>(model_->layout_.size());
+  for (int i = 0; i < n; ++i) {
+    bool attached = false;
+    for (const auto& a : attachments_) attached |= a.object == i;
+    if (attached) continue;
+    const auto& l = model_->layout_[i];
+    // Deepest penetration per checker name, in the protocol's checker order.
+    std::vector<std::pair<const char*, double>> hits;
+    for (const auto& c : checkers) {
+      double deepest = -1.0;
+      for (int g = l.geom_begin; g < l.geom_end; ++g) {
+        const double* pa = d->geom_xpos + 3 * c.geom;
+        const double* pb = d->geom_xpos + 3 * g;
+        const double dx = pa[0] - pb[0], dy = pa[1] - pb[1], dz = pa[2] - pb[2];
+        const double rb = m->geom_rbound[c.geom] + m->geom_rbound[g];
+        if (dx * dx + dy * dy + dz * dz > rb * rb) continue;
+        int g1 = c.geom, g2 = g;
+        if (m->geom_type[g1] > m->geom_type[g2]) std::swap(g1, g2);
+        const mjfCollision fn = mjCOLLISIONFUNC[m->geom_type[g1]][m->geom_type[g2]];
+        if (fn == nullptr) continue;
+        const int nc = fn(m, d, contacts, g1, g2, 0.0);
+        for (int k = 0; k < nc; ++k) {
+          if (contacts[k].dist < -tol) deepest = std::max(deepest, -contacts[k].dist);
+        }
+      }
+      if (deepest < 0) continue;
+      auto it = std::find_if(hits.begin(), hits.end(),
+                             [&](const auto& h) { return std::strcmp(h.first, c.name) == 0; });
+      if (it == hits.end()) {
+        hits.emplace_back(c.name, deepest);
+      } else {
+        it->second = std::max(it->second, deepest);
+      }
+    }
+    const std::string& obj = model_->scene_.objects[i].name;
+    for (const auto& [checker, depth] : hits) {
+      std::string msg = fmt::format("{} Collision detected between {} object {}",
+                                    model_->options_.log_prefix, obj, checker);
+      // One violation per (object, checker) and step; keep the deepest penetration.
+      auto dup = std::find_if(out.begin(), out.end(),
+                              [&](const Violation& v) { return v.message == msg; });
+      if (dup != out.end()) {
+        dup->values["penetration"] = std::max(dup->values["penetration"], depth);
+        continue;
+      }
+      std::vector<std::string> entities = {obj, checker};
+      if (std::strcmp(checker, "held object") == 0) {
+        entities.push_back(model_->scene_.objects[held].name);
+      }
+      out.push_back(MakeViolation(ViolationKind::kCollision, std::move(msg), index,
+                                  std::move(entities), {{"penetration", depth}}));
+    }
+  }
+}
+
+bool Twin::MoveTo(const Pose& tip, int index, std::vector<Violation>& out) {
+  std::optional<Joints> q = InverseKinematics(tip, joints_);
+  double residual = 0.0;
+  if (q) {
+    residual = (ForwardKinematics(*q).position - tip.position).norm();
+    if (residual > 1e-4) q.reset();
+  }
+  if (!q) {
+    const Vec3 shoulder(0, 0, 0.163);
+    out.push_back(MakeViolation(ViolationKind::kIkFailure, "IK Failure", index, {},
+                                {{"x", tip.position.x()},
+                                 {"y", tip.position.y()},
+                                 {"z", tip.position.z()},
+                                 {"reach", (tip.position - shoulder).norm()},
+                                 {"residual", residual}}));
+    return false;
+  }
+  if (owned_model_ != nullptr) {
+    // Execution mode: interpolate in joint space with physics at every step.
+    double max_delta = 0.0;
+    for (int j = 0; j < 6; ++j) max_delta = std::max(max_delta, std::abs((*q)[j] - joints_[j]));
+    const double speed = exec_joint_speed_ > 0 ? exec_joint_speed_ : 1.5;
+    const int steps = std::max(1, static_cast<int>(std::ceil(max_delta / speed / m_->opt.timestep)));
+    const Joints start = joints_;
+    for (int s = 1; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / steps;
+      Joints qi;
+      for (int j = 0; j < 6; ++j) qi[j] = start[j] + t * ((*q)[j] - start[j]);
+      PlaceRobot(qi);
+      mj_step(m_, data_);
+    }
+  }
+  joints_ = *q;
+  PlaceRobot(joints_);
+  return true;
+}
+
+std::vector<Violation> Twin::Pick(const Vec3& target, int index) {
+  const auto& opt = model_->options_;
+  std::vector<Violation> out;
+  const Pose hover = TopDownTip(target + Vec3(0, 0, opt.hover_height));
+  const Pose grasp = TopDownTip(target + Vec3(0, 0, opt.pick_offset));
+  if (!MoveTo(hover, index, out)) return out;
+  CollectCollisions(index, out);
+  if (!MoveTo(grasp, index, out)) return out;
+  CollectCollisions(index, out);
+  // Close: attach every free object whose centre is within the radius of the tip.
+  const Pose tip = ForwardKinematics(joints_);
+  for (int i = 0; i < static_cast<int>(model_->layout_.size()); ++i) {
+    if (!model_->layout_[i].movable) continue;
+    bool attached = false;
+    for (const auto& a : attachments_) attached |= a.object == i;
+    if (attached) continue;
+    const Pose obj = ObjectPose(i);
+    if ((obj.position - tip.position).norm() <= opt.attach_radius) {
+      attachments_.push_back({i, tip.Inverse() * obj});
+    }
+  }
+  if (!MoveTo(hover, index, out)) return out;
+  CollectCollisions(index, out);
+  return out;
+}
+
+std::vector<Violation> Twin::Place(const Vec3& target, int index) {
+  const auto& opt = model_->options_;
+  std::vector<Violation> out;
+  if (attachments_.empty()) {
+    out.push_back(MakeViolation(ViolationKind::kNotHolding,
+                                "Tried to place while not holding an object", index));
+    return out;
+  }
+  const Pose hover = TopDownTip(target + Vec3(0, 0, opt.hover_height));
+  const Pose release = TopDownTip(target + Vec3(0, 0, opt.place_offset));
+  if (!MoveTo(hover, index, out)) return out;
+  CollectCollisions(index, out);
+  if (!MoveTo(release, index, out)) return out;
+  CollectCollisions(index, out);
+  const int first = attachments_.front().object;
+  const Pose before = ObjectPose(first);
+  attachments_.clear();  // release
+  Settle();
+  const Pose after = ObjectPose(first);
+  const double drift = PoseDistance(before, after);
+  if (opt.stability_check && drift > opt.drift_threshold) {
+    out.push_back(MakeViolation(ViolationKind::kUnstablePlacement, "Unstable placement", index,
+                                {model_->scene_.objects[first].name},
+                                {{"drift", drift}, {"threshold", opt.drift_threshold}}));
+    return out;
+  }
+  MoveTo(hover, index, out);  // its IK counts, but no collision check
+  return out;
+}
+
+std::vector<Violation> Twin::Step(const Action& action, int index) {
+  std::vector<Violation> out;
+  if (action.name != "pick" && action.name != "place") {
+    out.push_back(MakeViolation(
+        ViolationKind::kUnknownAction,
+        fmt::format("Unknown action '{}': this twin offers pick([x, y, z]) and place([x, y, z])",
+                    action.name),
+        index, {action.name}));
+    return out;
+  }
+  std::array<double, 3> p{};
+  bool ok = action.params.size() == 3;
+  for (std::size_t i = 0; ok && i < 3; ++i) {
+    const double* v = std::get_if<double>(&action.params[i]);
+    ok = v != nullptr && std::isfinite(*v);
+    if (ok) p[i] = *v;
+  }
+  if (!ok) {
+    out.push_back(MakeViolation(
+        ViolationKind::kBadArguments,
+        fmt::format("{} expects [x, y, z] (3 finite numbers), got {}", action.name,
+                    action.ToString()),
+        index, {action.name}, {{"arity", static_cast<double>(action.params.size())}}));
+    return out;
+  }
+  const double x = p[0], y = p[1], z = p[2];
+  const auto bound = [&](const char* msg, const char* axis, double v, double b) {
+    out.push_back(MakeViolation(ViolationKind::kOutOfBounds, msg, index, {axis},
+                                {{axis, v}, {"bound", b}}));
+    return out;
+  };
+  if (x < kTableXMin) return bound("x < TABLE_BOUNDS", "x", x, kTableXMin);
+  if (x > kTableXMax) return bound("x > TABLE_BOUNDS", "x", x, kTableXMax);
+  if (y < kTableYMin) return bound("y < TABLE_BOUNDS", "y", y, kTableYMin);
+  if (y > kTableYMax) return bound("y > TABLE_BOUNDS", "y", y, kTableYMax);
+  return action.name == "pick" ? Pick(Vec3(x, y, z), index) : Place(Vec3(x, y, z), index);
+}
+
+WorldState Twin::State() const {
+  WorldState s;
+  const int n = static_cast<int>(model_->layout_.size());
+  s.objects.reserve(n);
+  for (int i = 0; i < n; ++i) {
+    ObjectState o;
+    o.name = model_->scene_.objects[i].name;
+    o.pose = ObjectPose(i);
+    const auto& l = model_->layout_[i];
+    if (l.movable) {
+      const double* v = data_->qvel + l.qvel;
+      o.linear_velocity = Vec3(v[0], v[1], v[2]);
+      o.angular_velocity = Vec3(v[3], v[4], v[5]);
+    }
+    s.objects.push_back(std::move(o));
+  }
+  s.joints = joints_;
+  if (!attachments_.empty()) s.held = model_->scene_.objects[attachments_.back().object].name;
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Execution mode
+
+ExecutionResult Execute(const TwinModel& model, const Plan& plan, const ExecutionOptions& options,
+                        Rng& rng) {
+  // A private model copy in which the robot's geoms take part in contact dynamics, so the
+  // moving gripper and wrist push whatever they hit.
+  mjModel* copy = mj_copyModel(nullptr, model.model_);
+  IFL_CHECK(copy != nullptr, "mj_copyModel failed");
+  for (const auto& c : model.robot_geoms_) {
+    copy->geom_contype[c.geom] = 1;
+    copy->geom_conaffinity[c.geom] = 1;
+  }
+  // Execute does not own `model`; alias it without a deleter for the Twin's shared_ptr.
+  std::shared_ptr<const TwinModel> alias(std::shared_ptr<const TwinModel>(), &model);
+  Twin twin(alias, copy);
+  twin.exec_joint_speed_ = options.joint_speed;
+  ExecutionResult result;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    Action a = plan[i];
+    if (a.name == "place" && options.place_noise_stddev > 0 && a.params.size() == 3) {
+      for (int k = 0; k < 2; ++k) {
+        if (auto* v = std::get_if<double>(&a.params[k])) {
+          *v += rng.Normal(0.0, options.place_noise_stddev);
+        }
+      }
+    }
+    result.step_violations.push_back(twin.Step(a, static_cast<int>(i)));
+    twin.Settle();
+  }
+  result.final_state = twin.State();
+  return result;
+}
+
+}  // namespace ifl::sim
