@@ -1,0 +1,1 @@
+ifl_add_bench(NAME bench_twin SRCS twin_bench.cc DEPS ifl::sim)
