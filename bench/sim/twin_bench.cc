@@ -68,7 +68,7 @@ void Run(benchmark::State& state, const Scene& scene, const Plan& plan, bool exp
     feasible += ok;
     benchmark::DoNotOptimize(ok);
   }
-  if ((feasible == state.iterations()) != expect_feasible) {
+  if ((feasible == static_cast<std::size_t>(state.iterations())) != expect_feasible) {
     state.SkipWithError("unexpected feasibility");
   }
 }

@@ -22,8 +22,8 @@ namespace {
 using Vec3Array = std::array<double, 3>;
 
 // Physics.
-constexpr double kTimestep = 0.002;        // s (PRoC3S: 1/480); 2*dt is the stiffest solref
-constexpr double kContactTimeConst = 0.004;  // s, solref[0]: 0.07 mm sink instead of 1.4 mm
+constexpr double kTimestep = 0.004;        // s (PRoC3S: 1/480); see docs/twin.md
+constexpr double kContactTimeConst = 0.008;  // s, solref[0] = 2 * dt, the stiffest MuJoCo allows
 constexpr double kBlockFriction = 0.5;     // PyBullet default lateral friction
 constexpr double kBowlFriction = 1.0;      // bowl.urdf
 constexpr double kTableFriction = 1.0;     // pybullet_data plane
@@ -335,6 +335,7 @@ Twin::Twin(std::shared_ptr<const TwinModel> model, mjModel_* physics_model)
   m_ = owned_model_ != nullptr ? owned_model_ : model_->model_;
   data_ = mj_makeData(m_);
   IFL_CHECK(data_ != nullptr, "mj_makeData failed");
+  mj_resetData(m_, data_);
   Reset();
 }
 
@@ -344,10 +345,24 @@ Twin::~Twin() {
 }
 
 void Twin::Reset() {
-  // mj_resetData clears time, velocities, warm start, actuation, applied forces and the
-  // contact/solver buffers, so no state of an earlier sample survives.
-  mj_resetData(m_, data_);
-  std::copy(model_->qpos_init_.begin(), model_->qpos_init_.end(), data_->qpos);
+  // Everything that carries over from one mj_step to the next in MuJoCo 2.2 (Euler, Newton):
+  // time, positions, velocities, activations, controls, applied forces and the solver's warm
+  // start. Every other mjData field is recomputed from these by the next step, so this is a
+  // complete reset (the ResetLeavesNoTrace test compares a fresh Twin bit for bit), and far
+  // cheaper than mj_resetData, which clears the whole arena.
+  mjData* d = data_;
+  const mjModel* m = m_;
+  d->time = 0.0;
+  std::copy(model_->qpos_init_.begin(), model_->qpos_init_.end(), d->qpos);
+  std::fill(d->qvel, d->qvel + m->nv, 0.0);
+  std::fill(d->qacc_warmstart, d->qacc_warmstart + m->nv, 0.0);
+  std::fill(d->qacc, d->qacc + m->nv, 0.0);
+  std::fill(d->qfrc_applied, d->qfrc_applied + m->nv, 0.0);
+  std::fill(d->xfrc_applied, d->xfrc_applied + 6 * m->nbody, 0.0);
+  std::fill(d->act, d->act + m->na, 0.0);
+  std::fill(d->ctrl, d->ctrl + m->nu, 0.0);
+  d->ncon = 0;
+  d->nefc = 0;
   attachments_.clear();
   joints_ = kHomeJoints;
   PlaceRobot(joints_);
