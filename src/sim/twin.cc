@@ -22,12 +22,12 @@ namespace {
 using Vec3Array = std::array<double, 3>;
 
 // Physics.
-constexpr double kTimestep = 0.004;        // s (PRoC3S: 1/480); see docs/twin.md
+constexpr double kTimestep = 0.004;          // s (PRoC3S: 1/480); see docs/twin.md
 constexpr double kContactTimeConst = 0.008;  // s, solref[0] = 2 * dt, the stiffest MuJoCo allows
-constexpr double kBlockFriction = 0.5;     // PyBullet default lateral friction
-constexpr double kBowlFriction = 1.0;      // bowl.urdf
-constexpr double kTableFriction = 1.0;     // pybullet_data plane
-constexpr int kStackSize = 200000;         // mjtNums (1.6 MB) instead of the 11 MB default
+constexpr double kBlockFriction = 0.5;       // PyBullet default lateral friction
+constexpr double kBowlFriction = 1.0;        // bowl.urdf
+constexpr double kTableFriction = 1.0;       // pybullet_data plane
+constexpr int kStackSize = 200000;           // mjtNums (1.6 MB) instead of the 11 MB default
 
 // Gripper (protocol §2.4), in the gripper-base frame (tool0 * T(0,0,0.015) * Rz(-pi/2)).
 constexpr double kGripperBaseOffset = 0.015;
@@ -46,8 +46,8 @@ constexpr Vec3Array kWrist3Centre = {0.0, 0.0823 - 0.023, 0.0};  // up to the to
 // (the dish's horizontal centre, 2 cm above the mesh bottom).
 constexpr double kBowlBottomZ = -0.020;
 constexpr double kBowlRimZ = 0.015;
-constexpr double kBowlBaseHalf = 0.035;      // flat floor, half width
-constexpr double kBowlRimRadius = 0.055;     // inner wall radius at the rim
+constexpr double kBowlBaseHalf = 0.035;   // flat floor, half width
+constexpr double kBowlRimRadius = 0.055;  // inner wall radius at the rim
 constexpr double kBowlWallHalfThick = 0.0015;
 constexpr int kBowlWalls = 8;
 
@@ -72,19 +72,32 @@ std::string XmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
 }
 
 std::string Num(double v) { return fmt::format("{:.17g}", v); }
-std::string Vec(const Vec3& v) { return fmt::format("{} {} {}", Num(v.x()), Num(v.y()), Num(v.z())); }
+std::string Vec(const Vec3& v) {
+  return fmt::format("{} {} {}", Num(v.x()), Num(v.y()), Num(v.z()));
+}
 std::string QuatStr(const Quat& q) {
   return fmt::format("{} {} {} {}", Num(q.w()), Num(q.x()), Num(q.y()), Num(q.z()));
 }
@@ -99,16 +112,16 @@ bool Finite(const Pose& p) {
 }
 
 Pose GripperBase(const Pose& tool0) {
-  return tool0 * Pose{Vec3(0, 0, kGripperBaseOffset),
-                      Quat(Eigen::AngleAxisd(-kPi / 2, Vec3::UnitZ()))};
+  return tool0 *
+         Pose{Vec3(0, 0, kGripperBaseOffset), Quat(Eigen::AngleAxisd(-kPi / 2, Vec3::UnitZ()))};
 }
 
 Pose TopDownTip(const Vec3& p) { return Pose::FromXyzRpy(p.x(), p.y(), p.z(), 0.0, kPi, kPi / 2); }
 
 void AppendBowlGeoms(std::string& x, const std::string& name, const Rgba& rgba) {
-  const std::string common = fmt::format(
-      "contype=\"1\" conaffinity=\"1\" friction=\"{} 0.005 0.0001\" rgba=\"{}\"",
-      Num(kBowlFriction), RgbaStr(rgba));
+  const std::string common =
+      fmt::format("contype=\"1\" conaffinity=\"1\" friction=\"{} 0.005 0.0001\" rgba=\"{}\"",
+                  Num(kBowlFriction), RgbaStr(rgba));
   const double floor_half_z = 0.0025;
   x += fmt::format(
       "      <geom name=\"{}/floor\" type=\"box\" size=\"{} {} {}\" pos=\"0 0 {}\" {}/>\n", name,
@@ -133,8 +146,8 @@ void AppendBowlGeoms(std::string& x, const std::string& name, const Rgba& rgba) 
     x += fmt::format(
         "      <geom name=\"{}/wall{}\" type=\"box\" size=\"{} {} {}\" pos=\"{}\" quat=\"{}\" "
         "{}/>\n",
-        name, i, Num(kBowlWallHalfThick), Num(half_tangent), Num(half_len), Vec(centre),
-        QuatStr(q), common);
+        name, i, Num(kBowlWallHalfThick), Num(half_tangent), Num(half_len), Vec(centre), QuatStr(q),
+        common);
   }
 }
 
@@ -250,10 +263,11 @@ Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& o = scene.objects[i];
     const std::string where = fmt::format("scene.objects[{}]", i);
-    if (o.name.empty()) return MakeError(ErrorCode::kInvalidArgument, "object without a name", where);
+    if (o.name.empty())
+      return MakeError(ErrorCode::kInvalidArgument, "object without a name", where);
     if (!seen.emplace(o.name, static_cast<int>(i)).second) {
-      return MakeError(ErrorCode::kInvalidArgument, fmt::format("duplicate object name '{}'", o.name),
-                       where);
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("duplicate object name '{}'", o.name), where);
     }
     if (!Finite(o.pose)) {
       return MakeError(ErrorCode::kInvalidArgument,
@@ -263,10 +277,10 @@ Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
   for (std::size_t i = 0; i < scene.fixtures.size(); ++i) {
     const auto& f = scene.fixtures[i];
     if (!Finite(f.pose) || !f.half_extents.allFinite() || (f.half_extents.array() <= 0).any()) {
-      return MakeError(ErrorCode::kInvalidArgument,
-                       fmt::format("fixture '{}' needs a finite pose and positive half extents",
-                                   f.name),
-                       fmt::format("scene.fixtures[{}]", i));
+      return MakeError(
+          ErrorCode::kInvalidArgument,
+          fmt::format("fixture '{}' needs a finite pose and positive half extents", f.name),
+          fmt::format("scene.fixtures[{}]", i));
     }
   }
   if (!(options.settle_max_time >= 0) || !(options.drift_threshold >= 0) ||
@@ -529,7 +543,8 @@ bool Twin::MoveTo(const Pose& tip, int index, std::vector<Violation>& out) {
     double max_delta = 0.0;
     for (int j = 0; j < 6; ++j) max_delta = std::max(max_delta, std::abs((*q)[j] - joints_[j]));
     const double speed = exec_joint_speed_ > 0 ? exec_joint_speed_ : 1.5;
-    const int steps = std::max(1, static_cast<int>(std::ceil(max_delta / speed / m_->opt.timestep)));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(max_delta / speed / m_->opt.timestep)));
     const Joints start = joints_;
     for (int s = 1; s <= steps; ++s) {
       const double t = static_cast<double>(s) / steps;
@@ -618,17 +633,17 @@ std::vector<Violation> Twin::Step(const Action& action, int index) {
     if (ok) p[i] = *v;
   }
   if (!ok) {
-    out.push_back(MakeViolation(
-        ViolationKind::kBadArguments,
-        fmt::format("{} expects [x, y, z] (3 finite numbers), got {}", action.name,
-                    action.ToString()),
-        index, {action.name}, {{"arity", static_cast<double>(action.params.size())}}));
+    out.push_back(MakeViolation(ViolationKind::kBadArguments,
+                                fmt::format("{} expects [x, y, z] (3 finite numbers), got {}",
+                                            action.name, action.ToString()),
+                                index, {action.name},
+                                {{"arity", static_cast<double>(action.params.size())}}));
     return out;
   }
   const double x = p[0], y = p[1], z = p[2];
   const auto bound = [&](const char* msg, const char* axis, double v, double b) {
-    out.push_back(MakeViolation(ViolationKind::kOutOfBounds, msg, index, {axis},
-                                {{axis, v}, {"bound", b}}));
+    out.push_back(
+        MakeViolation(ViolationKind::kOutOfBounds, msg, index, {axis}, {{axis, v}, {"bound", b}}));
     return out;
   };
   if (x < kTableXMin) return bound("x < TABLE_BOUNDS", "x", x, kTableXMin);

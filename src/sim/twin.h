@@ -33,8 +33,8 @@ struct TwinOptions {
   double settle_max_time = 1.0;   // s of simulated time after a release
   // Settling ends early once every free object moves slower than these for
   // `settle_rest_steps` consecutive physics steps.
-  double rest_linear_speed = 0.005;   // m/s
-  double rest_angular_speed = 0.05;   // rad/s
+  double rest_linear_speed = 0.005;  // m/s
+  double rest_angular_speed = 0.05;  // rad/s
   int settle_rest_steps = 6;
   // A checker geom counts as colliding when MuJoCo's contact distance is below -this
   // (PyBullet's "distance <= 0" with a 0.1 mm tolerance against exactly touching faces).
@@ -52,7 +52,7 @@ struct ObjectState {
 struct WorldState {
   std::vector<ObjectState> objects;  // in Scene order
   Joints joints = kHomeJoints;
-  std::optional<std::string> held;   // name of the attached object, if any
+  std::optional<std::string> held;  // name of the attached object, if any
 
   const ObjectState* Find(const std::string& name) const {
     for (const auto& o : objects) {
@@ -150,10 +150,10 @@ class Twin final : public PlanSimulator {
   std::vector<Violation> Place(const Vec3& target, int index);
 
   std::shared_ptr<const TwinModel> model_;
-  const mjModel_* m_ = nullptr;       // model_->model(), or the execution copy
-  mjModel_* owned_model_ = nullptr;   // the execution copy, if any
+  const mjModel_* m_ = nullptr;      // model_->model(), or the execution copy
+  mjModel_* owned_model_ = nullptr;  // the execution copy, if any
   mjData_* data_ = nullptr;
-  double exec_joint_speed_ = 0.0;     // execution mode only
+  double exec_joint_speed_ = 0.0;  // execution mode only
   Joints joints_ = kHomeJoints;
   std::vector<Attachment> attachments_;
 };

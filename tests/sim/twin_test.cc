@@ -252,8 +252,7 @@ TEST(TwinTest, HeldObjectCollisionsAreNamed) {
   const auto v = twin.Step(Act("place", 0.0, -0.5, 0.0), 1);
   ASSERT_FALSE(v.empty());
   EXPECT_EQ(v[0].message, "[Twin] Collision detected between object_0 object held object");
-  EXPECT_EQ(v[0].entities,
-            (std::vector<std::string>{"object_0", "held object", "object_1"}));
+  EXPECT_EQ(v[0].entities, (std::vector<std::string>{"object_0", "held object", "object_1"}));
 }
 
 TEST(TwinTest, LogPrefixComesFromTheOptions) {
