@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace ifl::sim {
@@ -307,6 +308,34 @@ TEST(TwinTest, ResetLeavesNoTrace) {
     EXPECT_EQ(used.Step(probe[i], i), expected[i]) << "step " << i;
   }
   ExpectIdentical(used.State(), expected_state);
+}
+
+TEST(TwinTest, TwinsOnOneModelInTwoThreadsMatchASerialRun) {
+  Scene scene;
+  scene.objects = {Block("object_0", -0.02, -0.5, 0.02), Block("object_1", 0.02, -0.5, 0.02),
+                   Block("object_2", 0.15, -0.5, 0.02)};
+  auto model = Build(scene);
+  const Plan plan = {Act("pick", 0.15, -0.5, 0.02), Act("place", 0.035, -0.5, 0.06)};
+  Twin serial(model);
+  RunPlan(serial, plan);
+  const WorldState expected = serial.State();
+  WorldState results[2];
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t) {
+    threads.emplace_back([&, t] {
+      Twin twin(model);
+      for (int k = 0; k < 3; ++k) {
+        twin.Reset();
+        RunPlan(twin, plan);
+      }
+      results[t] = twin.State();
+    });
+  }
+  for (auto& th : threads) th.join();
+  ExpectIdentical(results[0], expected);
+  ExpectIdentical(results[1], expected);
+  // The offset drop really moved things, so the comparison is not trivially between rest states.
+  EXPECT_GT((expected.Find("object_2")->pose.position - Vec3(0.035, -0.5, 0.085)).norm(), 0.01);
 }
 
 TEST(TwinTest, ModelBuildRejectsBadScenes) {
