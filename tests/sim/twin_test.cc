@@ -237,7 +237,9 @@ TEST(TwinTest, GripperDescendingOntoABowlRimCollides) {
   twin.Reset();
   EXPECT_THAT(twin.Step(Act("pick", 0.2, -0.7, 0.02), 0), IsEmpty());
   EXPECT_THAT(twin.Step(Act("place", 0.0, -0.5, 0.03), 1), IsEmpty());
-  const ObjectState* b = twin.State().Find("object_1");
+  const WorldState after = twin.State();
+  const ObjectState* b = after.Find("object_1");
+  ASSERT_NE(b, nullptr);
   EXPECT_NEAR(b->pose.position.x(), 0.0, 0.01);
   EXPECT_NEAR(b->pose.position.y(), -0.5, 0.01);
   EXPECT_NEAR(b->pose.position.z(), 0.035, 0.01);  // on the bowl floor (top at z ≈ 0.015)
