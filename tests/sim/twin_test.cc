@@ -258,6 +258,19 @@ TEST(TwinTest, HeldObjectCollisionsAreNamed) {
   EXPECT_EQ(v[0].entities, (std::vector<std::string>{"object_0", "held object", "object_1"}));
 }
 
+TEST(TwinTest, WristCollisionsAreTheRobotArmBody) {
+  Scene scene;
+  scene.objects = {Block("object_0", 0.0, -0.5, 0.02)};
+  auto model = Build(scene);
+  Twin twin(model);
+  // A grasp 16 cm below the block's centre: the fingers and the palm end up under the table
+  // (not checked), the wrist (tool0 at z ≈ 0.03) inside the block.
+  const auto v = twin.Step(Act("pick", 0.0, -0.5, -0.14), 0);
+  EXPECT_EQ(Messages(v), (std::vector<std::string>{
+                             "[Twin] Collision detected between object_0 object robot arm body"}));
+  EXPECT_FALSE(twin.State().held.has_value());
+}
+
 TEST(TwinTest, LogPrefixComesFromTheOptions) {
   TwinOptions opt;
   opt.log_prefix = "[Main]";
