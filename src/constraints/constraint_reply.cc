@@ -1,0 +1,262 @@
+#include "constraints/constraint_reply.h"
+
+#include <fmt/format.h>
+
+#include <optional>
+#include <vector>
+
+#include "constraints/parser.h"
+#include "core/json.h"
+
+namespace ifl::constraints {
+namespace {
+
+std::string NormaliseKey(std::string_view key) {
+  std::string out;
+  for (char c : key) {
+    if (std::isalnum(static_cast<unsigned char>(c)) != 0) {
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+  }
+  return out;
+}
+
+bool IsConstraintKey(std::string_view key) {
+  const std::string k = NormaliseKey(key);
+  return k == "symbolicconstraint" || k == "symbolicconstraints" || k == "constraint" ||
+         k == "constraints" || k == "symbolicpredicate" || k == "symbolicpredicates";
+}
+
+bool IsExplanationKey(std::string_view key) {
+  const std::string k = NormaliseKey(key);
+  return k == "explanation" || k == "diagnosis" || k == "reason" || k == "reasoning";
+}
+
+// Candidate JSON texts: the bodies of ``` fences first, then balanced {...} spans of the text.
+std::vector<std::string_view> JsonCandidates(std::string_view text) {
+  std::vector<std::string_view> out;
+  std::size_t pos = 0;
+  while ((pos = text.find("```", pos)) != std::string_view::npos) {
+    std::size_t body = text.find('\n', pos + 3);
+    if (body == std::string_view::npos) break;
+    ++body;
+    const std::size_t close = text.find("```", body);
+    if (close == std::string_view::npos) break;
+    out.push_back(text.substr(body, close - body));
+    pos = close + 3;
+  }
+  for (std::size_t start = text.find('{'); start != std::string_view::npos;
+       start = text.find('{', start + 1)) {
+    int depth = 0;
+    bool in_string = false;
+    for (std::size_t i = start; i < text.size(); ++i) {
+      const char c = text[i];
+      if (in_string) {
+        if (c == '\\') {
+          ++i;
+        } else if (c == '"') {
+          in_string = false;
+        }
+      } else if (c == '"') {
+        in_string = true;
+      } else if (c == '{') {
+        ++depth;
+      } else if (c == '}' && --depth == 0) {
+        out.push_back(text.substr(start, i - start + 1));
+        start = i;  // continue after this object
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+// Reads the JSON string literal starting at text[pos] == '"', tolerating bad escapes (a model
+// writing LaTeX "\in" inside JSON): unknown escapes keep the backslash.
+std::optional<std::string> LenientString(std::string_view text, std::size_t pos) {
+  if (pos >= text.size() || text[pos] != '"') return std::nullopt;
+  std::string out;
+  for (std::size_t i = pos + 1; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') return out;
+    if (c == '\\' && i + 1 < text.size()) {
+      const char e = text[++i];
+      switch (e) {
+        case '"': out += '"'; break;
+        case '\\': out += '\\'; break;
+        case '/': out += '/'; break;
+        case 'n': out += ' '; break;
+        case 't': out += ' '; break;
+        default: out += '\\'; out += e; break;
+      }
+      continue;
+    }
+    out += c;
+  }
+  return std::nullopt;
+}
+
+// Finds `"<key>" : "<value>"` for a key accepted by `accept`, without a full JSON parse.
+std::optional<std::string> LenientField(std::string_view text, bool (*accept)(std::string_view)) {
+  for (std::size_t q = text.find('"'); q != std::string_view::npos; q = text.find('"', q + 1)) {
+    const std::size_t end = text.find('"', q + 1);
+    if (end == std::string_view::npos) break;
+    const std::string_view key = text.substr(q + 1, end - q - 1);
+    std::size_t i = end + 1;
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])) != 0) ++i;
+    if (accept(key) && i < text.size() && text[i] == ':') {
+      ++i;
+      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])) != 0) ++i;
+      if (auto value = LenientString(text, i)) return value;
+    }
+    q = end;
+  }
+  return std::nullopt;
+}
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front())) != 0) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())) != 0) s.remove_suffix(1);
+  return s;
+}
+
+// Strips list bullets, emphasis, backticks, `$` and a leading label ("Constraint:", "φ :=").
+// Returns the remainder and whether a label was present.
+std::pair<std::string_view, bool> StripLine(std::string_view line) {
+  line = Trim(line);
+  for (std::string_view bullet : {"- ", "* ", "• "}) {
+    if (line.starts_with(bullet)) line = Trim(line.substr(bullet.size()));
+  }
+  while (!line.empty() && (line.front() == '*' || line.front() == '`' || line.front() == '$')) {
+    line.remove_prefix(1);
+  }
+  while (!line.empty() && (line.back() == '*' || line.back() == '`' || line.back() == '$')) {
+    line.remove_suffix(1);
+  }
+  line = Trim(line);
+  bool labelled = false;
+  const std::size_t colon = line.find(':');
+  if (colon != std::string_view::npos && colon < 40) {
+    std::string label = NormaliseKey(line.substr(0, colon));
+    if (label.find("constraint") != std::string::npos || label == "φ" || label.empty() ||
+        label == "phi" || label.find("predicate") != std::string::npos) {
+      std::string_view rest = line.substr(colon + 1);
+      if (rest.starts_with("=")) rest.remove_prefix(1);  // "φ := ..."
+      line = Trim(rest);
+      labelled = true;
+      while (!line.empty() && (line.front() == '*' || line.front() == '`' || line.front() == '$')) {
+        line.remove_prefix(1);
+      }
+      line = Trim(line);
+    }
+  }
+  return {line, labelled};
+}
+
+bool HasStructure(const Constraint& c) {
+  for (const Atom& atom : c.atoms) {
+    if (atom.has_comparison || atom.lhs.kind == TermKind::kCall) return true;
+  }
+  return false;
+}
+
+Result<ConstraintReply> FromText(std::string text, std::string explanation, bool from_json,
+                                 std::string_view source) {
+  auto parsed = ParseConstraint(text, source);
+  if (!parsed) return std::unexpected(parsed.error().WithContext("the constraint does not parse"));
+  ConstraintReply reply;
+  reply.text = std::move(text);
+  reply.constraint = std::move(*parsed);
+  reply.explanation = std::move(explanation);
+  reply.from_json = from_json;
+  return reply;
+}
+
+}  // namespace
+
+Result<ConstraintReply> ParseConstraintReply(std::string_view reply) {
+  // 1. JSON objects holding a constraint field.
+  for (std::string_view candidate : JsonCandidates(reply)) {
+    auto json = ParseJson(candidate, "reply");
+    if (json && json->is_object()) {
+      std::optional<std::string> constraint_text;
+      std::string explanation;
+      for (const auto& [key, value] : json->items()) {
+        if (IsConstraintKey(key) && !constraint_text) {
+          if (value.is_string()) {
+            constraint_text = value.get<std::string>();
+          } else if (value.is_array()) {
+            std::string joined;
+            for (const Json& item : value) {
+              if (!item.is_string()) {
+                return MakeError(ErrorCode::kParse,
+                                 fmt::format("'{}' must be a string or an array of strings", key),
+                                 "reply");
+              }
+              if (!joined.empty()) joined += " ∧ ";
+              joined += item.get<std::string>();
+            }
+            constraint_text = joined;
+          } else {
+            return MakeError(ErrorCode::kParse,
+                             fmt::format("'{}' must be a string, found {}", key, value.type_name()),
+                             "reply");
+          }
+        } else if (IsExplanationKey(key) && value.is_string()) {
+          explanation = value.get<std::string>();
+        }
+      }
+      if (constraint_text) return FromText(*constraint_text, explanation, true, "SymbolicConstraint");
+      continue;
+    }
+    // Not valid JSON (e.g. "\in" inside a string): read the fields leniently.
+    if (auto text = LenientField(candidate, IsConstraintKey)) {
+      return FromText(*text, LenientField(candidate, IsExplanationKey).value_or(""), true,
+                      "SymbolicConstraint");
+    }
+  }
+  if (auto text = LenientField(reply, IsConstraintKey)) {
+    return FromText(*text, LenientField(reply, IsExplanationKey).value_or(""), true,
+                    "SymbolicConstraint");
+  }
+
+  // 2. A plain line: a labelled one first, then the first line that is a constraint.
+  std::vector<std::string_view> lines;
+  for (std::size_t start = 0; start <= reply.size();) {
+    std::size_t end = reply.find('\n', start);
+    if (end == std::string_view::npos) end = reply.size();
+    lines.push_back(reply.substr(start, end - start));
+    start = end + 1;
+  }
+  std::optional<Error> first_error;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const auto [body, labelled] = StripLine(lines[i]);
+      if (body.empty() || (pass == 0 && !labelled)) continue;
+      const std::string source = fmt::format("reply line {}", i + 1);
+      auto parsed = ParseConstraint(body, source);
+      if (parsed && HasStructure(*parsed)) {
+        std::string prose;
+        for (std::size_t j = 0; j < lines.size(); ++j) {
+          const std::string_view other = Trim(lines[j]);
+          if (j == i || other.empty() || other.starts_with("```")) continue;
+          if (!prose.empty()) prose += ' ';
+          prose += other;
+        }
+        return FromText(std::string(body), prose, false, source);
+      }
+      if (!parsed && pass == 0) return std::unexpected(parsed.error());
+      if (!parsed && !first_error && body.find('(') != std::string_view::npos) {
+        first_error = parsed.error();
+      }
+    }
+  }
+  std::string message =
+      "no symbolic constraint found: expected a JSON object {\"SymbolicConstraint\": \"...\", "
+      "\"Explanation\": \"...\"} or a line such as 'Symbolic constraint: ClearOf(gripper, "
+      "object_5)'";
+  if (first_error) message += fmt::format(" (closest line: {})", first_error->ToString());
+  return MakeError(ErrorCode::kParse, message, "reply");
+}
+
+}  // namespace ifl::constraints
