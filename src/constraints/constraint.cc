@@ -62,28 +62,44 @@ Term Term::Interval(Term lo, Term hi, bool lower_open, bool upper_open) {
 
 std::string_view ToString(CompareOp op) {
   switch (op) {
-    case CompareOp::kIn: return "∈";
-    case CompareOp::kNotIn: return "∉";
-    case CompareOp::kLess: return "<";
-    case CompareOp::kLessEqual: return "≤";
-    case CompareOp::kGreater: return ">";
-    case CompareOp::kGreaterEqual: return "≥";
-    case CompareOp::kEqual: return "=";
-    case CompareOp::kNotEqual: return "≠";
+    case CompareOp::kIn:
+      return "∈";
+    case CompareOp::kNotIn:
+      return "∉";
+    case CompareOp::kLess:
+      return "<";
+    case CompareOp::kLessEqual:
+      return "≤";
+    case CompareOp::kGreater:
+      return ">";
+    case CompareOp::kGreaterEqual:
+      return "≥";
+    case CompareOp::kEqual:
+      return "=";
+    case CompareOp::kNotEqual:
+      return "≠";
   }
   return "?";
 }
 
 std::string_view ToAscii(CompareOp op) {
   switch (op) {
-    case CompareOp::kIn: return "in";
-    case CompareOp::kNotIn: return "not in";
-    case CompareOp::kLess: return "<";
-    case CompareOp::kLessEqual: return "<=";
-    case CompareOp::kGreater: return ">";
-    case CompareOp::kGreaterEqual: return ">=";
-    case CompareOp::kEqual: return "=";
-    case CompareOp::kNotEqual: return "!=";
+    case CompareOp::kIn:
+      return "in";
+    case CompareOp::kNotIn:
+      return "not in";
+    case CompareOp::kLess:
+      return "<";
+    case CompareOp::kLessEqual:
+      return "<=";
+    case CompareOp::kGreater:
+      return ">";
+    case CompareOp::kGreaterEqual:
+      return ">=";
+    case CompareOp::kEqual:
+      return "=";
+    case CompareOp::kNotEqual:
+      return "!=";
   }
   return "?";
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -82,12 +83,25 @@ std::optional<std::string> LenientString(std::string_view text, std::size_t pos)
     if (c == '\\' && i + 1 < text.size()) {
       const char e = text[++i];
       switch (e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'n': out += ' '; break;
-        case 't': out += ' '; break;
-        default: out += '\\'; out += e; break;
+        case '"':
+          out += '"';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '/':
+          out += '/';
+          break;
+        case 'n':
+          out += ' ';
+          break;
+        case 't':
+          out += ' ';
+          break;
+        default:
+          out += '\\';
+          out += e;
+          break;
       }
       continue;
     }
@@ -120,6 +134,17 @@ std::string_view Trim(std::string_view s) {
   return s;
 }
 
+bool IsDecoration(char c) {
+  return c == '*' || c == '`' || c == '$' || std::isspace(static_cast<unsigned char>(c)) != 0;
+}
+
+// Strips markdown emphasis, backticks, maths delimiters and spaces at both ends.
+std::string_view StripDecoration(std::string_view s) {
+  while (!s.empty() && IsDecoration(s.front())) s.remove_prefix(1);
+  while (!s.empty() && IsDecoration(s.back())) s.remove_suffix(1);
+  return s;
+}
+
 // Strips list bullets, emphasis, backticks, `$` and a leading label ("Constraint:", "φ :=").
 // Returns the remainder and whether a label was present.
 std::pair<std::string_view, bool> StripLine(std::string_view line) {
@@ -127,13 +152,7 @@ std::pair<std::string_view, bool> StripLine(std::string_view line) {
   for (std::string_view bullet : {"- ", "* ", "• "}) {
     if (line.starts_with(bullet)) line = Trim(line.substr(bullet.size()));
   }
-  while (!line.empty() && (line.front() == '*' || line.front() == '`' || line.front() == '$')) {
-    line.remove_prefix(1);
-  }
-  while (!line.empty() && (line.back() == '*' || line.back() == '`' || line.back() == '$')) {
-    line.remove_suffix(1);
-  }
-  line = Trim(line);
+  line = StripDecoration(line);
   bool labelled = false;
   const std::size_t colon = line.find(':');
   if (colon != std::string_view::npos && colon < 40) {
@@ -142,12 +161,8 @@ std::pair<std::string_view, bool> StripLine(std::string_view line) {
         label == "phi" || label.find("predicate") != std::string::npos) {
       std::string_view rest = line.substr(colon + 1);
       if (rest.starts_with("=")) rest.remove_prefix(1);  // "φ := ..."
-      line = Trim(rest);
+      line = StripDecoration(rest);
       labelled = true;
-      while (!line.empty() && (line.front() == '*' || line.front() == '`' || line.front() == '$')) {
-        line.remove_prefix(1);
-      }
-      line = Trim(line);
     }
   }
   return {line, labelled};
@@ -206,7 +221,8 @@ Result<ConstraintReply> ParseConstraintReply(std::string_view reply) {
           explanation = value.get<std::string>();
         }
       }
-      if (constraint_text) return FromText(*constraint_text, explanation, true, "SymbolicConstraint");
+      if (constraint_text)
+        return FromText(*constraint_text, explanation, true, "SymbolicConstraint");
       continue;
     }
     // Not valid JSON (e.g. "\in" inside a string): read the fields leniently.
@@ -233,8 +249,15 @@ Result<ConstraintReply> ParseConstraintReply(std::string_view reply) {
     for (std::size_t i = 0; i < lines.size(); ++i) {
       const auto [body, labelled] = StripLine(lines[i]);
       if (body.empty() || (pass == 0 && !labelled)) continue;
-      const std::string source = fmt::format("reply line {}", i + 1);
-      auto parsed = ParseConstraint(body, source);
+      // error positions refer to the reply: its line, and the column inside that line
+      const std::string_view line = lines[i];
+      const TextOrigin origin{
+          static_cast<int>(i + 1),
+          1 + static_cast<int>(std::count_if(line.data(), body.data(), [](char c) {
+            return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+          }))};
+      const std::string source = "reply";
+      auto parsed = ParseConstraint(body, source, origin);
       if (parsed && HasStructure(*parsed)) {
         std::string prose;
         for (std::size_t j = 0; j < lines.size(); ++j) {

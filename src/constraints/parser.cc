@@ -54,18 +54,30 @@ struct Symbol {
   CompareOp op;
 };
 constexpr Symbol kSymbols[] = {
-    {"∧", Tok::kAnd, CompareOp::kEqual},        {"⋀", Tok::kAnd, CompareOp::kEqual},
-    {"∨", Tok::kOr, CompareOp::kEqual},         {"¬", Tok::kNot, CompareOp::kEqual},
-    {"∈", Tok::kCompare, CompareOp::kIn},       {"∉", Tok::kCompare, CompareOp::kNotIn},
-    {"≤", Tok::kCompare, CompareOp::kLessEqual}, {"≥", Tok::kCompare, CompareOp::kGreaterEqual},
-    {"≠", Tok::kCompare, CompareOp::kNotEqual}, {"&&", Tok::kAnd, CompareOp::kEqual},
-    {"||", Tok::kOr, CompareOp::kEqual},        {"<=", Tok::kCompare, CompareOp::kLessEqual},
-    {">=", Tok::kCompare, CompareOp::kGreaterEqual}, {"!=", Tok::kCompare, CompareOp::kNotEqual},
-    {"==", Tok::kCompare, CompareOp::kEqual},   {"=", Tok::kCompare, CompareOp::kEqual},
-    {"<", Tok::kCompare, CompareOp::kLess},     {">", Tok::kCompare, CompareOp::kGreater},
-    {"&", Tok::kAnd, CompareOp::kEqual},        {"|", Tok::kOr, CompareOp::kEqual},
-    {"!", Tok::kNot, CompareOp::kEqual},        {"−", Tok::kMinus, CompareOp::kEqual},
-    {"×", Tok::kStar, CompareOp::kEqual},       {"·", Tok::kStar, CompareOp::kEqual},
+    {"∧", Tok::kAnd, CompareOp::kEqual},
+    {"⋀", Tok::kAnd, CompareOp::kEqual},
+    {"∨", Tok::kOr, CompareOp::kEqual},
+    {"¬", Tok::kNot, CompareOp::kEqual},
+    {"∈", Tok::kCompare, CompareOp::kIn},
+    {"∉", Tok::kCompare, CompareOp::kNotIn},
+    {"≤", Tok::kCompare, CompareOp::kLessEqual},
+    {"≥", Tok::kCompare, CompareOp::kGreaterEqual},
+    {"≠", Tok::kCompare, CompareOp::kNotEqual},
+    {"&&", Tok::kAnd, CompareOp::kEqual},
+    {"||", Tok::kOr, CompareOp::kEqual},
+    {"<=", Tok::kCompare, CompareOp::kLessEqual},
+    {">=", Tok::kCompare, CompareOp::kGreaterEqual},
+    {"!=", Tok::kCompare, CompareOp::kNotEqual},
+    {"==", Tok::kCompare, CompareOp::kEqual},
+    {"=", Tok::kCompare, CompareOp::kEqual},
+    {"<", Tok::kCompare, CompareOp::kLess},
+    {">", Tok::kCompare, CompareOp::kGreater},
+    {"&", Tok::kAnd, CompareOp::kEqual},
+    {"|", Tok::kOr, CompareOp::kEqual},
+    {"!", Tok::kNot, CompareOp::kEqual},
+    {"−", Tok::kMinus, CompareOp::kEqual},
+    {"×", Tok::kStar, CompareOp::kEqual},
+    {"·", Tok::kStar, CompareOp::kEqual},
 };
 
 // LaTeX commands a model may write inside `$...$`.
@@ -75,15 +87,22 @@ struct Command {
   CompareOp op;
 };
 constexpr Command kCommands[] = {
-    {"in", Tok::kCompare, CompareOp::kIn},         {"notin", Tok::kCompare, CompareOp::kNotIn},
-    {"leq", Tok::kCompare, CompareOp::kLessEqual}, {"le", Tok::kCompare, CompareOp::kLessEqual},
+    {"in", Tok::kCompare, CompareOp::kIn},
+    {"notin", Tok::kCompare, CompareOp::kNotIn},
+    {"leq", Tok::kCompare, CompareOp::kLessEqual},
+    {"le", Tok::kCompare, CompareOp::kLessEqual},
     {"geq", Tok::kCompare, CompareOp::kGreaterEqual},
     {"ge", Tok::kCompare, CompareOp::kGreaterEqual},
-    {"neq", Tok::kCompare, CompareOp::kNotEqual},  {"ne", Tok::kCompare, CompareOp::kNotEqual},
-    {"wedge", Tok::kAnd, CompareOp::kEqual},       {"land", Tok::kAnd, CompareOp::kEqual},
-    {"lor", Tok::kOr, CompareOp::kEqual},          {"vee", Tok::kOr, CompareOp::kEqual},
-    {"neg", Tok::kNot, CompareOp::kEqual},         {"lnot", Tok::kNot, CompareOp::kEqual},
-    {"cdot", Tok::kStar, CompareOp::kEqual},       {"times", Tok::kStar, CompareOp::kEqual},
+    {"neq", Tok::kCompare, CompareOp::kNotEqual},
+    {"ne", Tok::kCompare, CompareOp::kNotEqual},
+    {"wedge", Tok::kAnd, CompareOp::kEqual},
+    {"land", Tok::kAnd, CompareOp::kEqual},
+    {"lor", Tok::kOr, CompareOp::kEqual},
+    {"vee", Tok::kOr, CompareOp::kEqual},
+    {"neg", Tok::kNot, CompareOp::kEqual},
+    {"lnot", Tok::kNot, CompareOp::kEqual},
+    {"cdot", Tok::kStar, CompareOp::kEqual},
+    {"times", Tok::kStar, CompareOp::kEqual},
 };
 
 std::string Lower(std::string_view s) {
@@ -125,11 +144,18 @@ class Lexer {
       if (IsIdentChar(c)) {
         ++pos_;
       } else if (c == '.' && pos_ + 1 < text_.size() &&
-                 IsIdentStart(static_cast<unsigned char>(text_[pos_ + 1]))) {
+                 (std::isalpha(static_cast<unsigned char>(text_[pos_ + 1])) != 0 ||
+                  text_[pos_ + 1] == '_')) {
         ++pos_;
       } else if (c == '{' && pos_ > start && text_[pos_ - 1] == '_') {
-        const std::size_t close = text_.find('}', pos_);
-        if (close == std::string_view::npos) break;
+        // a LaTeX-style subscript of plain name characters: δ_{safe}
+        std::size_t close = pos_ + 1;
+        while (
+            close < text_.size() && text_[close] != '}' &&
+            (std::isalnum(static_cast<unsigned char>(text_[close])) != 0 || text_[close] == '_')) {
+          ++close;
+        }
+        if (close >= text_.size() || text_[close] != '}') break;
         pos_ = close + 1;
       } else {
         break;
@@ -140,7 +166,8 @@ class Lexer {
 
   bool StartsOperator() const {
     for (const Symbol& s : kSymbols) {
-      if (static_cast<unsigned char>(s.spelling[0]) >= 0x80 && text_.substr(pos_).starts_with(s.spelling)) {
+      if (static_cast<unsigned char>(s.spelling[0]) >= 0x80 &&
+          text_.substr(pos_).starts_with(s.spelling)) {
         return true;
       }
     }
@@ -163,21 +190,41 @@ class Lexer {
     if (pos_ >= text_.size()) return Make(Tok::kEnd, start, "end of input");
     const auto c = static_cast<unsigned char>(text_[pos_]);
     switch (c) {
-      case '(': ++pos_; return Make(Tok::kLParen, start);
-      case ')': ++pos_; return Make(Tok::kRParen, start);
-      case '[': ++pos_; return Make(Tok::kLBracket, start);
-      case ']': ++pos_; return Make(Tok::kRBracket, start);
-      case ',': ++pos_; return Make(Tok::kComma, start);
-      case ';': ++pos_; return Make(Tok::kSemicolon, start);
-      case '+': ++pos_; return Make(Tok::kPlus, start);
-      case '-': ++pos_; return Make(Tok::kMinus, start);
-      case '*': ++pos_; return Make(Tok::kStar, start);
-      case '/': ++pos_; return Make(Tok::kSlash, start);
-      default: break;
+      case '(':
+        ++pos_;
+        return Make(Tok::kLParen, start);
+      case ')':
+        ++pos_;
+        return Make(Tok::kRParen, start);
+      case '[':
+        ++pos_;
+        return Make(Tok::kLBracket, start);
+      case ']':
+        ++pos_;
+        return Make(Tok::kRBracket, start);
+      case ',':
+        ++pos_;
+        return Make(Tok::kComma, start);
+      case ';':
+        ++pos_;
+        return Make(Tok::kSemicolon, start);
+      case '+':
+        ++pos_;
+        return Make(Tok::kPlus, start);
+      case '-':
+        ++pos_;
+        return Make(Tok::kMinus, start);
+      case '*':
+        ++pos_;
+        return Make(Tok::kStar, start);
+      case '/':
+        ++pos_;
+        return Make(Tok::kSlash, start);
+      default:
+        break;
     }
-    if (std::isdigit(c) != 0 ||
-        (c == '.' && pos_ + 1 < text_.size() &&
-         std::isdigit(static_cast<unsigned char>(text_[pos_ + 1])) != 0)) {
+    if (std::isdigit(c) != 0 || (c == '.' && pos_ + 1 < text_.size() &&
+                                 std::isdigit(static_cast<unsigned char>(text_[pos_ + 1])) != 0)) {
       return ScanNumber(start);
     }
     if (c == '?') {
@@ -252,8 +299,8 @@ class Lexer {
   }
 
   Token ScanNumber(std::size_t start) {
-    while (pos_ < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[pos_])) != 0 ||
-                                   text_[pos_] == '.')) {
+    while (pos_ < text_.size() &&
+           (std::isdigit(static_cast<unsigned char>(text_[pos_])) != 0 || text_[pos_] == '.')) {
       ++pos_;
     }
     if (pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
@@ -287,26 +334,33 @@ class Lexer {
 
 std::string Describe(const Token& t) {
   switch (t.kind) {
-    case Tok::kEnd: return "end of input";
-    case Tok::kIdent: return fmt::format("name '{}'", t.text);
-    case Tok::kRole: return fmt::format("role '?{}'", t.text);
-    case Tok::kNumber: return fmt::format("number {}", t.text);
-    case Tok::kInvalid: return t.text;
-    default: return fmt::format("'{}'", t.text);
+    case Tok::kEnd:
+      return "end of input";
+    case Tok::kIdent:
+      return fmt::format("name '{}'", t.text);
+    case Tok::kRole:
+      return fmt::format("role '?{}'", t.text);
+    case Tok::kNumber:
+      return fmt::format("number {}", t.text);
+    case Tok::kInvalid:
+      return t.text;
+    default:
+      return fmt::format("'{}'", t.text);
   }
 }
 
 class Parser {
  public:
-  Parser(std::string_view text, std::string_view source)
-      : text_(text), source_(source), tokens_(Lexer(text).Run()) {}
+  Parser(std::string_view text, std::string_view source, TextOrigin origin = {})
+      : text_(text), source_(source), origin_(origin), tokens_(Lexer(text).Run()) {}
 
   Result<Constraint> ParseConstraint() {
     Constraint c;
     SkipOptionalSeparators(/*leading=*/true);
     if (Peek().kind == Tok::kEnd) {
-      return Fail(Peek(), "expected a predicate such as On(?a, ?b) or a comparison such as "
-                          "offset_z > 0.03, found end of input (the constraint is empty)");
+      return Fail(Peek(),
+                  "expected a predicate such as On(?a, ?b) or a comparison such as "
+                  "offset_z > 0.03, found end of input (the constraint is empty)");
     }
     while (true) {
       IFL_ASSIGN_OR_RETURN(Atom atom, ParseAtom());
@@ -337,8 +391,9 @@ class Parser {
                                    t.text));
       }
       if (t.kind == Tok::kCompare && c.atoms.back().has_comparison) {
-        return Fail(t, "expected '∧' between conditions, found a second comparison "
-                       "(write a ∈ [lo, hi] or two conditions joined by '∧')");
+        return Fail(t,
+                    "expected '∧' between conditions, found a second comparison "
+                    "(write a ∈ [lo, hi] or two conditions joined by '∧')");
       }
       return Fail(t, fmt::format("expected '∧', ',' or ';' between conditions, or end of input, "
                                  "found {}",
@@ -369,8 +424,8 @@ class Parser {
 
   std::unexpected<Error> Fail(const Token& at, std::string message) const {
     // line and column (in characters, 1-based) of the token
-    int line = 1;
-    int column = 1;
+    int line = origin_.line;
+    int column = origin_.column;
     for (std::size_t i = 0; i < at.offset && i < text_.size(); ++i) {
       const auto c = static_cast<unsigned char>(text_[i]);
       if (c == '\n') {
@@ -416,19 +471,26 @@ class Parser {
   static int Precedence(Tok kind) {
     switch (kind) {
       case Tok::kPlus:
-      case Tok::kMinus: return 1;
+      case Tok::kMinus:
+        return 1;
       case Tok::kStar:
-      case Tok::kSlash: return 2;
-      default: return 0;
+      case Tok::kSlash:
+        return 2;
+      default:
+        return 0;
     }
   }
 
   static char OpChar(Tok kind) {
     switch (kind) {
-      case Tok::kPlus: return '+';
-      case Tok::kMinus: return '-';
-      case Tok::kStar: return '*';
-      default: return '/';
+      case Tok::kPlus:
+        return '+';
+      case Tok::kMinus:
+        return '-';
+      case Tok::kStar:
+        return '*';
+      default:
+        return '/';
     }
   }
 
@@ -463,8 +525,12 @@ class Parser {
   Result<Term> ParsePrimary() {
     const Token t = Peek();
     switch (t.kind) {
-      case Tok::kNumber: Take(); return Term::Number(t.number);
-      case Tok::kRole: Take(); return Term::Role(t.text);
+      case Tok::kNumber:
+        Take();
+        return Term::Number(t.number);
+      case Tok::kRole:
+        Take();
+        return Term::Role(t.text);
       case Tok::kIdent: {
         Take();
         if (Peek().kind != Tok::kLParen) return Term::Symbol(t.text);
@@ -499,10 +565,10 @@ class Parser {
           return first;  // grouping
         }
         if (Peek().kind != Tok::kComma) {
-          return Fail(Peek(), fmt::format("expected ',' between the bounds of an interval{}, "
-                                          "found {}",
-                                          t.kind == Tok::kLParen ? " or ')'" : "",
-                                          Describe(Peek())));
+          return Fail(Peek(),
+                      fmt::format("expected ',' between the bounds of an interval{}, "
+                                  "found {}",
+                                  t.kind == Tok::kLParen ? " or ')'" : "", Describe(Peek())));
         }
         Take();
         IFL_ASSIGN_OR_RETURN(Term second, ParseExpr());
@@ -516,10 +582,11 @@ class Parser {
         return Term::Interval(std::move(first), std::move(second), t.kind == Tok::kLParen,
                               close.kind == Tok::kRParen);
       }
-      case Tok::kInvalid: return Fail(t, t.text);
+      case Tok::kInvalid:
+        return Fail(t, t.text);
       default:
-        return Fail(t, fmt::format("expected a name, ?role, number or interval, found {}",
-                                   Describe(t)));
+        return Fail(
+            t, fmt::format("expected a name, ?role, number or interval, found {}", Describe(t)));
     }
   }
 
@@ -527,6 +594,7 @@ class Parser {
 
   std::string_view text_;
   std::string_view source_;
+  TextOrigin origin_;
   std::vector<Token> tokens_;
   std::size_t index_ = 0;
   int depth_ = 0;
@@ -534,8 +602,9 @@ class Parser {
 
 }  // namespace
 
-Result<Constraint> ParseConstraint(std::string_view text, std::string_view source) {
-  return Parser(text, source).ParseConstraint();
+Result<Constraint> ParseConstraint(std::string_view text, std::string_view source,
+                                   TextOrigin origin) {
+  return Parser(text, source, origin).ParseConstraint();
 }
 
 Result<Term> ParseTerm(std::string_view text, std::string_view source) {

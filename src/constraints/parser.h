@@ -12,7 +12,14 @@
 
 namespace ifl::constraints {
 
-Result<Constraint> ParseConstraint(std::string_view text, std::string_view source = "constraint");
+// Where `text` starts inside a larger text (a reply line), so error positions refer to that.
+struct TextOrigin {
+  int line = 1;
+  int column = 1;
+};
+
+Result<Constraint> ParseConstraint(std::string_view text, std::string_view source = "constraint",
+                                   TextOrigin origin = {});
 
 // A single term (`Distance(?a, b)`, `[0, 0.04]`, `2*block_size`), the whole text.
 Result<Term> ParseTerm(std::string_view text, std::string_view source = "term");

@@ -12,9 +12,16 @@ int Precedence(const Term& term) {
 
 void PrintTerm(const Term& term, const PrintOptions& options, std::string& out) {
   switch (term.kind) {
-    case TermKind::kSymbol: out += term.name; return;
-    case TermKind::kRole: out += '?'; out += term.name; return;
-    case TermKind::kNumber: out += fmt::format("{}", term.number); return;
+    case TermKind::kSymbol:
+      out += term.name;
+      return;
+    case TermKind::kRole:
+      out += '?';
+      out += term.name;
+      return;
+    case TermKind::kNumber:
+      out += fmt::format("{}", term.number);
+      return;
     case TermKind::kCall:
       out += term.name;
       out += '(';

@@ -27,8 +27,7 @@ constexpr PredicateInfo kVocabulary[] = {
     {"ClearOf", kSpatialSafety, 2, 2, false, "nothing of b is within the safety margin of a"},
     {"ProximitySafe", kSpatialSafety, 1, 2, false,
      "a keeps a safe distance from b (or from all neighbours)"},
-    {"PathClear", kSpatialSafety, 1, 2, false,
-     "the motion of a (towards b) is free of obstacles"},
+    {"PathClear", kSpatialSafety, 1, 2, false, "the motion of a (towards b) is free of obstacles"},
     {"CollisionFree", kSpatialSafety, 1, 2, false, "a does not collide (with b)"},
     // placement feasibility
     {"PlacementFeasible", kPlacementFeasibility, 1, 3, false,
@@ -40,8 +39,7 @@ constexpr PredicateInfo kVocabulary[] = {
     {"Alignment", kPlacementFeasibility, 1, 2, false, "the objects of a role lie on one line"},
     {"WithinBounds", kPlacementFeasibility, 1, 3, false,
      "a lies within the region around b of the given size"},
-    {"WithinDistance", kPlacementFeasibility, 2, 3, false,
-     "a lies within the given distance of b"},
+    {"WithinDistance", kPlacementFeasibility, 2, 3, false, "a lies within the given distance of b"},
     {"ClearSurface", kPlacementFeasibility, 1, 1, false, "the top of a is free to place on"},
     {"ForceStable", kPlacementFeasibility, 1, 2, false,
      "the contact forces on a keep it at rest (on b)"},
@@ -71,7 +69,7 @@ constexpr PredicateInfo kVocabulary[] = {
     {"Affords", kAffordance, 2, 2, false, "object a affords the action b"},
 };
 
-constexpr std::array kCategories = {kSpatialRelation, kSpatialSafety, kPlacementFeasibility,
+constexpr std::array kCategories = {kSpatialRelation,    kSpatialSafety, kPlacementFeasibility,
                                     kGeometricParameter, kTemporalLogic, kAffordance};
 
 std::string Key(std::string_view name) {
@@ -101,13 +99,20 @@ std::string Signature(const PredicateInfo& info) {
 
 std::string_view ToString(Category category) {
   switch (category) {
-    case kSpatialRelation: return "spatial relation";
-    case kSpatialSafety: return "spatial safety";
-    case kPlacementFeasibility: return "placement feasibility";
-    case kGeometricParameter: return "geometric parameter";
-    case kTemporalLogic: return "temporal logic";
-    case kAffordance: return "affordance";
-    case kUnknown: return "unknown";
+    case kSpatialRelation:
+      return "spatial relation";
+    case kSpatialSafety:
+      return "spatial safety";
+    case kPlacementFeasibility:
+      return "placement feasibility";
+    case kGeometricParameter:
+      return "geometric parameter";
+    case kTemporalLogic:
+      return "temporal logic";
+    case kAffordance:
+      return "affordance";
+    case kUnknown:
+      return "unknown";
   }
   return "unknown";
 }
@@ -160,14 +165,12 @@ std::vector<AtomClass> Classify(const Constraint& constraint) {
       if (atom.lhs.kind == TermKind::kCall) {
         const int n = static_cast<int>(atom.lhs.args.size());
         if (n < info->min_arity || (info->max_arity >= 0 && n > info->max_arity)) {
-          c.arity_warning = fmt::format("{} takes {} argument(s), got {}", info->name,
-                                        info->max_arity == info->min_arity
-                                            ? fmt::format("{}", info->min_arity)
-                                        : info->max_arity < 0
-                                            ? fmt::format("at least {}", info->min_arity)
-                                            : fmt::format("{} to {}", info->min_arity,
-                                                          info->max_arity),
-                                        n);
+          c.arity_warning = fmt::format(
+              "{} takes {} argument(s), got {}", info->name,
+              info->max_arity == info->min_arity ? fmt::format("{}", info->min_arity)
+              : info->max_arity < 0              ? fmt::format("at least {}", info->min_arity)
+                                    : fmt::format("{} to {}", info->min_arity, info->max_arity),
+              n);
         }
       }
     } else if (atom.has_comparison) {

@@ -31,7 +31,7 @@ struct PredicateInfo {
   std::string_view name;
   Category category;
   int min_arity;
-  int max_arity;  // -1: any number
+  int max_arity;     // -1: any number
   bool is_function;  // a physical function used inside comparisons (Distance, SupportArea)
   std::string_view meaning;
 };
@@ -50,8 +50,8 @@ std::string RenderVocabularyForPrompt();
 struct AtomClass {
   std::size_t atom_index = 0;
   Category category = Category::kUnknown;
-  bool relational = true;      // R(e_a, e_b) vs a physical condition f(Θ) ⊕ τ
-  std::string head;            // the name that decided the category ("" for a bare parameter)
+  bool relational = true;  // R(e_a, e_b) vs a physical condition f(Θ) ⊕ τ
+  std::string head;        // the name that decided the category ("" for a bare parameter)
   std::optional<std::string> arity_warning;  // set when the arity is outside the hint
 };
 
