@@ -72,12 +72,12 @@ GraphBuilder::Outcome GraphBuilder::Run() const {
   Outcome out = {InstructionGraph{}, reported_};
   auto& diags = out.diagnostics;
   auto error = [&](std::string where, std::string id, std::string message) {
-    diags.push_back({Diagnostic::Severity::kError, std::move(where), std::move(id),
-                     std::move(message)});
+    diags.push_back(
+        {Diagnostic::Severity::kError, std::move(where), std::move(id), std::move(message)});
   };
   auto warn = [&](std::string where, std::string id, std::string message) {
-    diags.push_back({Diagnostic::Severity::kWarning, std::move(where), std::move(id),
-                     std::move(message)});
+    diags.push_back(
+        {Diagnostic::Severity::kWarning, std::move(where), std::move(id), std::move(message)});
   };
 
   InstructionGraph& g = out.graph;
@@ -93,8 +93,8 @@ GraphBuilder::Outcome GraphBuilder::Run() const {
     Node node;
     node.id = Trim(spec.id);
     if (node.id.empty()) {
-      error(where, "", fmt::format("missing \"id\": give every node a unique id such as \"n{}\"",
-                                   i + 1));
+      error(where, "",
+            fmt::format("missing \"id\": give every node a unique id such as \"n{}\"", i + 1));
     } else if (auto [it, inserted] = first_index.emplace(node.id, i); !inserted) {
       error(where, node.id,
             fmt::format("duplicate id \"{}\" (already used by the node at {}); ids must be "
@@ -212,7 +212,8 @@ GraphBuilder::Outcome GraphBuilder::Run() const {
               "input \"{}\" refers to nothing: an input must be \"goal\", \"initial_state\", "
               "\"symbolic_constraint\", the id of an earlier node",
               written);
-          message += earlier_ids.empty() ? " (there is none)" : fmt::format(" ({})", Join(earlier_ids));
+          message +=
+              earlier_ids.empty() ? " (there is none)" : fmt::format(" ({})", Join(earlier_ids));
           message += " or the output of an earlier reasoning node";
           if (!earlier_outputs.empty()) message += fmt::format(" ({})", Join(earlier_outputs));
           error(in_where, node.id, message);
@@ -281,11 +282,16 @@ GraphBuilder::Outcome GraphBuilder::Run() const {
         }
       }
     }
-    std::vector<std::string> cycle;
+    // the cycle in input -> consumer direction, started at its first listed node
+    std::vector<std::size_t> ring;
     for (std::size_t p = path.size(); p-- > static_cast<std::size_t>(seen[at]);) {
-      cycle.push_back(g.nodes_[path[p]].id);
+      ring.push_back(path[p]);
     }
-    cycle.push_back(g.nodes_[path.back()].id);
+    std::rotate(ring.begin(), std::min_element(ring.begin(), ring.end()), ring.end());
+    at = ring.front();
+    std::vector<std::string> cycle;
+    for (std::size_t r : ring) cycle.push_back(g.nodes_[r].id);
+    cycle.push_back(g.nodes_[ring.front()].id);
     std::string arrow;
     for (const std::string& id : cycle) arrow += (arrow.empty() ? "" : " -> ") + id;
     error(wheres[at], g.nodes_[at].id,
@@ -298,8 +304,9 @@ GraphBuilder::Outcome GraphBuilder::Run() const {
     error("", "", "the graph has no nodes");
   } else if (std::none_of(g.nodes_.begin(), g.nodes_.end(),
                           [](const Node& node) { return node.IsPlanning(); })) {
-    error("", "", "the graph has no planning (\"action\") nodes; list the subgoals as action "
-                  "nodes in execution order");
+    error("", "",
+          "the graph has no planning (\"action\") nodes; list the subgoals as action "
+          "nodes in execution order");
   }
   return out;
 }

@@ -117,8 +117,8 @@ std::string GraphDiff::ToText() const {
         details += fmt::format("subgoal \"{}\" -> \"{}\"", Short(c.before.subgoal),
                                Short(c.after.subgoal));
       } else if (f == "output") {
-        details += fmt::format("output \"{}\" -> \"{}\"", Short(c.before.output),
-                               Short(c.after.output));
+        details +=
+            fmt::format("output \"{}\" -> \"{}\"", Short(c.before.output), Short(c.after.output));
       } else if (f != "id") {
         details += f + " changed";
       }

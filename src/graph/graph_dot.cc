@@ -36,7 +36,8 @@ std::string Shorten(std::string_view s, std::size_t max_chars) {
 }  // namespace
 
 std::string ToDot(const InstructionGraph& graph, const DotOptions& options) {
-  std::string out = "digraph instruction_graph {\n  rankdir=TB;\n  node [fontname=\"Helvetica\"];\n";
+  std::string out =
+      "digraph instruction_graph {\n  rankdir=TB;\n  node [fontname=\"Helvetica\"];\n";
   std::set<std::string> sources;
   for (const Edge& e : graph.Edges()) {
     if (!graph.Find(e.from)) sources.insert(e.from);
@@ -46,11 +47,12 @@ std::string ToDot(const InstructionGraph& graph, const DotOptions& options) {
   }
   for (const Node& n : graph.nodes()) {
     const std::string text = n.IsPlanning() ? n.subgoal : n.output;
-    const std::string label = fmt::format("{}: {}\n{}", n.id, Info(n.type).title,
-                                          Shorten(text, options.max_label_chars));
+    const std::string label =
+        fmt::format("{}: {}\n{}", n.id, Info(n.type).title, Shorten(text, options.max_label_chars));
     out += fmt::format("  {} [{}, label={}];\n", Quote(n.id),
-                       n.IsPlanning() ? "shape=box" : "shape=ellipse, style=filled, "
-                                                      "fillcolor=\"#fff2cc\"",
+                       n.IsPlanning() ? "shape=box"
+                                      : "shape=ellipse, style=filled, "
+                                        "fillcolor=\"#fff2cc\"",
                        Quote(label));
   }
   for (const Edge& e : graph.Edges()) {

@@ -64,7 +64,9 @@ NodeSpec ReadNode(const Json& j, const std::string& where, GraphBuilder& builder
     }
     read_inputs(*input_it, "input");
   }
-  const char* output_key = j.contains("output") ? "output" : j.contains("outputs") ? "outputs" : nullptr;
+  const char* output_key = j.contains("output")    ? "output"
+                           : j.contains("outputs") ? "outputs"
+                                                   : nullptr;
   if (output_key != nullptr) {
     const Json& v = j.at(output_key);
     if (v.is_string()) {
@@ -208,11 +210,12 @@ Result<BuiltGraph> GraphFromJson(const Json& json, std::string_view source,
   }
   const auto nodes = FindNodes(json, root);
   if (!nodes) {
-    return MakeError(ErrorCode::kParse,
-                     fmt::format("expected a JSON array of nodes or an object {{\"nodes\": [...]}}, "
-                                 "found {}",
-                                 json.type_name()),
-                     std::string(source));
+    return MakeError(
+        ErrorCode::kParse,
+        fmt::format("expected a JSON array of nodes or an object {{\"nodes\": [...]}}, "
+                    "found {}",
+                    json.type_name()),
+        std::string(source));
   }
   const auto& [array, path] = *nodes;
   for (std::size_t i = 0; i < array->size(); ++i) {

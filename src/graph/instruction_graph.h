@@ -68,7 +68,7 @@ class InstructionGraph {
   const Node* Find(std::string_view id) const;
   std::optional<std::size_t> IndexOf(std::string_view id) const;
 
-  std::vector<const Node*> PlanningNodes() const;  // plan order
+  std::vector<const Node*> PlanningNodes() const;   // plan order
   std::vector<const Node*> ReasoningNodes() const;  // listed order
   std::vector<Subgoal> Subgoals() const;            // planning nodes, k = 1, 2, ...
   std::vector<Edge> Edges() const;                  // in node order, then input order
@@ -77,7 +77,8 @@ class InstructionGraph {
   // only point back).
   std::vector<std::size_t> TopologicalOrder() const;
   // The reasoning nodes a node depends on, directly or through other reasoning nodes (not
-  // through earlier planning nodes), in topological order: the fragments Encode(...) of eq. (3) combines with a planning node's subgoal.
+  // through earlier planning nodes), in topological order: the fragments Encode(...) of eq. (3)
+  // combines with a planning node's subgoal.
   std::vector<const Node*> ReasoningContext(std::string_view id) const;
 
   bool operator==(const InstructionGraph& other) const { return nodes_ == other.nodes_; }

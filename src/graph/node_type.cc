@@ -147,9 +147,12 @@ std::optional<TypeMatch> ResolveNodeType(std::string_view written) {
 
 std::string_view ToString(Source source) {
   switch (source) {
-    case Source::kGoal: return "goal";
-    case Source::kInitialState: return "initial_state";
-    case Source::kSymbolicConstraint: return "symbolic_constraint";
+    case Source::kGoal:
+      return "goal";
+    case Source::kInitialState:
+      return "initial_state";
+    case Source::kSymbolicConstraint:
+      return "symbolic_constraint";
   }
   return "?";
 }
@@ -183,8 +186,8 @@ std::string RenderNodeTypesForPrompt(bool reasoning) {
     out += fmt::format("Node type \"{}\" ({} node, {}):\n{}\n", info.name, info.title,
                        info.signature, info.description);
     out += fmt::format(
-        "{{\"id\": \"n<k>\", \"type\": \"{}\", \"inputs\": [{}], \"output\": <{}>}}\n\n",
-        info.name, inputs,
+        "{{\"id\": \"n<k>\", \"type\": \"{}\", \"inputs\": [{}], \"output\": <{}>}}\n\n", info.name,
+        inputs,
         info.reasoning ? std::string(info.output) : std::string("the subgoal in natural language"));
   }
   out +=

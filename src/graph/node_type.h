@@ -11,12 +11,12 @@
 namespace ifl::graph {
 
 enum class NodeType {
-  kAction,            // planning node: a subgoal for the code generator
-  kSpatialRelation,   // T_spatial: S -> Rel(Objects, Adjacency)
-  kObjectDensity,     // T_density: S -> Rel(Objects, Density)
-  kObjectSelection,   // T_select: (G, S, Φ) -> Select(Objects)
-  kPlanLogic,         // T_plan: (G, S, Φ) -> Order(Actions)
-  kParameterRange,    // T_param: (G, Φ) -> Refine(ParamDomain)
+  kAction,           // planning node: a subgoal for the code generator
+  kSpatialRelation,  // T_spatial: S -> Rel(Objects, Adjacency)
+  kObjectDensity,    // T_density: S -> Rel(Objects, Density)
+  kObjectSelection,  // T_select: (G, S, Φ) -> Select(Objects)
+  kPlanLogic,        // T_plan: (G, S, Φ) -> Order(Actions)
+  kParameterRange,   // T_param: (G, Φ) -> Refine(ParamDomain)
 };
 
 struct NodeTypeInfo {
@@ -26,8 +26,8 @@ struct NodeTypeInfo {
   bool reasoning;
   std::string_view signature;  // "S -> Rel(Objects, Adjacency)"
   std::string_view description;
-  std::span<const std::string_view> inputs;  // as in the paper's schema
-  std::string_view output;                   // the name of what it produces
+  std::span<const std::string_view> inputs;          // as in the paper's schema
+  std::string_view output;                           // the name of what it produces
   std::span<const std::string_view> output_aliases;  // other spellings of that name
 };
 
