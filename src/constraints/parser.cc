@@ -559,6 +559,7 @@ class Parser {
       case Tok::kLBracket:
       case Tok::kLParen: {
         Take();
+        if (t.kind == Tok::kLParen && StartsSExpression()) return ParseSExpression();
         IFL_ASSIGN_OR_RETURN(Term first, ParseExpr());
         if (t.kind == Tok::kLParen && Peek().kind == Tok::kRParen) {
           Take();
@@ -588,6 +589,46 @@ class Parser {
         return Fail(
             t, fmt::format("expected a name, ?role, number or interval, found {}", Describe(t)));
     }
+  }
+
+  // After '(': a Lisp/PDDL-style application `(clear_path object_1)` as in the official
+  // planner's examples: a name followed by a space and an argument, not an operator.
+  bool StartsSExpression() const {
+    if (Peek().kind != Tok::kIdent || index_ + 1 >= tokens_.size()) return false;
+    const Token& name = Peek();
+    const Token& next = tokens_[index_ + 1];
+    switch (next.kind) {
+      case Tok::kIdent:
+      case Tok::kRole:
+      case Tok::kNumber:
+        return true;
+      case Tok::kLParen:
+        return next.offset > name.offset + name.length;  // "f (x)", not "f(x)"
+      default:
+        return false;
+    }
+  }
+
+  // `(name arg arg ...)` with the '(' taken; arguments are primaries (maybe nested lists).
+  Result<Term> ParseSExpression() {
+    if (++depth_ > kMaxDepth) return Fail(Peek(), "expression nested too deeply");
+    const Token name = Take();
+    std::vector<Term> args;
+    while (Peek().kind != Tok::kRParen) {
+      if (Peek().kind == Tok::kComma) {
+        Take();
+        continue;
+      }
+      if (Peek().kind == Tok::kEnd) {
+        return Fail(Peek(),
+                    fmt::format("expected ')' to close '({} ...', found end of input", name.text));
+      }
+      IFL_ASSIGN_OR_RETURN(Term arg, ParseUnary());
+      args.push_back(std::move(arg));
+    }
+    Take();
+    --depth_;
+    return Term::Call(name.text, std::move(args));
   }
 
   static constexpr int kMaxDepth = 200;

@@ -16,6 +16,16 @@ const Node* InstructionGraph::Find(std::string_view id) const {
   return index ? &nodes_[*index] : nullptr;
 }
 
+bool InstructionGraph::SetOutput(std::string_view id, std::string output, Json payload) {
+  const auto index = IndexOf(id);
+  if (!index) return false;
+  Node& node = nodes_[*index];
+  if (node.IsPlanning()) node.subgoal = output;
+  node.output = std::move(output);
+  node.payload = std::move(payload);
+  return true;
+}
+
 std::vector<const Node*> InstructionGraph::PlanningNodes() const {
   std::vector<const Node*> out;
   for (const Node& n : nodes_) {

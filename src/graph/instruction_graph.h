@@ -81,6 +81,11 @@ class InstructionGraph {
   // combines with a planning node's subgoal.
   std::vector<const Node*> ReasoningContext(std::string_view id) const;
 
+  // Replaces a node's output, e.g. with a spatial relation graph computed exactly from the
+  // state in place of the model's placeholder; for a planning node the subgoal too. Inputs stay
+  // resolved as built. Returns false if no node has that id.
+  bool SetOutput(std::string_view id, std::string output, Json payload = nullptr);
+
   bool operator==(const InstructionGraph& other) const { return nodes_ == other.nodes_; }
 
  private:

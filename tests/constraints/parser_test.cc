@@ -184,6 +184,19 @@ TEST(ParserTest, CommaAndSemicolonSeparateConjunctsOnlyAtTopLevel) {
   EXPECT_EQ(Print(*c), "On(a, b) ∧ Inside(b, c) ∧ x > 1");
 }
 
+TEST(ParserTest, LispStyleApplicationsReadAsCalls) {
+  auto c = ParseConstraint("(clear_path object_1) ∧ (before (place a) (place ?b))");
+  ASSERT_TRUE(c) << c.error().ToString();
+  EXPECT_EQ(Print(*c), "clear_path(object_1) ∧ before(place(a), place(?b))");
+  // grouping and calls inside parentheses are not lists
+  auto grouped = ParseConstraint("(x) > 1 ∧ (On(a, b))");
+  ASSERT_TRUE(grouped) << grouped.error().ToString();
+  EXPECT_EQ(Print(*grouped), "x > 1 ∧ On(a, b)");
+  auto open = ParseConstraint("(clear_path object_1");
+  ASSERT_FALSE(open);
+  EXPECT_EQ(open.error().where, "constraint:1:21");
+}
+
 TEST(ParserTest, UnknownPredicatesAreKept) {
   auto c = ParseConstraint("FrobnicateSafely(?widget, table)");
   ASSERT_TRUE(c) << c.error().ToString();

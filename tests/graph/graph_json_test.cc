@@ -89,6 +89,20 @@ TEST(GraphJsonTest, RoundTripsThroughJson) {
   EXPECT_EQ(from_text->graph, g);
 }
 
+TEST(GraphJsonTest, InjectedOutputsSurviveTheRoundTrip) {
+  InstructionGraph g = MustParse(kRevised).graph;
+  const Json relations =
+      Json::array({{{"from", "object_6"}, {"to", "object_5"}, {"relation", "on"}}});
+  ASSERT_TRUE(g.SetOutput("n2", relations.dump(), relations));
+  EXPECT_FALSE(g.SetOutput("n99", "x"));
+  EXPECT_EQ(g.Find("n2")->payload, relations);
+  // n3 read "manipulated_objects"; it still resolves to n2 by the registry's output name
+  auto again = GraphFromJson(GraphToJson(g));
+  ASSERT_TRUE(again) << again.error().ToString();
+  EXPECT_EQ(again->graph, g);
+  EXPECT_EQ(again->graph.inputs_of(2)[1].node, 1u);
+}
+
 TEST(GraphJsonTest, AcceptsNodesObjectAndSubgoalField) {
   const BuiltGraph built = MustParse(R"json({"nodes": [
       {"id": "n1", "type": "action", "inputs": ["goal", "initial_state"], "output": "o",
