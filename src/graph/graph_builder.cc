@@ -250,6 +250,26 @@ GraphBuilder::Outcome GraphBuilder::Run() const {
     }
   }
 
+  // A reasoning node that does not read a source its type is defined over (the parameter range
+  // node without the symbolic constraint) is suspicious but not invalid.
+  for (std::size_t i = 0; i < g.nodes_.size(); ++i) {
+    const Node& node = g.nodes_[i];
+    if (!type_known[i] || node.IsPlanning() || specs_[i].inputs.empty()) continue;
+    for (std::string_view expected : Info(node.type).inputs) {
+      const auto source = ResolveSource(expected);
+      if (!source) continue;
+      const bool read =
+          std::any_of(g.inputs_[i].begin(), g.inputs_[i].end(), [&](const InputRef& r) {
+            return r.kind == InputRef::Kind::kSource && r.source == source->source;
+          });
+      if (!read) {
+        warn(wheres[i], node.id,
+             fmt::format("a {} normally reads \"{}\", which is not among its inputs",
+                         ToString(node.type), expected));
+      }
+    }
+  }
+
   // Topological order (lowest index first among ready nodes); what remains is on a cycle.
   const std::size_t n = g.nodes_.size();
   std::vector<bool> done(n, false);

@@ -163,6 +163,18 @@ TEST(GraphDiffTest, IdenticalGraphsHaveNoChanges) {
   EXPECT_EQ(diff.ToText(), "no changes\n");
 }
 
+TEST(GraphBuilderTest, WarnsWhenAReasoningNodeSkipsASourceOfItsType) {
+  GraphBuilder b;
+  b.Add(Reasoning("n1", "parameter_range_adjustment_node", {"goal"}, "Narrow offset_x"));
+  b.AddAction("n2", "Place the top block", {"goal", "n1"});
+  auto built = b.Build();
+  ASSERT_TRUE(built) << built.error().ToString();
+  ASSERT_EQ(built->warnings.size(), 1u);
+  EXPECT_EQ(built->warnings[0].ToString(),
+            "nodes[0] (node n1): warning: a parameter_range_adjustment_node normally reads "
+            "\"symbolic_constraint\", which is not among its inputs");
+}
+
 TEST(GraphBuilderTest, ProgrammaticBuildReportsEveryError) {
   GraphBuilder b;
   b.AddAction("n1", "a");
