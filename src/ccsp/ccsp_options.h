@@ -1,0 +1,55 @@
+// Options of a CCSP run: strategy, budget, threads, seeds, batching, feedback and progress.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "ccsp/gaussian_strategy.h"
+
+namespace ifl::ccsp {
+
+// The paper's budgets (§ Execution Details): 1000 samples, 10000 for drawing tasks.
+inline constexpr std::int64_t kDefaultBudget = 1000;
+inline constexpr std::int64_t kDrawingBudget = 10000;
+
+enum class StrategyKind {
+  kRejection,  // sample the program's domain, ground, simulate (PRoC3S / InstructFlow)
+  kGaussian,   // perturb a fixed plan with growing Gaussian noise (LLM^3, CaP baselines)
+};
+
+// Reported while a run progresses. `completed` counts evaluated samples (monotonic);
+// `feasible_found` says whether some sample already passed (the final answer may still be a
+// lower-index sample that is not finished yet).
+struct CcspProgress {
+  std::int64_t completed = 0;
+  std::int64_t budget = 0;
+  bool feasible_found = false;
+  bool finished = false;  // the last call of a run
+};
+
+struct CcspOptions {
+  StrategyKind strategy = StrategyKind::kRejection;
+  std::int64_t budget = kDefaultBudget;
+  // Worker threads, each with its own simulator and grounder. Results do not depend on it.
+  int threads = 1;
+  std::uint64_t episode_seed = 0;
+  std::uint64_t round = 0;  // feedback round: a new round samples fresh values
+  // Samples a worker claims and grounds together (one GroundBatch round trip).
+  int ground_batch = 1;
+  // Stop at the lowest-index feasible sample (PRoC3S). When false the whole budget runs and
+  // the statistics compare many passing samples with the failing ones; the returned plan is
+  // still the lowest-index feasible one.
+  bool stop_at_first_feasible = true;
+  // An empty plan is a failure mode, not a success (§7 item 5).
+  bool reject_empty_plans = true;
+  // Modes in the feedback text and modes with per-mode parameter summaries.
+  int top_k = 2;
+  GaussianOptions gaussian;
+  // Called every `progress_every` completed samples (0: about 100 calls per run) and once at
+  // the end, serialised under a lock, from worker threads. It only observes: nothing it does
+  // can change which samples are counted.
+  std::function<void(const CcspProgress&)> on_progress;
+  std::int64_t progress_every = 0;
+};
+
+}  // namespace ifl::ccsp

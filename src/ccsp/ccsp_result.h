@@ -1,0 +1,53 @@
+// The outcome of one CCSP run: the lowest-index feasible plan with its parameters, or the
+// ranked violation modes; the statistics; timings; and the feedback text for the model.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ccsp/ccsp_statistics.h"
+#include "ccsp/sampling_strategy.h"
+#include "ccsp/violation_mode.h"
+#include "core/action.h"
+#include "core/json.h"
+
+namespace ifl::ccsp {
+
+// Wall-clock figures: the only part of a result that depends on the machine and on the
+// thread count (samples_evaluated may include samples above the solution that were
+// discarded).
+struct CcspTiming {
+  double total_seconds = 0.0;
+  double ground_seconds = 0.0;    // summed over workers: sampling values + gen_plan
+  double simulate_seconds = 0.0;  // summed over workers: reset + steps
+  int threads = 1;
+  std::int64_t samples_evaluated = 0;
+};
+
+struct CcspResult {
+  std::string strategy;
+  std::int64_t budget = 0;
+  bool feasible = false;
+  // Counted samples. With stop_at_first_feasible: on success exactly samples 0..k where k is
+  // the solution index (samples_used = k + 1); on failure all samples 0..budget-1. Without
+  // it, always the full budget. Every count and statistic covers exactly these samples.
+  std::int64_t samples_used = 0;
+  std::optional<std::int64_t> solution_index;
+  Plan plan;                        // the feasible plan (empty on failure)
+  program::ParameterVector values;  // its parameter values
+  std::vector<ParameterInfo> parameters;
+  std::vector<ViolationMode> modes;  // ranked; also on success (the failures before k)
+  CcspStatistics statistics;
+  CcspTiming timing;
+
+  // The model-facing feedback: empty on success, else FeedbackText(modes, options).
+  std::string Feedback(const FeedbackOptions& options = {}) const;
+};
+
+// Everything except "timing" is identical for any thread count.
+Json ToJson(const CcspResult& result);
+Json ToJson(const CcspTiming& timing);
+
+}  // namespace ifl::ccsp

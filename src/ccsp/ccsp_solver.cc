@@ -1,0 +1,269 @@
+#include "ccsp/ccsp_solver.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "ccsp/outcome_aggregator.h"
+#include "ccsp/parameter_sampling.h"
+#include "ccsp/rejection_strategy.h"
+#include "core/check.h"
+
+namespace ifl::ccsp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+struct Worker {
+  std::unique_ptr<sim::PlanSimulator> simulator;
+  std::unique_ptr<program::Grounder> grounder;
+  double ground_seconds = 0.0;
+  double simulate_seconds = 0.0;
+  std::int64_t evaluated = 0;
+};
+
+Status ValidateOptions(const CcspOptions& o) {
+  if (o.budget <= 0) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("budget must be positive, got {}", o.budget));
+  }
+  if (o.threads <= 0) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("threads must be positive, got {}", o.threads));
+  }
+  if (o.ground_batch <= 0) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("ground_batch must be positive, got {}", o.ground_batch));
+  }
+  if (o.progress_every < 0 || o.top_k < 0) {
+    return MakeError(ErrorCode::kInvalidArgument, "progress_every and top_k must not be negative");
+  }
+  return {};
+}
+
+int WorkerCount(const CcspOptions& o) {
+  const std::int64_t batches = (o.budget + o.ground_batch - 1) / o.ground_batch;
+  return static_cast<int>(std::min<std::int64_t>(o.threads, batches));
+}
+
+Result<std::vector<Worker>> MakeWorkers(const CcspProblem& problem, int count, bool need_grounder) {
+  if (!problem.make_simulator) {
+    return MakeError(ErrorCode::kInvalidArgument, "CCSP needs a simulator factory");
+  }
+  if (need_grounder && !problem.make_grounder) {
+    return MakeError(ErrorCode::kInvalidArgument, "this strategy needs a grounder factory");
+  }
+  std::vector<Worker> workers(static_cast<std::size_t>(count));
+  for (Worker& w : workers) {
+    w.simulator = problem.make_simulator();
+    if (!w.simulator) return MakeError(ErrorCode::kInternal, "the simulator factory returned null");
+    if (need_grounder) {
+      w.grounder = problem.make_grounder();
+      if (!w.grounder) return MakeError(ErrorCode::kInternal, "the grounder factory returned null");
+    }
+  }
+  return workers;
+}
+
+// The shared state of one run. Claims hand out sample indices in increasing order; `best`
+// is the lowest feasible index seen so far (budget when none).
+class Run {
+ public:
+  Run(const SamplingStrategy& strategy, const CcspOptions& options)
+      : strategy_(strategy),
+        options_(options),
+        outcomes_(static_cast<std::size_t>(options.budget)),
+        best_(options.budget),
+        progress_every_(options.progress_every > 0
+                            ? options.progress_every
+                            : std::max<std::int64_t>(1, options.budget / 100)) {}
+
+  void Work(Worker& w) {
+    const SeedBase seeds{options_.episode_seed, options_.round};
+    const bool stop = options_.stop_at_first_feasible;
+    while (true) {
+      const std::int64_t first = next_.fetch_add(options_.ground_batch);
+      if (first >= options_.budget) return;
+      // every later claim is higher still, and nothing above `best` is ever counted
+      if (stop && first > best_.load()) return;
+      const std::int64_t count =
+          std::min<std::int64_t>(options_.ground_batch, options_.budget - first);
+      const Clock::time_point t0 = Clock::now();
+      std::vector<Proposal> proposals = strategy_.Propose(first, count, seeds, w.grounder.get());
+      const Clock::time_point t1 = Clock::now();
+      w.ground_seconds += Seconds(t0, t1);
+      IFL_CHECK(static_cast<std::int64_t>(proposals.size()) == count,
+                "strategy returned {} proposals for {} samples", proposals.size(), count);
+      for (std::int64_t k = 0; k < count; ++k) {
+        const std::int64_t i = first + k;
+        if (stop && i > best_.load()) break;
+        Proposal& p = proposals[static_cast<std::size_t>(k)];
+        SampleOutcome o;
+        if (!p.plan) {
+          o.status = SampleStatus::kProgramError;
+          o.error = p.plan.error().ToString();
+        } else {
+          const Clock::time_point s0 = Clock::now();
+          o = EvaluatePlan(*w.simulator, std::move(*p.plan), options_.reject_empty_plans);
+          w.simulate_seconds += Seconds(s0, Clock::now());
+        }
+        o.values = std::move(p.values);
+        const bool feasible = o.status == SampleStatus::kFeasible;
+        outcomes_[static_cast<std::size_t>(i)] = std::move(o);
+        ++w.evaluated;
+        if (feasible) LowerBest(i);
+        Report(completed_.fetch_add(1) + 1);
+      }
+    }
+  }
+
+  std::int64_t best() const { return best_.load(); }
+  std::vector<SampleOutcome>& outcomes() { return outcomes_; }
+
+  void ReportFinal(std::int64_t counted, bool feasible) {
+    if (!options_.on_progress) return;
+    std::lock_guard lock(progress_mutex_);
+    options_.on_progress(CcspProgress{counted, options_.budget, feasible, true});
+  }
+
+ private:
+  void LowerBest(std::int64_t i) {
+    std::int64_t cur = best_.load();
+    while (i < cur && !best_.compare_exchange_weak(cur, i)) {
+    }
+  }
+
+  void Report(std::int64_t completed) {
+    if (!options_.on_progress || completed % progress_every_ != 0) return;
+    std::lock_guard lock(progress_mutex_);
+    if (completed <= last_reported_) return;  // keep the reported count monotonic
+    last_reported_ = completed;
+    options_.on_progress(
+        CcspProgress{completed, options_.budget, best_.load() < options_.budget, false});
+  }
+
+  const SamplingStrategy& strategy_;
+  const CcspOptions& options_;
+  std::vector<SampleOutcome> outcomes_;  // slot i is written by the one worker that claimed i
+  std::atomic<std::int64_t> next_{0};
+  std::atomic<std::int64_t> best_;
+  std::atomic<std::int64_t> completed_{0};
+  const std::int64_t progress_every_;
+  std::mutex progress_mutex_;
+  std::int64_t last_reported_ = 0;
+};
+
+Result<CcspResult> Execute(const SamplingStrategy& strategy, std::vector<Worker>& workers,
+                           const CcspOptions& options) {
+  const Clock::time_point start = Clock::now();
+  Run run(strategy, options);
+  if (workers.size() == 1) {
+    run.Work(workers[0]);
+  } else {
+    std::vector<std::jthread> threads;
+    threads.reserve(workers.size());
+    for (Worker& w : workers) threads.emplace_back([&run, &w] { run.Work(w); });
+  }  // jthreads join here
+
+  CcspResult r;
+  r.strategy = std::string(strategy.name());
+  r.budget = options.budget;
+  r.parameters = strategy.parameters();
+  const std::int64_t best = run.best();
+  r.feasible = best < options.budget;
+  r.samples_used = (r.feasible && options.stop_at_first_feasible) ? best + 1 : options.budget;
+  std::vector<SampleOutcome>& outcomes = run.outcomes();
+  if (r.feasible) {
+    SampleOutcome& s = outcomes[static_cast<std::size_t>(best)];
+    r.solution_index = best;
+    r.plan = s.plan;
+    r.values = s.values;
+  }
+  Aggregate agg = AggregateOutcomes(
+      std::span<const SampleOutcome>(outcomes.data(), static_cast<std::size_t>(r.samples_used)),
+      r.parameters, options.top_k);
+  r.modes = std::move(agg.modes);
+  r.statistics = std::move(agg.statistics);
+
+  r.timing.threads = static_cast<int>(workers.size());
+  for (const Worker& w : workers) {
+    r.timing.ground_seconds += w.ground_seconds;
+    r.timing.simulate_seconds += w.simulate_seconds;
+    r.timing.samples_evaluated += w.evaluated;
+  }
+  r.timing.total_seconds = Seconds(start, Clock::now());
+  run.ReportFinal(r.samples_used, r.feasible);
+  return r;
+}
+
+}  // namespace
+
+SampleOutcome EvaluatePlan(sim::PlanSimulator& simulator, Plan plan, bool reject_empty_plans) {
+  SampleOutcome o;
+  if (plan.empty() && reject_empty_plans) {
+    o.status = SampleStatus::kEmptyPlan;
+    return o;
+  }
+  simulator.Reset();
+  for (std::size_t s = 0; s < plan.size(); ++s) {
+    std::vector<Violation> v = simulator.Step(plan[s], static_cast<int>(s));
+    if (!v.empty()) {
+      o.status = SampleStatus::kViolation;
+      o.failing_step = static_cast<int>(s);
+      o.failing_action = plan[s].name;
+      o.violations = std::move(v);
+      return o;
+    }
+  }
+  o.status = SampleStatus::kFeasible;
+  o.plan = std::move(plan);
+  return o;
+}
+
+Result<CcspResult> RunStrategy(const SamplingStrategy& strategy, const CcspProblem& problem,
+                               const CcspOptions& options) {
+  IFL_TRY(ValidateOptions(options));
+  IFL_ASSIGN_OR_RETURN(std::vector<Worker> workers,
+                       MakeWorkers(problem, WorkerCount(options), strategy.needs_grounder()));
+  return Execute(strategy, workers, options);
+}
+
+Result<CcspResult> SolveCcsp(const CcspProblem& problem, const CcspOptions& options) {
+  IFL_TRY(ValidateOptions(options));
+  switch (options.strategy) {
+    case StrategyKind::kRejection: {
+      IFL_ASSIGN_OR_RETURN(std::vector<Worker> workers,
+                           MakeWorkers(problem, WorkerCount(options), true));
+      const program::ParameterDomain& domain = workers[0].grounder->domain();
+      IFL_TRY(ValidateDomain(domain));
+      for (const Worker& w : workers) {
+        if (!(w.grounder->domain() == domain)) {
+          return MakeError(ErrorCode::kInternal, "grounder workers report different domains");
+        }
+      }
+      const RejectionStrategy strategy(domain);
+      return Execute(strategy, workers, options);
+    }
+    case StrategyKind::kGaussian: {
+      if (!problem.base_plan) {
+        return MakeError(ErrorCode::kInvalidArgument, "the Gaussian strategy needs a base plan");
+      }
+      const GaussianStrategy strategy(*problem.base_plan, options.gaussian, options.budget);
+      IFL_ASSIGN_OR_RETURN(std::vector<Worker> workers,
+                           MakeWorkers(problem, WorkerCount(options), false));
+      return Execute(strategy, workers, options);
+    }
+  }
+  return MakeError(ErrorCode::kInvalidArgument, "unknown CCSP strategy");
+}
+
+}  // namespace ifl::ccsp
