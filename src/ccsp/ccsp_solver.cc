@@ -257,7 +257,12 @@ Result<CcspResult> SolveCcsp(const CcspProblem& problem, const CcspOptions& opti
       if (!problem.base_plan) {
         return MakeError(ErrorCode::kInvalidArgument, "the Gaussian strategy needs a base plan");
       }
-      const GaussianStrategy strategy(*problem.base_plan, options.gaussian, options.budget);
+      const GaussianOptions& g = options.gaussian;
+      if (!(g.max_relative_noise >= 0.0) || !(g.length_scale >= 0.0) || !(g.angle_scale >= 0.0)) {
+        return MakeError(ErrorCode::kInvalidArgument,
+                         "Gaussian noise scales must be non-negative numbers");
+      }
+      const GaussianStrategy strategy(*problem.base_plan, g, options.budget);
       IFL_ASSIGN_OR_RETURN(std::vector<Worker> workers,
                            MakeWorkers(problem, WorkerCount(options), false));
       return Execute(strategy, workers, options);

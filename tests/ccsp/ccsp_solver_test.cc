@@ -351,6 +351,11 @@ TEST(CcspSolverTest, BadInputsAreErrors) {
   o.budget = 10;
   o.strategy = StrategyKind::kGaussian;
   EXPECT_FALSE(SolveCcsp(World{Table(std::nullopt)}.Problem(), o));  // no base plan
+  CcspProblem gaussian = World{Table(std::nullopt)}.Problem();
+  gaussian.base_plan = fake::PickPlace(0, -0.5, 0.1, -0.4);
+  EXPECT_TRUE(SolveCcsp(gaussian, o));
+  o.gaussian.length_scale = -1.0;
+  EXPECT_FALSE(SolveCcsp(gaussian, o));
   CcspProblem no_sim = World{Table(std::nullopt)}.Problem();
   no_sim.make_simulator = nullptr;
   EXPECT_FALSE(SolveCcsp(no_sim, {}));
