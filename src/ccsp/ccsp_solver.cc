@@ -121,7 +121,7 @@ class Run {
         outcomes_[static_cast<std::size_t>(i)] = std::move(o);
         ++w.evaluated;
         if (feasible) LowerBest(i);
-        Report(completed_.fetch_add(1) + 1);
+        if (options_.on_progress) Report(completed_.fetch_add(1) + 1);
       }
     }
   }
