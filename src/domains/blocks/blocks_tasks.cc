@@ -1,0 +1,57 @@
+#include "domains/blocks/blocks_tasks.h"
+
+#include "domains/blocks/goal_checks.h"
+#include "domains/blocks/scene_generators.h"
+
+namespace ifl::blocks {
+
+namespace {
+
+using domains::Budget;
+using domains::Task;
+
+// Protocol §5.2 budgets; the paper uses 1000 samples for every block task.
+constexpr Budget kBudget250{250, 1000, 20};
+constexpr Budget kBudget1000{1000, 1000, 20};
+
+sim::TwinOptions Options(bool stability_check) {
+  sim::TwinOptions o;
+  o.stability_check = stability_check;
+  return o;
+}
+
+}  // namespace
+
+std::vector<Task> BlocksTasks() {
+  return {
+      {"pyramid", "blocks", "paper", "Stack a pyramid out of any three blocks", kBudget250,
+       Options(true), GenerateLineHardScene, CheckPyramid},
+      {"line", "blocks", "paper", "Put five blocks in a line flat on the table", kBudget250,
+       Options(false), GenerateLineHardScene, CheckLine},
+      {"packing", "blocks", "paper",
+       "Place all of the blocks within a square region with a width and length of 0.16 in the "
+       "center of the table",
+       kBudget1000, Options(false), GeneratePackingScene, CheckPacking},
+      {"unstack", "blocks", "paper", "Put the green block in the green bowl", kBudget250,
+       Options(false), GenerateUnstackScene, CheckUnstack},
+      // The hard suite: no protocol numbers exist; they take the paper's budget of 1000.
+      {"unstack-deep", "blocks", "hard", "Put the green block in the green bowl", kBudget1000,
+       Options(false), GenerateUnstackDeepScene, CheckUnstack},
+      {"pyramid-6", "blocks", "hard",
+       "Build a pyramid of six blocks: three on the table in a row, two on them, one on top",
+       kBudget1000, Options(true), GenerateLineHardScene, CheckPyramid6},
+      {"tower-4", "blocks", "hard", "Stack four blocks into a single tower", kBudget1000,
+       Options(true), GenerateTower4Scene, CheckTower4},
+      {"packing-tight", "blocks", "hard",
+       "Place all nine blocks inside the 0.14 m square at the centre of the table", kBudget1000,
+       Options(false), GeneratePackingTightScene, CheckPackingTight},
+      {"line-cluttered", "blocks", "hard",
+       "Put five blocks in a line along y = -0.5, flat on the table", kBudget1000, Options(false),
+       GenerateLineClutteredScene, CheckLineCluttered},
+      {"reach-corner", "blocks", "hard",
+       "Put the green block in the far-left corner of the table, within 5 cm of both edges",
+       kBudget1000, Options(false), GenerateReachCornerScene, CheckReachCorner},
+  };
+}
+
+}  // namespace ifl::blocks

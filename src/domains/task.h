@@ -1,0 +1,50 @@
+// The domain-agnostic description of a benchmark task: its name, goal text, sample budget,
+// twin options, a seeded scene generator and a programmatic goal check.
+// Tasks are plain values built by each domain (blocks/blocks_tasks.h) and looked up by name
+// through the registry (task_registry.h).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "sim/scene.h"
+#include "sim/twin.h"
+
+namespace ifl::domains {
+
+// CCSP sample budget and executed-action cap (protocol §5.2; the paper raises the budget).
+struct Budget {
+  int protocol_samples = 250;  // max_csp_samples of the PRoC3S configs
+  int paper_samples = 1000;    // the InstructFlow paper's budget for the same task
+  int max_env_steps = 20;      // executed actions beyond this are not run
+};
+
+// The outcome of a goal check: pass/fail and one line naming objects and measured values.
+struct GoalResult {
+  bool met = false;
+  std::string reason;
+};
+
+struct Task {
+  std::string name;    // "unstack"; the registry key and the CLI's --task value
+  std::string domain;  // "blocks"
+  std::string suite;   // "paper" (the paper's tasks) or "hard" (the harder suite)
+  std::string goal;    // the natural-language goal given to the planner
+  Budget budget;
+  sim::TwinOptions twin_options;  // e.g. stability_check on for Pyramid
+  // Draws a scene; every random number comes from `rng`. Fails (never loops forever) when
+  // the rejection sampler cannot place an object within its attempt cap.
+  std::function<Result<sim::Scene>(Rng& rng)> generate;
+  // Judges the state after execution against the task's goal; `scene` is the initial scene.
+  std::function<GoalResult(const sim::Scene& scene, const sim::WorldState& state)> check;
+
+  // The scene for an episode seed: generate(Rng(seed)).
+  Result<sim::Scene> SceneForSeed(std::uint64_t seed) const {
+    Rng rng(seed);
+    return generate(rng);
+  }
+};
+
+}  // namespace ifl::domains
