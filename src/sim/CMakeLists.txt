@@ -1,4 +1,4 @@
 ifl_add_module(NAME sim
-  SRCS ur5e.cc
+  SRCS ur5e.cc twin.cc
   MODULES core
   LIBS mujoco::mujoco)
