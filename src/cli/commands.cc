@@ -7,10 +7,11 @@
 namespace ifl::cli {
 
 // Command factories, one per file (command_<name>.cc).
-// (none yet: the foundation issue adds `scene` and `check`)
+Command SceneCommand();
+Command CheckCommand();
 
 const std::vector<Command>& Commands() {
-  static const std::vector<Command> commands = {};
+  static const std::vector<Command> commands = {SceneCommand(), CheckCommand()};
   return commands;
 }
 

@@ -1,8 +1,8 @@
 // instructflow: the command-line front end. Each subcommand lives in its own file and
 // registers itself through commands.h.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "cli/commands.h"

@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "core/action.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "sim/scene.h"
@@ -39,6 +40,9 @@ struct Task {
   std::function<Result<sim::Scene>(Rng& rng)> generate;
   // Judges the state after execution against the task's goal; `scene` is the initial scene.
   std::function<GoalResult(const sim::Scene& scene, const sim::WorldState& state)> check;
+  // Checks that every action names one of the domain's skills with the right arity and
+  // parameter types; `where` prefixes the located error ("plan.json[2]").
+  std::function<Status(const Plan& plan, std::string_view where)> validate_plan;
 
   // The scene for an episode seed: generate(Rng(seed)).
   Result<sim::Scene> SceneForSeed(std::uint64_t seed) const {

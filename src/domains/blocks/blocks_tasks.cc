@@ -1,5 +1,7 @@
 #include "domains/blocks/blocks_tasks.h"
 
+#include <fmt/format.h>
+
 #include "domains/blocks/goal_checks.h"
 #include "domains/blocks/scene_generators.h"
 
@@ -22,35 +24,60 @@ sim::TwinOptions Options(bool stability_check) {
 
 }  // namespace
 
+Status ValidateBlocksPlan(const Plan& plan, std::string_view where) {
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const Action& a = plan[i];
+    const std::string at = fmt::format("{}[{}]", where, i);
+    if (a.name != "pick" && a.name != "place") {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("unknown action '{}' (blocks skills: pick, place)", a.name), at);
+    }
+    if (a.params.size() != 3) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("{} takes 3 numbers [x, y, z], got {} parameter{}", a.name,
+                                   a.params.size(), a.params.size() == 1 ? "" : "s"),
+                       at);
+    }
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!std::holds_alternative<double>(a.params[k])) {
+        return MakeError(ErrorCode::kInvalidArgument,
+                         fmt::format("{} parameter {} must be a number", a.name, k),
+                         fmt::format("{}.params[{}]", at, k));
+      }
+    }
+  }
+  return {};
+}
+
 std::vector<Task> BlocksTasks() {
   return {
       {"pyramid", "blocks", "paper", "Stack a pyramid out of any three blocks", kBudget250,
-       Options(true), GenerateLineHardScene, CheckPyramid},
+       Options(true), GenerateLineHardScene, CheckPyramid, ValidateBlocksPlan},
       {"line", "blocks", "paper", "Put five blocks in a line flat on the table", kBudget250,
-       Options(false), GenerateLineHardScene, CheckLine},
+       Options(false), GenerateLineHardScene, CheckLine, ValidateBlocksPlan},
       {"packing", "blocks", "paper",
        "Place all of the blocks within a square region with a width and length of 0.16 in the "
        "center of the table",
-       kBudget1000, Options(false), GeneratePackingScene, CheckPacking},
+       kBudget1000, Options(false), GeneratePackingScene, CheckPacking, ValidateBlocksPlan},
       {"unstack", "blocks", "paper", "Put the green block in the green bowl", kBudget250,
-       Options(false), GenerateUnstackScene, CheckUnstack},
+       Options(false), GenerateUnstackScene, CheckUnstack, ValidateBlocksPlan},
       // The hard suite: no protocol numbers exist; they take the paper's budget of 1000.
       {"unstack-deep", "blocks", "hard", "Put the green block in the green bowl", kBudget1000,
-       Options(false), GenerateUnstackDeepScene, CheckUnstack},
+       Options(false), GenerateUnstackDeepScene, CheckUnstack, ValidateBlocksPlan},
       {"pyramid-6", "blocks", "hard",
        "Build a pyramid of six blocks: three on the table in a row, two on them, one on top",
-       kBudget1000, Options(true), GenerateLineHardScene, CheckPyramid6},
+       kBudget1000, Options(true), GenerateLineHardScene, CheckPyramid6, ValidateBlocksPlan},
       {"tower-4", "blocks", "hard", "Stack four blocks into a single tower", kBudget1000,
-       Options(true), GenerateTower4Scene, CheckTower4},
+       Options(true), GenerateTower4Scene, CheckTower4, ValidateBlocksPlan},
       {"packing-tight", "blocks", "hard",
        "Place all nine blocks inside the 0.14 m square at the centre of the table", kBudget1000,
-       Options(false), GeneratePackingTightScene, CheckPackingTight},
+       Options(false), GeneratePackingTightScene, CheckPackingTight, ValidateBlocksPlan},
       {"line-cluttered", "blocks", "hard",
        "Put five blocks in a line along y = -0.5, flat on the table", kBudget1000, Options(false),
-       GenerateLineClutteredScene, CheckLineCluttered},
+       GenerateLineClutteredScene, CheckLineCluttered, ValidateBlocksPlan},
       {"reach-corner", "blocks", "hard",
        "Put the green block in the far-left corner of the table, within 5 cm of both edges",
-       kBudget1000, Options(false), GenerateReachCornerScene, CheckReachCorner},
+       kBudget1000, Options(false), GenerateReachCornerScene, CheckReachCorner, ValidateBlocksPlan},
   };
 }
 

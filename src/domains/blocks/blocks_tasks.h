@@ -5,10 +5,16 @@
 
 #include <vector>
 
+#include "core/action.h"
+#include "core/error.h"
 #include "domains/task.h"
 
 namespace ifl::blocks {
 
 std::vector<domains::Task> BlocksTasks();
+
+// The blocks skills are pick([x, y, z]) and place([x, y, z]): exactly three numbers each.
+// Errors are located as "<where>[i]".
+Status ValidateBlocksPlan(const Plan& plan, std::string_view where);
 
 }  // namespace ifl::blocks

@@ -1,0 +1,29 @@
+// Shared option handling of the commands that work on a task's scene: `--task NAME
+// --seed N` generates it, `--scene FILE` loads it from JSON instead.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+
+#include "core/error.h"
+#include "domains/task.h"
+#include "sim/scene.h"
+
+namespace ifl::cli {
+
+struct SceneSource {
+  std::string task;
+  std::uint64_t seed = 1;
+  std::string scene_file;
+
+  // Adds --task, --seed and --scene to `command`.
+  void AddOptions(CLI::App& command);
+  // The named task (an unknown name is an error listing the valid ones); nullptr when
+  // `require_task` is false and no --task was given.
+  Result<const domains::Task*> ResolveTask(bool require_task) const;
+  // The scene from --scene if given, else the task's scene for --seed.
+  Result<sim::Scene> Resolve(const domains::Task* task) const;
+};
+
+}  // namespace ifl::cli
