@@ -58,6 +58,7 @@ struct Term {
   double hi = 0.0;
   const char* unit = "m";
   bool report = false;  // quoted in the pass reason
+  bool motion = false;  // a rest (speed) term: ranks after the geometric terms
 
   double Excess() const { return std::max(0.0, lo - value) + std::max(0.0, value - hi); }
 };
@@ -85,7 +86,7 @@ void AddLevel(std::vector<Term>& terms, int member, double z, int level) {
 }
 
 void AddRest(std::vector<Term>& terms, int member, const BlockView& b) {
-  terms.push_back({"{0} speed", member, member, b.speed, 0.0, kRestSpeed, "m/s"});
+  terms.push_back({"{0} speed", member, member, b.speed, 0.0, kRestSpeed, "m/s", false, true});
 }
 
 // Enumerates ordered selections (permutations) or increasing selections (combinations) of
@@ -111,8 +112,8 @@ void Enumerate(int n, int k, bool ordered, const std::function<void(const Member
 }
 
 // Finds the arrangement of k candidate blocks with the smallest total excess over its
-// terms, and words the verdict: the reported measures when every term holds, else the
-// worst-violated term of the closest arrangement.
+// geometric terms (ties broken by the excess of the rest terms), and words the verdict: the
+// reported measures when every term holds, else the worst-violated term of the closest arrangement.
 GoalResult BestArrangement(std::string_view label, std::string_view needs,
                            const std::vector<BlockView>& blocks, int k, bool ordered,
                            const std::function<std::vector<Term>(const Members&)>& terms_of) {
@@ -120,13 +121,14 @@ GoalResult BestArrangement(std::string_view label, std::string_view needs,
     return {false, fmt::format("{}: needs {} blocks ({}), the scene has {}", label, k, needs,
                                blocks.size())};
   }
-  double best = std::numeric_limits<double>::infinity();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::pair<double, double> best{kInf, kInf};
   Members best_members;
   std::vector<Term> best_terms;
   Enumerate(int(blocks.size()), k, ordered, [&](const Members& m) {
     std::vector<Term> terms = terms_of(m);
-    double excess = 0.0;
-    for (const Term& t : terms) excess += t.Excess();
+    std::pair<double, double> excess{0.0, 0.0};
+    for (const Term& t : terms) (t.motion ? excess.second : excess.first) += t.Excess();
     if (excess < best) {
       best = excess;
       best_members = m;
@@ -135,18 +137,21 @@ GoalResult BestArrangement(std::string_view label, std::string_view needs,
   });
   std::string names;
   for (int i : best_members) names += (names.empty() ? "" : ", ") + blocks[i].name;
-  if (best == 0.0) {
+  if (best.first == 0.0 && best.second == 0.0) {
     std::string measures;
     for (const Term& t : best_terms) {
       if (t.report) measures += (measures.empty() ? "" : ", ") + TermText(t, blocks, best_members);
     }
     return {true, fmt::format("{}: {} ({})", label, names, measures)};
   }
-  const Term* worst = &best_terms.front();
+  // The worst geometric term, or the worst rest term when the geometry holds.
+  const bool geometry_fails = best.first > 0.0;
+  const Term* worst = nullptr;
   int failing = 0;
   for (const Term& t : best_terms) {
     if (t.Excess() > 0.0) ++failing;
-    if (t.Excess() > worst->Excess()) worst = &t;
+    if (t.motion == geometry_fails) continue;
+    if (worst == nullptr || t.Excess() > worst->Excess()) worst = &t;
   }
   return {false, fmt::format("{}: no {}; closest is {}, where {}{}", label, needs, names,
                              TermFailText(*worst, blocks, best_members),

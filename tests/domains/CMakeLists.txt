@@ -1,0 +1,6 @@
+ifl_add_test(NAME domains_blocks_scene_test
+  SRCS blocks_scene_test.cc
+  DEPS ifl::domains)
+ifl_add_test(NAME domains_blocks_goal_test
+  SRCS blocks_goal_test.cc
+  DEPS ifl::domains)
