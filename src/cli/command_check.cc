@@ -1,7 +1,8 @@
 // `instructflow check`: steps a plan through the task's twin, printing every violation of
 // every step, then executes it with full physics and prints the goal check.
 //   instructflow check --task pyramid --seed 1 --plan plan.json [--noise 0.005]
-// Exit code: 0 when the goal is met, 1 when it is not, 2 on bad input.
+// Exit code: 0 when the plan is feasible in the twin and execution meets the goal, 1 when
+// either fails, 2 on bad input.
 #include <fmt/core.h>
 
 #include "cli/commands.h"
@@ -78,7 +79,13 @@ int Run() {
   }
   const domains::GoalResult goal = t.check(*scene, run.final_state);
   fmt::print("Goal ({}): {}: {}\n", t.name, goal.met ? "met" : "not met", goal.reason);
-  return goal.met ? 0 : 1;
+  if (violations > 0) {
+    fmt::print("Verdict: infeasible: {} twin violation{}\n", violations,
+               violations == 1 ? "" : "s");
+  } else {
+    fmt::print("Verdict: {}\n", goal.met ? "feasible, goal met" : "feasible, goal not met");
+  }
+  return goal.met && violations == 0 ? 0 : 1;
 }
 
 }  // namespace

@@ -155,7 +155,7 @@ Result<sim::Scene> GeneratePackingScene(Rng& rng) {
   for (sim::SceneObject& o : scene.objects) {
     const Xy p{o.pose.position.x(), o.pose.position.y()};
     if (OverlapsSquare(p, kPackingSquareHalf)) {
-      o.pose.position.z() = kBlockRestZ + 2 * kSquareHalfHeight;
+      o.pose.position.z() = kBlockRestZ + kSquareHalfHeight;  // square top at z = 0.0015
     }
   }
   scene.fixtures.push_back(SquareFixture(kPackingSquareHalf));

@@ -1,0 +1,173 @@
+// End-to-end tests of `instructflow scene` and `instructflow check`: the built binary is run
+// as a user would, and its exit code, stdout and stderr are checked.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "domains/blocks/belief_text.h"
+#include "domains/task_registry.h"
+
+namespace ifl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+struct RunResult {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path TempDir() {
+  const fs::path dir = fs::temp_directory_path() / ("ifl_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path WriteTemp(const std::string& name, const std::string& text) {
+  const fs::path p = TempDir() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+RunResult RunCli(const std::string& args) {
+  const char* build = std::getenv("IFL_BUILD_DIR");
+  EXPECT_NE(build, nullptr) << "IFL_BUILD_DIR is not set";
+  const fs::path binary = fs::path(build ? build : "build") / "src" / "cli" / "instructflow";
+  const fs::path out = TempDir() / "stdout.txt";
+  const fs::path err = TempDir() / "stderr.txt";
+  const std::string command =
+      binary.string() + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(command.c_str());
+  RunResult r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = Slurp(out);
+  r.err = Slurp(err);
+  return r;
+}
+
+// One line on stderr, starting with the error prefix, and a non-zero exit.
+void ExpectOneLineError(const RunResult& r, const std::string& fragment) {
+  EXPECT_NE(r.code, 0);
+  EXPECT_THAT(r.err, StartsWith("instructflow: error: "));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(fragment));
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(CliSceneTest, PrintsTheBeliefTextOfTheGeneratedScene) {
+  const RunResult r = RunCli("scene --task unstack --seed 3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto scene = domains::FindTask("unstack")->SceneForSeed(3);
+  ASSERT_TRUE(scene);
+  EXPECT_EQ(r.out, blocks::BeliefText(*scene) + "\n");
+}
+
+TEST(CliSceneTest, JsonOutputLoadsBackWithScene) {
+  const RunResult json = RunCli("scene --task packing --seed 2 --json");
+  ASSERT_EQ(json.code, 0) << json.err;
+  const fs::path file = WriteTemp("scene.json", json.out);
+  const RunResult loaded = RunCli("scene --scene " + file.string());
+  ASSERT_EQ(loaded.code, 0) << loaded.err;
+  EXPECT_EQ(loaded.out, RunCli("scene --task packing --seed 2").out);
+}
+
+TEST(CliSceneTest, UnknownTaskListsTheValidNames) {
+  const RunResult r = RunCli("scene --task stack --seed 1");
+  ExpectOneLineError(r, "unknown task 'stack'");
+  EXPECT_THAT(r.err, HasSubstr("pyramid, line, packing, unstack, unstack-deep"));
+  ExpectOneLineError(
+      RunCli("check --task stack --seed 1 --plan tests/data/plans/pyramid_seed1.json"),
+      "unknown task 'stack'");
+}
+
+TEST(CliSceneTest, NoTaskAndNoSceneIsAnError) {
+  ExpectOneLineError(RunCli("scene"), "give --task NAME");
+}
+
+TEST(CliSceneTest, BadSceneFileIsLocated) {
+  const fs::path file = WriteTemp("bad_scene.json", "{\"objects\": [\n  {\"name\": \"a\",}\n]}");
+  ExpectOneLineError(RunCli("scene --scene " + file.string()), file.string() + ":2:");
+}
+
+TEST(CliCheckTest, MalformedPlanFileIsLocated) {
+  const fs::path file =
+      WriteTemp("bad_plan.json", "[\n  {\"name\": \"pick\", \"params\": [0.1,, 0]}\n]");
+  ExpectOneLineError(RunCli("check --task pyramid --seed 1 --plan " + file.string()),
+                     file.string() + ":2:");
+  const fs::path shape =
+      WriteTemp("shape_plan.json", R"([{"name": "pick", "params": [0, -0.5, 0.02]},
+      {"name": "place"}])");
+  ExpectOneLineError(RunCli("check --task pyramid --seed 1 --plan " + shape.string()),
+                     shape.string() + "[1]: missing array field 'params'");
+  ExpectOneLineError(RunCli("check --task pyramid --seed 1 --plan /nonexistent/plan.json"),
+                     "/nonexistent/plan.json");
+}
+
+TEST(CliCheckTest, WrongArityNamesTheAction) {
+  const fs::path file =
+      WriteTemp("arity_plan.json", R"([{"name": "pick", "params": [0, -0.5, 0.02]},
+      {"name": "place", "params": [0, -0.5]}])");
+  ExpectOneLineError(RunCli("check --task line --seed 1 --plan " + file.string()),
+                     file.string() + "[1]: place takes 3 numbers [x, y, z], got 2 parameters");
+  const fs::path skill =
+      WriteTemp("skill_plan.json", R"([{"name": "push", "params": [0, -0.5, 0.02]}])");
+  ExpectOneLineError(RunCli("check --task line --seed 1 --plan " + skill.string()),
+                     "[0]: unknown action 'push' (blocks skills: pick, place)");
+}
+
+TEST(CliCheckTest, MissingPlanOptionIsAnError) {
+  const RunResult r = RunCli("check --task line --seed 1");
+  EXPECT_NE(r.code, 0);
+  EXPECT_THAT(r.err, HasSubstr("--plan"));
+}
+
+// The hand-written fixtures in tests/data/plans/ prove each task is solvable in the twin.
+class CliCheckFixtureTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CliCheckFixtureTest, HandWrittenPlanIsFeasibleAndMeetsTheGoal) {
+  const std::string task = GetParam();
+  const RunResult r =
+      RunCli("check --task " + task + " --seed 1 --plan tests/data/plans/" + task + "_seed1.json");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Twin: 0 violations"));
+  EXPECT_THAT(r.out, HasSubstr("Goal (" + task + "): met: "));
+  EXPECT_THAT(r.out, HasSubstr("Verdict: feasible, goal met\n"));
+  EXPECT_EQ(r.err, "");
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperTasks, CliCheckFixtureTest,
+                         ::testing::Values("pyramid", "line", "packing", "unstack"));
+
+TEST(CliCheckTest, BuriedPickReportsTheCoveringBlockAndFails) {
+  // Unstack seed 1: the green block object_1 lies under the orange block object_5.
+  const fs::path file = WriteTemp("buried_plan.json", R"([
+      {"name": "pick", "params": [-0.1716, -0.5475, 0.06]},
+      {"name": "place", "params": [0.0207, -0.327, 0.04]}])");
+  const RunResult r = RunCli("check --task unstack --seed 1 --plan " + file.string());
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Step 0, Action pick, Violation: [Twin] Collision detected "
+                               "between object_5 object"));
+  EXPECT_THAT(r.out, HasSubstr("Goal (unstack): "));
+  EXPECT_THAT(r.out, HasSubstr("Verdict: infeasible: 1 twin violation\n"));
+}
+
+}  // namespace
+}  // namespace ifl
