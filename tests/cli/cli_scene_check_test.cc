@@ -155,6 +155,9 @@ TEST_P(CliCheckFixtureTest, HandWrittenPlanIsFeasibleAndMeetsTheGoal) {
 
 INSTANTIATE_TEST_SUITE_P(PaperTasks, CliCheckFixtureTest,
                          ::testing::Values("pyramid", "line", "packing", "unstack"));
+INSTANTIATE_TEST_SUITE_P(HardTasks, CliCheckFixtureTest,
+                         ::testing::Values("unstack-deep", "pyramid-6", "tower-4", "packing-tight",
+                                           "line-cluttered", "reach-corner"));
 
 TEST(CliCheckTest, BuriedPickReportsTheCoveringBlockAndFails) {
   // Unstack seed 1: the green block object_1 lies under the orange block object_5.
