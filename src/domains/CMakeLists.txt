@@ -4,6 +4,7 @@ ifl_add_module(NAME domains
     drawing/canvas.cc
     drawing/drawing_task.cc
     drawing/drawing_twin.cc
+    drawing/embodied_drawing_twin.cc
     drawing/enclosed_check.cc
     drawing/geometry.cc
     drawing/letter_check.cc
