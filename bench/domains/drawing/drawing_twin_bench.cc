@@ -53,7 +53,8 @@ void RunSamples(benchmark::State& state, Twin& twin) {
   for (auto _ : state) {
     const Plan& plan = plans[i++ & 1023];
     twin.Reset();
-    for (int k = 0; k < 5; ++k) violations += twin.Step(plan[static_cast<std::size_t>(k)], k).size();
+    for (int k = 0; k < 5; ++k)
+      violations += twin.Step(plan[static_cast<std::size_t>(k)], k).size();
     benchmark::DoNotOptimize(violations);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));  // samples

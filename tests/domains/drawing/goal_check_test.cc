@@ -359,5 +359,25 @@ TEST(DrawingTaskTest, GoalTextsAndDispatch) {
   EXPECT_FALSE(CheckGoal(DrawingGoal::kEnclosed, s).passed);
 }
 
+TEST(DrawingTaskTest, SceneTwinAndPlanValidation) {
+  auto a = DrawingSceneForSeed(3);
+  auto b = DrawingSceneForSeed(3);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(*a, *b);
+  EXPECT_EQ(a->obstacles.size(), 5u);
+  for (bool embodied : {false, true}) {
+    auto twin = MakeDrawingTwin(*a, embodied);
+    twin->Reset();
+    EXPECT_EQ(twin->Step(Action{"draw_line", {-1.0, 0.0, 0.0, 0.0}}, 0).size(), 1u);
+  }
+  const Plan good = {Action{"draw_line", {1.0, 2.0, 3.0, 4.0}}};
+  EXPECT_TRUE(ValidateDrawingPlan(good, "plan"));
+  const Plan bad = {good[0], Action{"remove_obstacle", {std::string("obstacle_0")}}};
+  auto r = ValidateDrawingPlan(bad, "plan");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().where, "plan[1]");
+  EXPECT_THAT(r.error().message, HasSubstr("remove_obstacle is not available"));
+}
+
 }  // namespace
 }  // namespace ifl::drawing
