@@ -139,4 +139,10 @@ Result<TurtleState> TurtleStateFromJson(const Json& j, std::string_view where) {
   return state;
 }
 
+Result<TurtleState> LoadTurtleState(const std::filesystem::path& path) {
+  IFL_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  IFL_ASSIGN_OR_RETURN(Json j, ParseJson(text, path.string()));
+  return TurtleStateFromJson(j, path.string());
+}
+
 }  // namespace ifl::drawing

@@ -3,6 +3,7 @@
 // form is the scene file format, loadable with located errors.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,5 +49,8 @@ Json ToJson(const TurtleState& state);
 // optional. It does not require the generator's layout rules (inside, disjoint), so hand-made
 // scenes for tests and studies load as written.
 Result<TurtleState> TurtleStateFromJson(const Json& j, std::string_view where);
+// Reads a scene file: syntax errors are located as "<path>:<line>:<column>", content errors by
+// the JSON path after the file name.
+Result<TurtleState> LoadTurtleState(const std::filesystem::path& path);
 
 }  // namespace ifl::drawing

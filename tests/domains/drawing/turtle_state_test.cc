@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 namespace ifl::drawing {
 namespace {
 
@@ -106,6 +108,29 @@ TEST(TurtleStateTest, LoadErrorsAreLocated) {
     EXPECT_FALSE(TurtleStateFromJson(bad, "s"));
     EXPECT_FALSE(TurtleStateFromJson(Json::array(), "s"));
   }
+}
+
+TEST(TurtleStateTest, LoadsFilesWithLocatedErrors) {
+  const auto dir = std::filesystem::temp_directory_path() / "ifl_drawing_state_test";
+  std::filesystem::create_directories(dir);
+  const auto good = dir / "good.json";
+  ASSERT_TRUE(WriteFileAtomic(good, ToJson(Example()).dump(2)));
+  auto loaded = LoadTurtleState(good);
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  EXPECT_EQ(*loaded, Example());
+  const auto syntax = dir / "syntax.json";
+  ASSERT_TRUE(WriteFileAtomic(syntax, "{\n  \"obstacles\": [,]\n}"));
+  auto bad = LoadTurtleState(syntax);
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().where, syntax.string() + ":2:17");
+  const auto content = dir / "content.json";
+  ASSERT_TRUE(WriteFileAtomic(content, R"({"obstacles": [{"name": "o", "x_pos": 1, "y_pos": 2,
+      "radius": 3, "color": "grey"}]})"));
+  bad = LoadTurtleState(content);
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().where, content.string() + ".obstacles[0].color");
+  EXPECT_FALSE(LoadTurtleState(dir / "missing.json"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TurtleStateTest, LargestAndFind) {
