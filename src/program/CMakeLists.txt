@@ -1,2 +1,19 @@
+# The sandboxed Python runtime: the host library (ifl_program) and the worker executable it
+# starts (instructflow-worker, built next to the instructflow binary).
+include(IflEmbedText)
+
 ifl_add_module(NAME program
-  MODULES core)
+  SRCS code_extraction.cc program_error.cc python_program.cc worker_process.cc
+  MODULES core domains
+  LIBS fmt::fmt)
+
+ifl_embed_text(helper_cc worker/runtime_helper.py ifl::program RuntimeHelperSource)
+add_executable(instructflow-worker worker/worker_main.cc worker/lockdown.cc ${helper_cc})
+target_include_directories(instructflow-worker PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(instructflow-worker PRIVATE ifl_build_flags ifl::core pybind11::embed
+  PkgConfig::SECCOMP)
+set_target_properties(instructflow-worker PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/src/cli)
+target_compile_definitions(ifl_program PRIVATE
+  IFL_WORKER_BUILD_PATH="$<TARGET_FILE:instructflow-worker>")
+add_dependencies(ifl_program instructflow-worker)

@@ -1,0 +1,309 @@
+#include "program/python_program.h"
+
+#include <cmath>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "core/check.h"
+
+namespace ifl::program {
+
+namespace {
+
+ProgramError MakeProgramError(ProgramErrorKind kind, std::string message) {
+  return ProgramError{kind, std::move(message), {}, 0};
+}
+
+ProgramError FromWorkerFailure(const WorkerFailure& f, const SandboxLimits& limits,
+                               bool loading) {
+  switch (f.what) {
+    case WorkerFailure::What::kTimeout: {
+      const auto ms = loading ? limits.load_timeout.count() : limits.call_timeout.count();
+      return MakeProgramError(
+          ProgramErrorKind::kTimeout,
+          fmt::format("TimeoutError: {} did not finish within {} ms (wall clock); it was stopped",
+                      loading ? "loading the program (module code and gen_domain)" : "gen_plan",
+                      ms));
+    }
+    case WorkerFailure::What::kDied:
+      return MakeProgramError(ProgramErrorKind::kCrashed,
+                              "the program crashed the Python process (" + f.message +
+                                  "), e.g. by unbounded recursion or os._exit()");
+    case WorkerFailure::What::kProtocol:
+      return MakeProgramError(ProgramErrorKind::kCrashed,
+                              "the program corrupted the sandbox's output: " + f.message);
+  }
+  return MakeProgramError(ProgramErrorKind::kInternal, f.message);
+}
+
+ProgramError ErrorFromJson(const Json& j) {
+  ProgramError e;
+  if (!j.is_object()) return MakeProgramError(ProgramErrorKind::kInternal, "malformed error");
+  e.kind = ProgramErrorKindFromString(j.value("kind", "internal"));
+  e.message = j.value("message", "");
+  e.traceback = j.value("traceback", "");
+  e.line = j.value("line", 0);
+  return e;
+}
+
+Json ParamToJson(const ActionParam& p) {
+  if (const double* d = std::get_if<double>(&p)) return *d;
+  if (const std::string* s = std::get_if<std::string>(&p)) return *s;
+  const Pose& pose = std::get<Pose>(p);
+  const auto rpy = pose.Euler();
+  return Json{{"pose",
+               {pose.position.x(), pose.position.y(), pose.position.z(), rpy[0], rpy[1], rpy[2]}}};
+}
+
+// The typed domain from the worker's description, with the checks the host relies on.
+ProgramResult<ParameterDomain> DomainFromJson(const Json& entries) {
+  ParameterDomain out;
+  if (!entries.is_array()) {
+    return std::unexpected(MakeProgramError(ProgramErrorKind::kInternal, "malformed domain"));
+  }
+  for (const Json& e : entries) {
+    const std::string name = e.value("name", "");
+    const std::string kind = e.value("kind", "");
+    const std::string where = "gen_domain()['" + name + "']";
+    auto invalid = [&](std::string msg) {
+      return std::unexpected(MakeProgramError(ProgramErrorKind::kInvalid, where + ": " + msg));
+    };
+    if (kind == "continuous") {
+      if (!e.contains("min") || !e.contains("max") || !e["min"].is_number() ||
+          !e["max"].is_number()) {
+        return invalid("ContinuousSampler(min, max) needs two numbers");
+      }
+      const double lo = e["min"].get<double>();
+      const double hi = e["max"].get<double>();
+      if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) {
+        return invalid(fmt::format("ContinuousSampler({}, {}) needs min < max", lo, hi));
+      }
+      out.push_back({name, ContinuousSampler{lo, hi}});
+    } else if (kind == "discrete") {
+      if (!e.contains("values") || !e["values"].is_array() || e["values"].empty()) {
+        return invalid("DiscreteSampler(values) needs a non-empty list of numbers or strings");
+      }
+      DiscreteSampler d;
+      for (const Json& v : e["values"]) {
+        if (v.is_number()) {
+          d.values.emplace_back(v.get<double>());
+        } else if (v.is_string()) {
+          d.values.emplace_back(v.get<std::string>());
+        } else {
+          return invalid("DiscreteSampler values must be numbers or strings");
+        }
+      }
+      out.push_back({name, std::move(d)});
+    } else if (kind == "grasp") {
+      out.push_back({name, GraspSampler{}});
+    } else {
+      return invalid("unknown sampler kind '" + kind + "'");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// ---- ProgramRuntime --------------------------------------------------------------------------
+
+ProgramRuntime::ProgramRuntime(RuntimeOptions options) : options_(std::move(options)) {}
+
+ProgramRuntime::~ProgramRuntime() = default;
+
+ProgramResult<std::unique_ptr<WorkerProcess>> ProgramRuntime::TakeWorker() {
+  std::lock_guard lock(mutex_);
+  if (options_.worker.empty()) {
+    auto found = FindWorkerExecutable();
+    if (!found) {
+      return std::unexpected(MakeProgramError(ProgramErrorKind::kInternal, found.error().message));
+    }
+    options_.worker = *found;
+  }
+  std::unique_ptr<WorkerProcess> worker = std::move(spare_);
+  if (worker == nullptr || !worker->alive()) {
+    worker = std::make_unique<WorkerProcess>(options_.worker, options_.limits);
+    if (Status s = worker->Spawn(); !s) {
+      return std::unexpected(MakeProgramError(ProgramErrorKind::kInternal, s.error().message));
+    }
+  }
+  if (options_.keep_spare_worker) {
+    spare_ = std::make_unique<WorkerProcess>(options_.worker, options_.limits);
+    if (!spare_->Spawn()) spare_.reset();
+  }
+  return worker;
+}
+
+ProgramResult<std::unique_ptr<PythonProgram>> ProgramRuntime::Load(
+    std::string_view reply, const domains::ProgramApi& api) {
+  auto extracted = ExtractProgramCode(reply);
+  if (!extracted) {
+    return std::unexpected(MakeProgramError(ProgramErrorKind::kNoCode, extracted.error().message));
+  }
+  return LoadCode(std::move(extracted->code), api, std::move(extracted->note));
+}
+
+ProgramResult<std::unique_ptr<PythonProgram>> ProgramRuntime::LoadCode(
+    std::string code, const domains::ProgramApi& api, std::string note) {
+  auto worker = TakeWorker();
+  if (!worker) return std::unexpected(worker.error());
+  std::unique_ptr<PythonProgram> program(new PythonProgram());
+  program->executable_ = options_.worker;
+  program->limits_ = options_.limits;
+  program->api_ = api;
+  program->code_ = std::move(code);
+  program->note_ = std::move(note);
+  program->worker_ = std::move(*worker);
+  if (auto loaded = program->Reload(); !loaded) return std::unexpected(loaded.error());
+  return program;
+}
+
+// ---- PythonProgram ---------------------------------------------------------------------------
+
+PythonProgram::~PythonProgram() = default;
+
+ProgramResult<void> PythonProgram::Reload() {
+  if (worker_ == nullptr) worker_ = std::make_unique<WorkerProcess>(executable_, limits_);
+  if (!worker_->alive()) {
+    if (Status s = worker_->Spawn(); !s) {
+      return std::unexpected(MakeProgramError(ProgramErrorKind::kInternal, s.error().message));
+    }
+  }
+  if (Status s = worker_->WaitReady(); !s) {
+    return std::unexpected(MakeProgramError(ProgramErrorKind::kInternal, s.error().message));
+  }
+  Json request{{"op", "load"}, {"api", api_.python_source}, {"state", api_.initial_state},
+               {"code", code_}};
+  auto response = worker_->Request(std::move(request), limits_.load_timeout);
+  if (!response) {
+    return std::unexpected(FromWorkerFailure(response.error(), limits_, /*loading=*/true));
+  }
+  const Json& r = *response;
+  load_output_ = r.value("stdout", "");
+  if (!r.value("ok", false)) {
+    worker_->Kill();  // a failed load leaves nothing worth keeping
+    return std::unexpected(ErrorFromJson(r.contains("error") ? r["error"] : Json()));
+  }
+  auto domain = DomainFromJson(r.contains("domain") ? r["domain"] : Json());
+  if (!domain) {
+    worker_->Kill();
+    return std::unexpected(domain.error());
+  }
+  domain_ = std::move(*domain);
+  return {};
+}
+
+ProgramResult<Plan> PythonProgram::GroundDetailed(const ParameterVector& params,
+                                                  std::uint64_t call_seed) {
+  auto out = GroundBatchDetailed({params}, {call_seed});
+  return std::move(out.front());
+}
+
+std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
+    const std::vector<ParameterVector>& params, const std::vector<std::uint64_t>& seeds) {
+  IFL_CHECK(params.size() == seeds.size(), "GroundBatch: {} parameter vectors but {} seeds",
+            params.size(), seeds.size());
+  std::lock_guard lock(mutex_);
+  const std::size_t n = params.size();
+  std::vector<ProgramResult<Plan>> out(
+      n, std::unexpected(MakeProgramError(ProgramErrorKind::kInternal, "not run")));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (params[i].size() != domain_.size()) {
+      out[i] = std::unexpected(MakeProgramError(
+          ProgramErrorKind::kInternal,
+          fmt::format("expected {} parameters, got {}", domain_.size(), params[i].size())));
+    }
+  }
+  std::size_t pos = 0;
+  int replaced = 0;
+  while (pos < n) {
+    if (!worker_ || !worker_->ready()) {
+      if (replaced > kMaxReplacementsPerBatch) break;
+      if (auto r = Reload(); !r) {
+        for (std::size_t i = pos; i < n; ++i) out[i] = std::unexpected(r.error());
+        return out;
+      }
+    }
+    Json items = Json::array();
+    for (std::size_t i = pos; i < n; ++i) {
+      Json values = Json::array();
+      for (const ActionParam& p : params[i]) values.push_back(ParamToJson(p));
+      items.push_back(Json{{"params", std::move(values)}, {"seed", seeds[i]}});
+    }
+    Json request{{"op", "ground"}, {"first", pos}, {"items", std::move(items)}};
+    // A per-call deadline applies inside the worker's batch; the total bound is generous.
+    const auto total = limits_.call_timeout * static_cast<int>(n - pos + 1);
+    auto response = worker_->Request(std::move(request), total);
+    if (!response) {
+      const WorkerFailure& f = response.error();
+      const std::size_t stuck =
+          f.item && *f.item >= pos && *f.item < n ? static_cast<std::size_t>(*f.item) : pos;
+      out[stuck] = std::unexpected(FromWorkerFailure(f, limits_, /*loading=*/false));
+      ++replacements_;
+      ++replaced;
+      pos = stuck + 1;
+      continue;
+    }
+    const Json& r = *response;
+    const Json results = r.value("results", Json::array());
+    if (!r.value("ok", false) || !results.is_array() || results.size() != n - pos) {
+      const ProgramError e = r.contains("error")
+                                 ? ErrorFromJson(r["error"])
+                                 : MakeProgramError(ProgramErrorKind::kInternal,
+                                                    "malformed response from the worker");
+      for (std::size_t i = pos; i < n; ++i) out[i] = std::unexpected(e);
+      return out;
+    }
+    for (std::size_t k = 0; k < results.size(); ++k) {
+      const std::size_t i = pos + k;
+      if (params[i].size() != domain_.size()) continue;  // reported above
+      const Json& item = results[k];
+      if (!item.is_object() || !item.value("ok", false)) {
+        ProgramError e = ErrorFromJson(item.is_object() && item.contains("error") ? item["error"]
+                                                                                    : Json());
+        const std::string printed = item.is_object() ? item.value("stdout", "") : "";
+        if (!printed.empty()) e.traceback = e.FeedbackText() + "\nThe program printed:\n" + printed;
+        out[i] = std::unexpected(std::move(e));
+        continue;
+      }
+      auto plan = PlanFromJson(item.value("plan", Json::array()), "gen_plan result");
+      if (!plan) {
+        out[i] = std::unexpected(MakeProgramError(ProgramErrorKind::kBadReturn,
+                                                  plan.error().ToString()));
+      } else {
+        out[i] = std::move(*plan);
+      }
+    }
+    pos = n;
+  }
+  for (std::size_t i = pos; i < n; ++i) {
+    out[i] = std::unexpected(MakeProgramError(
+        ProgramErrorKind::kTimeout,
+        fmt::format("not run: the worker was replaced {} times in this batch", replaced)));
+  }
+  return out;
+}
+
+Result<Plan> PythonProgram::Ground(const ParameterVector& params, std::uint64_t call_seed) {
+  auto r = GroundDetailed(params, call_seed);
+  if (!r) return std::unexpected(r.error().ToError());
+  return std::move(*r);
+}
+
+std::vector<Result<Plan>> PythonProgram::GroundBatch(const std::vector<ParameterVector>& params,
+                                                     const std::vector<std::uint64_t>& seeds) {
+  auto detailed = GroundBatchDetailed(params, seeds);
+  std::vector<Result<Plan>> out;
+  out.reserve(detailed.size());
+  for (auto& r : detailed) {
+    if (r) {
+      out.emplace_back(std::move(*r));
+    } else {
+      out.emplace_back(std::unexpected(r.error().ToError()));
+    }
+  }
+  return out;
+}
+
+}  // namespace ifl::program

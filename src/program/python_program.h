@@ -1,0 +1,104 @@
+// The sandboxed Python runtime of model-written plan programs. ProgramRuntime::Load extracts
+// the code from a model's reply, runs it in a fresh locked-down worker process with a domain's
+// API (domains/program_api.h), validates gen_plan/gen_domain and returns a PythonProgram: a
+// Grounder whose calls run in that worker under wall-clock limits. A worker that hangs, crashes
+// or breaks the protocol is killed and replaced (the program is loaded again) transparently.
+#pragma once
+
+#include <cstdint>
+#include <expected>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "domains/program_api.h"
+#include "program/code_extraction.h"
+#include "program/grounder.h"
+#include "program/program_error.h"
+#include "program/sandbox_limits.h"
+#include "program/worker_process.h"
+
+namespace ifl::program {
+
+template <typename T>
+using ProgramResult = std::expected<T, ProgramError>;
+
+class PythonProgram final : public Grounder {
+ public:
+  ~PythonProgram() override;
+
+  const ParameterDomain& domain() const override { return domain_; }
+  // Results carry ProgramError::ToError(); KindOf(error) recovers the kind.
+  Result<Plan> Ground(const ParameterVector& params, std::uint64_t call_seed) override;
+  std::vector<Result<Plan>> GroundBatch(const std::vector<ParameterVector>& params,
+                                        const std::vector<std::uint64_t>& seeds) override;
+
+  // The same with the structured error. A failing call never affects the other calls of a
+  // batch; a hanging or crashing one is reported as such and the batch goes on in a new worker
+  // (after `max_replacements_per_batch` replacements the remaining calls fail as timeouts).
+  ProgramResult<Plan> GroundDetailed(const ParameterVector& params, std::uint64_t call_seed);
+  std::vector<ProgramResult<Plan>> GroundBatchDetailed(const std::vector<ParameterVector>& params,
+                                                       const std::vector<std::uint64_t>& seeds);
+
+  const std::string& code() const { return code_; }
+  // What the program printed while loading (module level and gen_domain), capped.
+  const std::string& load_output() const { return load_output_; }
+  // Remark from code extraction (e.g. an unlabelled fence was used), or empty.
+  const std::string& note() const { return note_; }
+  // How many times the worker was replaced after a timeout or crash.
+  int replacements() const { return replacements_; }
+  // Resident memory of the current worker, bytes.
+  std::uint64_t WorkerResidentBytes() const { return worker_->ResidentBytes(); }
+  static constexpr int kMaxReplacementsPerBatch = 3;
+
+ private:
+  friend class ProgramRuntime;
+  PythonProgram() = default;
+  // Starts a new worker and loads the program into it.
+  ProgramResult<void> Reload();
+
+  std::filesystem::path executable_;
+  SandboxLimits limits_;
+  domains::ProgramApi api_;
+  std::string code_;
+  std::string note_;
+  std::string load_output_;
+  ParameterDomain domain_;
+  std::unique_ptr<WorkerProcess> worker_;
+  int replacements_ = 0;
+  std::mutex mutex_;  // one call at a time per worker
+};
+
+struct RuntimeOptions {
+  SandboxLimits limits;
+  std::filesystem::path worker;  // empty: FindWorkerExecutable()
+  bool keep_spare_worker = true;  // start the next worker while the current one is used
+};
+
+class ProgramRuntime {
+ public:
+  explicit ProgramRuntime(RuntimeOptions options = {});
+  ~ProgramRuntime();
+
+  // Extracts the code from `reply` (code_extraction.h) and loads it.
+  ProgramResult<std::unique_ptr<PythonProgram>> Load(std::string_view reply,
+                                                     const domains::ProgramApi& api);
+  // Loads already extracted code.
+  ProgramResult<std::unique_ptr<PythonProgram>> LoadCode(std::string code,
+                                                         const domains::ProgramApi& api,
+                                                         std::string note = {});
+
+  const SandboxLimits& limits() const { return options_.limits; }
+
+ private:
+  ProgramResult<std::unique_ptr<WorkerProcess>> TakeWorker();
+
+  RuntimeOptions options_;
+  std::mutex mutex_;
+  std::unique_ptr<WorkerProcess> spare_;
+};
+
+}  // namespace ifl::program
