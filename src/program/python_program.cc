@@ -1,5 +1,6 @@
 #include "program/python_program.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -215,49 +216,56 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
           fmt::format("expected {} parameters, got {}", domain_.size(), params[i].size())));
     }
   }
-  std::size_t pos = 0;
+  // Calls still to run; a call that hangs or kills the worker is answered alone and the
+  // others (including those whose answers died with the worker) are sent again.
+  std::vector<std::size_t> pending;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (params[i].size() == domain_.size()) pending.push_back(i);
+  }
   int replaced = 0;
-  while (pos < n) {
+  while (!pending.empty()) {
     if (!worker_ || !worker_->ready()) {
       if (replaced > kMaxReplacementsPerBatch) break;
       if (auto r = Reload(); !r) {
-        for (std::size_t i = pos; i < n; ++i) out[i] = std::unexpected(r.error());
+        for (std::size_t i : pending) out[i] = std::unexpected(r.error());
         return out;
       }
     }
     Json items = Json::array();
-    for (std::size_t i = pos; i < n; ++i) {
+    for (std::size_t i : pending) {
       Json values = Json::array();
       for (const ActionParam& p : params[i]) values.push_back(ParamToJson(p));
-      items.push_back(Json{{"params", std::move(values)}, {"seed", seeds[i]}});
+      items.push_back(Json{{"index", i}, {"params", std::move(values)}, {"seed", seeds[i]}});
     }
-    Json request{{"op", "ground"}, {"first", pos}, {"items", std::move(items)}};
-    // A per-call deadline applies inside the worker's batch; the total bound is generous.
-    const auto total = limits_.call_timeout * static_cast<int>(n - pos + 1);
+    Json request{{"op", "ground"}, {"items", std::move(items)}};
+    // The per-call deadline applies inside the batch; the total bound is only a backstop.
+    const auto total = limits_.call_timeout * static_cast<int>(pending.size() + 1);
     auto response = worker_->Request(std::move(request), total);
     if (!response) {
       const WorkerFailure& f = response.error();
-      const std::size_t stuck =
-          f.item && *f.item >= pos && *f.item < n ? static_cast<std::size_t>(*f.item) : pos;
-      out[stuck] = std::unexpected(FromWorkerFailure(f, limits_, /*loading=*/false));
+      auto stuck = pending.begin();
+      if (f.item) {
+        stuck = std::find(pending.begin(), pending.end(), static_cast<std::size_t>(*f.item));
+        if (stuck == pending.end()) stuck = pending.begin();
+      }
+      out[*stuck] = std::unexpected(FromWorkerFailure(f, limits_, /*loading=*/false));
+      pending.erase(stuck);
       ++replacements_;
       ++replaced;
-      pos = stuck + 1;
       continue;
     }
     const Json& r = *response;
     const Json results = r.value("results", Json::array());
-    if (!r.value("ok", false) || !results.is_array() || results.size() != n - pos) {
+    if (!r.value("ok", false) || !results.is_array() || results.size() != pending.size()) {
       const ProgramError e = r.contains("error")
                                  ? ErrorFromJson(r["error"])
                                  : MakeProgramError(ProgramErrorKind::kInternal,
                                                     "malformed response from the worker");
-      for (std::size_t i = pos; i < n; ++i) out[i] = std::unexpected(e);
+      for (std::size_t i : pending) out[i] = std::unexpected(e);
       return out;
     }
     for (std::size_t k = 0; k < results.size(); ++k) {
-      const std::size_t i = pos + k;
-      if (params[i].size() != domain_.size()) continue;  // reported above
+      const std::size_t i = pending[k];
       const Json& item = results[k];
       if (!item.is_object() || !item.value("ok", false)) {
         ProgramError e = ErrorFromJson(item.is_object() && item.contains("error") ? item["error"]
@@ -275,9 +283,9 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
         out[i] = std::move(*plan);
       }
     }
-    pos = n;
+    pending.clear();
   }
-  for (std::size_t i = pos; i < n; ++i) {
+  for (std::size_t i : pending) {
     out[i] = std::unexpected(MakeProgramError(
         ProgramErrorKind::kTimeout,
         fmt::format("not run: the worker was replaced {} times in this batch", replaced)));

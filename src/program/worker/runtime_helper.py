@@ -21,10 +21,11 @@ _KEPT = ("<program>", "<api>")
 _MAX_TRACEBACK = 8000
 
 
-def format_exception(exc):
+def format_exception(exc, tb=None):
     """(message, traceback text, line in <program> or 0); frames outside the program and the API
     are dropped."""
-    frames = [f for f in traceback.extract_tb(exc.__traceback__) if f.filename in _KEPT]
+    tb = tb if tb is not None else exc.__traceback__
+    frames = [f for f in traceback.extract_tb(tb) if f.filename in _KEPT]
     only = "".join(traceback.format_exception_only(type(exc), exc))
     text = ""
     if frames:

@@ -309,7 +309,8 @@ class Worker {
       f.kind = "exception";
     }
     try {
-      py::tuple t = helper_["format_exception"](e.value());
+      py::object tb = e.trace() ? py::reinterpret_borrow<py::object>(e.trace()) : py::none();
+      py::tuple t = helper_["format_exception"](e.value(), tb);
       f.message = py::str(t[0]);
       f.traceback = py::str(t[1]);
       f.line = t[2].cast<int>();
@@ -344,12 +345,13 @@ class Worker {
     const std::string state = request.value("state", Json::object()).dump();
     uses_random_ = code.find("random") != std::string::npos;
     Seed(0);
+    py::module_ builtins = py::module_::import("builtins");
     try {
       ns_ = py::dict();
-      ns_["__builtins__"] = py::module_::import("builtins");
+      ns_["__builtins__"] = builtins;
       ns_["__name__"] = "__plan__";
       helper_["register_source"]("<api>", api);
-      py::exec(py::module_::import("builtins").attr("compile")(api, "<api>", "exec"), ns_);
+      builtins.attr("exec")(builtins.attr("compile")(api, "<api>", "exec"), ns_);
       action_type_ = ns_["Action"];
       initial_ = ns_["_ifl_initial"](json_loads_(state));
       if (ns_.contains("_ifl_pose_from_host")) pose_from_host_ = ns_["_ifl_pose_from_host"];
@@ -362,9 +364,8 @@ class Worker {
     }
     try {
       helper_["register_source"]("<program>", code);
-      py::object compiled =
-          py::module_::import("builtins").attr("compile")(code, "<program>", "exec");
-      py::exec(compiled, ns_);
+      py::object compiled = builtins.attr("compile")(code, "<program>", "exec");
+      builtins.attr("exec")(compiled, ns_);
       py::list names = helper_["parameter_names"](ns_);
       gen_plan_ = ns_["gen_plan"];
       Seed(0);
@@ -553,11 +554,10 @@ class Worker {
     }
     const std::uint64_t id = request.value("id", 0ull);
     const Json& items = request.at("items");
-    const std::size_t first = request.value("first", 0ull);
     Json results = Json::array();
     for (std::size_t i = 0; i < items.size(); ++i) {
       g_progress->request_id.store(id, std::memory_order_relaxed);
-      g_progress->item.store(first + i, std::memory_order_relaxed);
+      g_progress->item.store(items[i].value("index", i), std::memory_order_relaxed);
       g_progress->ticks.fetch_add(1, std::memory_order_release);
       const Json& item = items[i];
       Json r = Json::object();

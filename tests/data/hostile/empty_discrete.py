@@ -1,0 +1,6 @@
+# expect: invalid load
+def gen_plan(initial, x):
+    return []
+
+def gen_domain(initial):
+    return {"x": DiscreteSampler([])}

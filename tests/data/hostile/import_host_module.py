@@ -1,0 +1,7 @@
+# expect: forbidden load
+import instructflow
+def gen_plan(initial, x):
+    return []
+
+def gen_domain(initial):
+    return {"x": ContinuousSampler(-0.1, 0.1)}

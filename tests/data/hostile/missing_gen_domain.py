@@ -1,0 +1,3 @@
+# expect: invalid load
+def gen_plan(initial, x):
+    return []

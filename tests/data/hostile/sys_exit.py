@@ -1,0 +1,7 @@
+# expect: exception ground
+def gen_plan(initial, x):
+    import sys
+    sys.exit(3)
+
+def gen_domain(initial):
+    return {"x": ContinuousSampler(-0.1, 0.1)}
