@@ -258,7 +258,9 @@ class Worker {
 
   void Init() {
     helper_ = py::dict();
-    helper_["__builtins__"] = py::module_::import("builtins");
+    // A private copy of the builtins: a program that overrides builtins.isinstance or len
+    // must not change how its results are checked.
+    helper_["__builtins__"] = py::module_::import("builtins").attr("__dict__").attr("copy")();
     const std::string helper_src(ifl::program::RuntimeHelperSource());
     py::exec(py::str(helper_src), helper_);
     json_loads_ = py::module_::import("json").attr("loads");

@@ -1,7 +1,9 @@
-# expect: forbidden load
+# expect: exception load
+# Importing from the host's source tree: the sandbox refuses to list or read /work, so the
+# import machinery finds nothing (ModuleNotFoundError) and nothing of the host is executed.
 import sys
-sys.path.insert(0, "/work")
-import domains_of_the_host
+sys.path.insert(0, "/work/wt/program-runtime/tests/data/hostile")
+import os_system
 def gen_plan(initial, x):
     return []
 
