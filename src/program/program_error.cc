@@ -3,6 +3,8 @@
 #include <array>
 #include <utility>
 
+#include <fmt/format.h>
+
 namespace ifl::program {
 
 namespace {
@@ -63,8 +65,8 @@ std::string ProgramError::FeedbackText() const {
 }
 
 Error ProgramError::ToError() const {
-  std::string where = "program[" + std::string(ToString(kind)) + "]";
-  if (line > 0) where += ":" + std::to_string(line);
+  std::string where = line > 0 ? fmt::format("program[{}]:{}", ToString(kind), line)
+                               : fmt::format("program[{}]", ToString(kind));
   return Error{CodeOf(kind), FeedbackText(), std::move(where)};
 }
 

@@ -52,6 +52,7 @@ class PythonProgram final : public Grounder {
   int replacements() const { return replacements_; }
   // Resident memory of the current worker, bytes.
   std::uint64_t WorkerResidentBytes() const { return worker_->ResidentBytes(); }
+  pid_t WorkerPid() const { return worker_->pid(); }
   static constexpr int kMaxReplacementsPerBatch = 3;
 
  private:
