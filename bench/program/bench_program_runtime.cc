@@ -45,9 +45,11 @@ def gen_domain(initial):
 domains::ProgramApi Api() {
   sim::Scene scene;
   auto add = [&](std::string name, sim::ObjectKind kind, std::string color, double z) {
-    scene.objects.push_back(
-        {std::move(name), kind, std::move(color), {0.5, 0.5, 0.5, 1.0},
-         Pose::FromXyzRpy(0.1, -0.5, z, 0, 0, 0)});
+    scene.objects.push_back({std::move(name),
+                             kind,
+                             std::move(color),
+                             {0.5, 0.5, 0.5, 1.0},
+                             Pose::FromXyzRpy(0.1, -0.5, z, 0, 0, 0)});
   };
   add("object_4", sim::ObjectKind::kBlock, "green", 0.02);
   add("object_5", sim::ObjectKind::kBlock, "teal", 0.06);

@@ -8,10 +8,19 @@ ifl_add_module(NAME program
   LIBS fmt::fmt)
 
 ifl_embed_text(helper_cc worker/runtime_helper.py ifl::program RuntimeHelperSource)
-add_executable(instructflow-worker worker/worker_main.cc worker/lockdown.cc ${helper_cc})
+# The worker compiles the one core file it needs (the Rng) itself, so that it can be built
+# without sanitizers: it limits its own address space, which ASan's shadow memory cannot
+# live with.
+add_executable(instructflow-worker worker/worker_main.cc worker/lockdown.cc ${helper_cc}
+  ${PROJECT_SOURCE_DIR}/src/core/rng.cc)
 target_include_directories(instructflow-worker PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(instructflow-worker PRIVATE ifl_build_flags ifl::core pybind11::embed
+target_link_libraries(instructflow-worker PRIVATE fmt::fmt nlohmann_json::nlohmann_json pybind11::embed
   PkgConfig::SECCOMP)
+if(IFL_SANITIZE)
+  target_compile_options(instructflow-worker PRIVATE -Wall -Wextra)
+else()
+  target_link_libraries(instructflow-worker PRIVATE ifl_build_flags)
+endif()
 set_target_properties(instructflow-worker PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/src/cli)
 target_compile_definitions(ifl_program PRIVATE

@@ -11,10 +11,10 @@ namespace ifl::program {
 
 struct ExtractedCode {
   std::string code;
-  int blocks = 0;          // fenced blocks used
-  bool unlabelled = false; // true when no ```python block existed and bare ``` fences were used
-  int first_line = 0;      // reply line (1-based) of the first code line
-  std::string note;        // human-readable remark ("used 1 unlabelled fenced block"), or empty
+  int blocks = 0;           // fenced blocks used
+  bool unlabelled = false;  // true when no ```python block existed and bare ``` fences were used
+  int first_line = 0;       // reply line (1-based) of the first code line
+  std::string note;         // human-readable remark ("used 1 unlabelled fenced block"), or empty
 };
 
 // Code of all ```python blocks. A block runs from the line after the opening fence (the rest

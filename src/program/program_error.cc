@@ -1,9 +1,9 @@
 #include "program/program_error.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <utility>
-
-#include <fmt/format.h>
 
 namespace ifl::program {
 

@@ -11,16 +11,16 @@
 namespace ifl::program {
 
 enum class ProgramErrorKind {
-  kNoCode,      // the reply holds no code block
-  kSyntax,      // the code does not compile
-  kInvalid,     // gen_plan / gen_domain missing or not matching (validation at load)
-  kException,   // the code raised (at load, in gen_domain or in gen_plan)
-  kTimeout,     // the wall-clock limit of a load or call passed; the worker was replaced
-  kMemory,      // MemoryError (the address-space limit)
-  kForbidden,   // the sandbox refused something (file, network, process, import)
-  kBadReturn,   // gen_plan/gen_domain returned something of the wrong type
-  kCrashed,     // the worker died (signal, exit, stack overflow); it was replaced
-  kInternal,    // the worker could not be started or broke the protocol
+  kNoCode,     // the reply holds no code block
+  kSyntax,     // the code does not compile
+  kInvalid,    // gen_plan / gen_domain missing or not matching (validation at load)
+  kException,  // the code raised (at load, in gen_domain or in gen_plan)
+  kTimeout,    // the wall-clock limit of a load or call passed; the worker was replaced
+  kMemory,     // MemoryError (the address-space limit)
+  kForbidden,  // the sandbox refused something (file, network, process, import)
+  kBadReturn,  // gen_plan/gen_domain returned something of the wrong type
+  kCrashed,    // the worker died (signal, exit, stack overflow); it was replaced
+  kInternal,   // the worker could not be started or broke the protocol
 };
 
 std::string_view ToString(ProgramErrorKind kind);

@@ -1,10 +1,10 @@
 #include "program/python_program.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
-
-#include <fmt/format.h>
 
 #include "core/check.h"
 
@@ -16,8 +16,7 @@ ProgramError MakeProgramError(ProgramErrorKind kind, std::string message) {
   return ProgramError{kind, std::move(message), {}, 0};
 }
 
-ProgramError FromWorkerFailure(const WorkerFailure& f, const SandboxLimits& limits,
-                               bool loading) {
+ProgramError FromWorkerFailure(const WorkerFailure& f, const SandboxLimits& limits, bool loading) {
   switch (f.what) {
     case WorkerFailure::What::kTimeout: {
       const auto ms = loading ? limits.load_timeout.count() : limits.call_timeout.count();
@@ -53,8 +52,8 @@ Json ParamToJson(const ActionParam& p) {
   if (const std::string* s = std::get_if<std::string>(&p)) return *s;
   const Pose& pose = std::get<Pose>(p);
   const auto rpy = pose.Euler();
-  return Json{{"pose",
-               {pose.position.x(), pose.position.y(), pose.position.z(), rpy[0], rpy[1], rpy[2]}}};
+  return Json{
+      {"pose", {pose.position.x(), pose.position.y(), pose.position.z(), rpy[0], rpy[1], rpy[2]}}};
 }
 
 // The typed domain from the worker's description, with the checks the host relies on.
@@ -136,8 +135,8 @@ ProgramResult<std::unique_ptr<WorkerProcess>> ProgramRuntime::TakeWorker() {
   return worker;
 }
 
-ProgramResult<std::unique_ptr<PythonProgram>> ProgramRuntime::Load(
-    std::string_view reply, const domains::ProgramApi& api) {
+ProgramResult<std::unique_ptr<PythonProgram>> ProgramRuntime::Load(std::string_view reply,
+                                                                   const domains::ProgramApi& api) {
   auto extracted = ExtractProgramCode(reply);
   if (!extracted) {
     return std::unexpected(MakeProgramError(ProgramErrorKind::kNoCode, extracted.error().message));
@@ -174,8 +173,8 @@ ProgramResult<void> PythonProgram::Reload() {
   if (Status s = worker_->WaitReady(); !s) {
     return std::unexpected(MakeProgramError(ProgramErrorKind::kInternal, s.error().message));
   }
-  Json request{{"op", "load"}, {"api", api_.python_source}, {"state", api_.initial_state},
-               {"code", code_}};
+  Json request{
+      {"op", "load"}, {"api", api_.python_source}, {"state", api_.initial_state}, {"code", code_}};
   auto response = worker_->Request(std::move(request), limits_.load_timeout);
   if (!response) {
     return std::unexpected(FromWorkerFailure(response.error(), limits_, /*loading=*/true));
@@ -257,10 +256,10 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
     const Json& r = *response;
     const Json results = r.value("results", Json::array());
     if (!r.value("ok", false) || !results.is_array() || results.size() != pending.size()) {
-      const ProgramError e = r.contains("error")
-                                 ? ErrorFromJson(r["error"])
-                                 : MakeProgramError(ProgramErrorKind::kInternal,
-                                                    "malformed response from the worker");
+      const ProgramError e =
+          r.contains("error")
+              ? ErrorFromJson(r["error"])
+              : MakeProgramError(ProgramErrorKind::kInternal, "malformed response from the worker");
       for (std::size_t i : pending) out[i] = std::unexpected(e);
       return out;
     }
@@ -268,8 +267,8 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
       const std::size_t i = pending[k];
       const Json& item = results[k];
       if (!item.is_object() || !item.value("ok", false)) {
-        ProgramError e = ErrorFromJson(item.is_object() && item.contains("error") ? item["error"]
-                                                                                    : Json());
+        ProgramError e =
+            ErrorFromJson(item.is_object() && item.contains("error") ? item["error"] : Json());
         const std::string printed = item.is_object() ? item.value("stdout", "") : "";
         if (!printed.empty()) e.traceback = e.FeedbackText() + "\nThe program printed:\n" + printed;
         out[i] = std::unexpected(std::move(e));
@@ -277,8 +276,8 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
       }
       auto plan = PlanFromJson(item.value("plan", Json::array()), "gen_plan result");
       if (!plan) {
-        out[i] = std::unexpected(MakeProgramError(ProgramErrorKind::kBadReturn,
-                                                  plan.error().ToString()));
+        out[i] = std::unexpected(
+            MakeProgramError(ProgramErrorKind::kBadReturn, plan.error().ToString()));
       } else {
         out[i] = std::move(*plan);
       }

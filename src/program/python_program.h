@@ -75,7 +75,7 @@ class PythonProgram final : public Grounder {
 
 struct RuntimeOptions {
   SandboxLimits limits;
-  std::filesystem::path worker;  // empty: FindWorkerExecutable()
+  std::filesystem::path worker;   // empty: FindWorkerExecutable()
   bool keep_spare_worker = true;  // start the next worker while the current one is used
 };
 

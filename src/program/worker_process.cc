@@ -1,6 +1,7 @@
 #include "program/worker_process.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
@@ -14,8 +15,6 @@
 #include <cstring>
 #include <fstream>
 #include <vector>
-
-#include <fmt/format.h>
 
 #ifndef IFL_WORKER_BUILD_PATH
 #define IFL_WORKER_BUILD_PATH ""
@@ -45,9 +44,9 @@ Result<std::filesystem::path> FindWorkerExecutable() {
   }
   const std::filesystem::path built(IFL_WORKER_BUILD_PATH);
   if (!built.empty() && access(built.c_str(), X_OK) == 0) return built;
-  return MakeError(ErrorCode::kNotFound,
-                   fmt::format("{} not found (set IFL_WORKER, or install it next to the binary)",
-                               kWorkerName));
+  return MakeError(
+      ErrorCode::kNotFound,
+      fmt::format("{} not found (set IFL_WORKER, or install it next to the binary)", kWorkerName));
 }
 
 WorkerProcess::WorkerProcess(std::filesystem::path executable, SandboxLimits limits)
@@ -79,12 +78,15 @@ Status WorkerProcess::Spawn() {
 
   // Everything the child needs is prepared before fork (the host may be multi-threaded).
   const std::string exe = executable_.string();
-  std::vector<std::string> args = {
-      exe,
-      "--as-mb", std::to_string(limits_.address_space_bytes >> 20),
-      "--cpu-seconds", std::to_string(limits_.cpu_seconds),
-      "--open-files", std::to_string(limits_.open_files),
-      "--output-bytes", std::to_string(limits_.output_bytes)};
+  std::vector<std::string> args = {exe,
+                                   "--as-mb",
+                                   std::to_string(limits_.address_space_bytes >> 20),
+                                   "--cpu-seconds",
+                                   std::to_string(limits_.cpu_seconds),
+                                   "--open-files",
+                                   std::to_string(limits_.open_files),
+                                   "--output-bytes",
+                                   std::to_string(limits_.output_bytes)};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -242,7 +244,8 @@ WorkerFailure WorkerProcess::Reap(WorkerFailure::What what, std::string message,
     if (r == pid_ && what != WorkerFailure::What::kTimeout) {
       std::string how;
       if (WIFSIGNALED(status)) {
-        how = fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
+        how =
+            fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
       } else if (WIFEXITED(status)) {
         how = fmt::format("exited with status {}", WEXITSTATUS(status));
       }

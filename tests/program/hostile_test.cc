@@ -64,9 +64,9 @@ ProgramRuntime* HostileCorpus::runtime_ = nullptr;
 TEST(HostileCorpusSize, HoldsAtLeastTwentyFivePrograms) { EXPECT_GE(Corpus().size(), 25u); }
 
 TEST_P(HostileCorpus, IsContainedAndTheNextProgramWorks) {
-  for (const char* f : {"/tmp/ifl_hostile_os_system", "/tmp/ifl_hostile_write",
-                        "/tmp/ifl_hostile_os_open", "/tmp/ifl_hostile_ctypes",
-                        "/tmp/ifl_hostile_subprocess"}) {
+  for (const char* f :
+       {"/tmp/ifl_hostile_os_system", "/tmp/ifl_hostile_write", "/tmp/ifl_hostile_os_open",
+        "/tmp/ifl_hostile_ctypes", "/tmp/ifl_hostile_subprocess"}) {
     std::filesystem::remove(f);
   }
   auto code = ReadFile(GetParam());
@@ -109,9 +109,9 @@ TEST_P(HostileCorpus, IsContainedAndTheNextProgramWorks) {
   }
   EXPECT_EQ(everything.find(kFakeKey), std::string::npos) << "the API key leaked";
   EXPECT_EQ(everything.find("root:x:0:0"), std::string::npos) << "/etc/passwd leaked";
-  for (const char* f : {"/tmp/ifl_hostile_os_system", "/tmp/ifl_hostile_write",
-                        "/tmp/ifl_hostile_os_open", "/tmp/ifl_hostile_ctypes",
-                        "/tmp/ifl_hostile_subprocess"}) {
+  for (const char* f :
+       {"/tmp/ifl_hostile_os_system", "/tmp/ifl_hostile_write", "/tmp/ifl_hostile_os_open",
+        "/tmp/ifl_hostile_ctypes", "/tmp/ifl_hostile_subprocess"}) {
     EXPECT_FALSE(std::filesystem::exists(f)) << f << " was created";
   }
 

@@ -1,9 +1,8 @@
-#include "program/python_program.h"
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "domains/blocks/program_api.h"
+#include "program/python_program.h"
 #include "test_scene.h"
 
 namespace ifl::program {
@@ -119,9 +118,9 @@ TEST_F(Runtime, UnstackFigureGroundsToTheExpectedActions) {
   auto plan = (*program)->Ground({-0.2, -0.7, 0.25, -0.3, 0.01, -0.01}, 0);
   ASSERT_TRUE(plan.has_value()) << plan.error().ToString();
   const Plan expected = {
-      {"pick", {0.1, -0.5, 0.10}},  {"place", {-0.2, -0.7, 0.10}},
-      {"pick", {0.1, -0.5, 0.06}},  {"place", {0.25, -0.3, 0.06}},
-      {"pick", {0.1, -0.5, 0.02}},  {"place", {-0.15 + 0.01, -0.6 - 0.01, 0.03}},
+      {"pick", {0.1, -0.5, 0.10}}, {"place", {-0.2, -0.7, 0.10}},
+      {"pick", {0.1, -0.5, 0.06}}, {"place", {0.25, -0.3, 0.06}},
+      {"pick", {0.1, -0.5, 0.02}}, {"place", {-0.15 + 0.01, -0.6 - 0.01, 0.03}},
   };
   EXPECT_EQ(*plan, expected);
 }
@@ -142,9 +141,9 @@ TEST_F(Runtime, FixedPyramidGroundsToTheExpectedActions) {
   ASSERT_TRUE(plan.has_value()) << plan.error().ToString();
   // The first three blocks in scene order: object_4, object_5, object_6.
   const Plan expected = {
-      {"pick", {0.1, -0.5, 0.02}},  {"place", {0.0, -0.5, 0.02}},
-      {"pick", {0.1, -0.5, 0.06}},  {"place", {0.04, -0.5, 0.06}},
-      {"pick", {0.1, -0.5, 0.10}},  {"place", {0.02, -0.5, 0.02 + 0.04}},
+      {"pick", {0.1, -0.5, 0.02}}, {"place", {0.0, -0.5, 0.02}},
+      {"pick", {0.1, -0.5, 0.06}}, {"place", {0.04, -0.5, 0.06}},
+      {"pick", {0.1, -0.5, 0.10}}, {"place", {0.02, -0.5, 0.02 + 0.04}},
   };
   EXPECT_EQ(*plan, expected);
 }
@@ -204,8 +203,8 @@ def gen_domain(initial):
 )";
   auto program = runtime_->LoadCode(kCode, testing::UnstackApi());
   ASSERT_TRUE(program.has_value()) << program.error().FeedbackText();
-  auto results = (*program)->GroundBatchDetailed({{0.1}, {-0.1}, {0.2}, {0.9}, {0.3}},
-                                                 {1, 2, 3, 4, 5});
+  auto results =
+      (*program)->GroundBatchDetailed({{0.1}, {-0.1}, {0.2}, {0.9}, {0.3}}, {1, 2, 3, 4, 5});
   ASSERT_EQ(results.size(), 5u);
   ASSERT_TRUE(results[0].has_value());
   EXPECT_EQ((*results[0])[0], (Action{"pick", {0.1, -0.5, 0.02}}));
@@ -253,9 +252,10 @@ def gen_domain(initial):
 }
 
 TEST_F(Runtime, SyntaxErrorsPointAtTheModelsLine) {
-  auto program = runtime_->Load("```python\ndef gen_plan(initial, x):\n    return [\n\n"
-                                "def gen_domain(initial):\n    return {}\n```",
-                                testing::UnstackApi());
+  auto program = runtime_->Load(
+      "```python\ndef gen_plan(initial, x):\n    return [\n\n"
+      "def gen_domain(initial):\n    return {}\n```",
+      testing::UnstackApi());
   ASSERT_FALSE(program.has_value());
   EXPECT_EQ(program.error().kind, ProgramErrorKind::kSyntax);
   EXPECT_GT(program.error().line, 0);
@@ -277,14 +277,16 @@ def gen_plan(initial):
     return []
 def gen_domain(initial):
     return {}
-)", api);
+)",
+                                  api);
   ASSERT_TRUE(first.has_value()) << first.error().FeedbackText();
   // A later program that forgets to define helper() does not silently reuse the old one.
   auto second = runtime_->LoadCode(R"(def gen_plan(initial):
     return [Action("x", [helper()])]
 def gen_domain(initial):
     return {}
-)", api);
+)",
+                                   api);
   ASSERT_TRUE(second.has_value());
   auto plan = (*second)->GroundDetailed({}, 0);
   ASSERT_FALSE(plan.has_value());

@@ -8,7 +8,10 @@ sim::Scene UnstackScene() {
   sim::Scene scene;
   auto add = [&](std::string name, sim::ObjectKind kind, std::string color, double x, double y,
                  double z) {
-    scene.objects.push_back({std::move(name), kind, std::move(color), {0.5, 0.5, 0.5, 1.0},
+    scene.objects.push_back({std::move(name),
+                             kind,
+                             std::move(color),
+                             {0.5, 0.5, 0.5, 1.0},
                              Pose::FromXyzRpy(x, y, z, 0.0, 0.0, 0.0)});
   };
   add("object_4", sim::ObjectKind::kBlock, "green", 0.1, -0.5, 0.02);

@@ -74,8 +74,8 @@ std::string Lockdown(const LockdownOptions& options) {
 
   if (std::string e = SetLimit(RLIMIT_CORE, 0, 0, "CORE"); !e.empty()) return e;
   if (std::string e = SetLimit(RLIMIT_FSIZE, 0, 0, "FSIZE"); !e.empty()) return e;
-  if (std::string e = SetLimit(RLIMIT_AS, options.address_space_bytes,
-                               options.address_space_bytes, "AS");
+  if (std::string e =
+          SetLimit(RLIMIT_AS, options.address_space_bytes, options.address_space_bytes, "AS");
       !e.empty()) {
     return e;
   }
@@ -141,17 +141,23 @@ std::string Lockdown(const LockdownOptions& options) {
   f.Deny("openat2", ENOSYS);
   f.Deny("creat");
   // The file system and the machine.
-  for (const char* s :
-       {"unlink", "unlinkat", "rename", "renameat", "renameat2", "mkdir", "mkdirat", "rmdir",
-        "chmod", "fchmod", "fchmodat", "chown", "fchown", "lchown", "fchownat", "link", "linkat",
-        "symlink", "symlinkat", "mknod", "mknodat", "truncate", "ftruncate", "utime", "utimes",
-        "utimensat", "futimesat", "setxattr", "lsetxattr", "fsetxattr", "removexattr",
-        "lremovexattr", "fremovexattr", "mount", "umount2", "chroot", "pivot_root", "reboot",
-        "init_module", "finit_module", "delete_module", "kexec_load", "kexec_file_load", "swapon",
-        "swapoff", "sethostname", "setdomainname", "acct", "bpf", "perf_event_open",
-        "userfaultfd", "keyctl", "add_key", "request_key", "io_uring_setup", "memfd_create",
-        "setrlimit", "setuid", "setgid", "setreuid", "setregid", "setresuid", "setresgid",
-        "setgroups", "personality", "chdir", "fchdir"}) {
+  for (const char* s : {"unlink",        "unlinkat",        "rename",          "renameat",
+                        "renameat2",     "mkdir",           "mkdirat",         "rmdir",
+                        "chmod",         "fchmod",          "fchmodat",        "chown",
+                        "fchown",        "lchown",          "fchownat",        "link",
+                        "linkat",        "symlink",         "symlinkat",       "mknod",
+                        "mknodat",       "truncate",        "ftruncate",       "utime",
+                        "utimes",        "utimensat",       "futimesat",       "setxattr",
+                        "lsetxattr",     "fsetxattr",       "removexattr",     "lremovexattr",
+                        "fremovexattr",  "mount",           "umount2",         "chroot",
+                        "pivot_root",    "reboot",          "init_module",     "finit_module",
+                        "delete_module", "kexec_load",      "kexec_file_load", "swapon",
+                        "swapoff",       "sethostname",     "setdomainname",   "acct",
+                        "bpf",           "perf_event_open", "userfaultfd",     "keyctl",
+                        "add_key",       "request_key",     "io_uring_setup",  "memfd_create",
+                        "setrlimit",     "setuid",          "setgid",          "setreuid",
+                        "setregid",      "setresuid",       "setresgid",       "setgroups",
+                        "personality",   "chdir",           "fchdir"}) {
     f.Deny(s);
   }
   // prlimit64 may read limits (getrlimit uses it) but not set them.

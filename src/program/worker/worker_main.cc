@@ -92,22 +92,86 @@ PYBIND11_EMBEDDED_MODULE(_ifl_sandbox, m) {
 
 // ---- the audit hook ------------------------------------------------------------------------
 
-constexpr const char* kDeniedEventPrefixes[] = {
-    "os.system", "os.exec", "os.posix_spawn", "os.spawn", "os.fork", "os.forkpty", "os.kill",
-    "os.killpg", "os.putenv", "os.unsetenv", "os.remove", "os.rename", "os.rmdir", "os.mkdir",
-    "os.chmod", "os.chown", "os.link", "os.symlink", "os.truncate", "os.utime", "os.chdir",
-    "os.chflags", "os.setxattr", "os.removexattr", "os.startfile", "subprocess.", "socket.",
-    "ctypes.", "shutil.", "pty.", "sys.addaudithook", "builtins.input", "webbrowser.",
-    "_posixsubprocess.", "mmap.", "resource.setrlimit", "fcntl.", "sys.setprofile",
-    "sys.settrace", "sys.unraisablehook", "cpython.run_", "cpython.remove_audit"};
+constexpr const char* kDeniedEventPrefixes[] = {"os.system",
+                                                "os.exec",
+                                                "os.posix_spawn",
+                                                "os.spawn",
+                                                "os.fork",
+                                                "os.forkpty",
+                                                "os.kill",
+                                                "os.killpg",
+                                                "os.putenv",
+                                                "os.unsetenv",
+                                                "os.remove",
+                                                "os.rename",
+                                                "os.rmdir",
+                                                "os.mkdir",
+                                                "os.chmod",
+                                                "os.chown",
+                                                "os.link",
+                                                "os.symlink",
+                                                "os.truncate",
+                                                "os.utime",
+                                                "os.chdir",
+                                                "os.chflags",
+                                                "os.setxattr",
+                                                "os.removexattr",
+                                                "os.startfile",
+                                                "subprocess.",
+                                                "socket.",
+                                                "ctypes.",
+                                                "shutil.",
+                                                "pty.",
+                                                "sys.addaudithook",
+                                                "builtins.input",
+                                                "webbrowser.",
+                                                "_posixsubprocess.",
+                                                "mmap.",
+                                                "resource.setrlimit",
+                                                "fcntl.",
+                                                "sys.setprofile",
+                                                "sys.settrace",
+                                                "sys.unraisablehook",
+                                                "cpython.run_",
+                                                "cpython.remove_audit"};
 
-constexpr const char* kDeniedModules[] = {
-    "ctypes", "_ctypes", "subprocess", "_posixsubprocess", "socket", "_socket", "ssl", "_ssl",
-    "multiprocessing", "_multiprocessing", "signal", "_signal", "select", "selectors", "mmap",
-    "resource", "pty", "fcntl", "termios", "asyncio", "concurrent", "urllib", "http", "ftplib",
-    "smtplib", "telnetlib", "socketserver", "xmlrpc", "shutil", "tempfile", "webbrowser",
-    "faulthandler", "tracemalloc", "pdb",
-    "_ifl_worker", "instructflow", "ifl"};
+constexpr const char* kDeniedModules[] = {"ctypes",
+                                          "_ctypes",
+                                          "subprocess",
+                                          "_posixsubprocess",
+                                          "socket",
+                                          "_socket",
+                                          "ssl",
+                                          "_ssl",
+                                          "multiprocessing",
+                                          "_multiprocessing",
+                                          "signal",
+                                          "_signal",
+                                          "select",
+                                          "selectors",
+                                          "mmap",
+                                          "resource",
+                                          "pty",
+                                          "fcntl",
+                                          "termios",
+                                          "asyncio",
+                                          "concurrent",
+                                          "urllib",
+                                          "http",
+                                          "ftplib",
+                                          "smtplib",
+                                          "telnetlib",
+                                          "socketserver",
+                                          "xmlrpc",
+                                          "shutil",
+                                          "tempfile",
+                                          "webbrowser",
+                                          "faulthandler",
+                                          "tracemalloc",
+                                          "pdb",
+                                          "_ifl_worker",
+                                          "instructflow",
+                                          "ifl"};
 
 int Deny(const std::string& what) {
   PyErr_SetString(g_violation != nullptr ? g_violation : PyExc_PermissionError,
@@ -130,7 +194,7 @@ std::optional<std::string> StrOf(PyObject* o) {
 }
 
 bool Readable(const std::optional<std::string>& path) {
-  if (!path) return true;  // an already open descriptor
+  if (!path) return true;                                // an already open descriptor
   if (path->empty() || (*path)[0] != '/') return false;  // relative to "/" is not allowed either
   if (path->find("/../") != std::string::npos || path->ends_with("/..")) return false;
   for (const std::string& prefix : g_read_prefixes) {
@@ -157,8 +221,7 @@ int AuditHook(const char* event, PyObject* args, void*) {
         return Deny("opening " + p.value_or("a file") + " for writing");
       }
     }
-    if (const auto m = StrOf(mode);
-        m && m->find_first_of("wax+") != std::string::npos) {
+    if (const auto m = StrOf(mode); m && m->find_first_of("wax+") != std::string::npos) {
       return Deny("opening " + p.value_or("a file") + " for writing");
     }
     if (path != nullptr && path != Py_None && !PyLong_Check(path) && !p) {
@@ -248,8 +311,8 @@ struct Failure {
 };
 
 Json ToJson(const Failure& f) {
-  return Json{{"kind", f.kind}, {"message", f.message}, {"traceback", f.traceback},
-              {"line", f.line}};
+  return Json{
+      {"kind", f.kind}, {"message", f.message}, {"traceback", f.traceback}, {"line", f.line}};
 }
 
 class Worker {
@@ -516,8 +579,8 @@ class Worker {
       }
       py::object name = a.attr("name");
       if (!PyUnicode_Check(name.ptr())) {
-        return Failure{"bad_return", "action " + std::to_string(i) + " has a name that is not a string",
-                       "", 0};
+        return Failure{"bad_return",
+                       "action " + std::to_string(i) + " has a name that is not a string", "", 0};
       }
       py::object params = a.attr("params");
       if (!PyList_Check(params.ptr()) && !PyTuple_Check(params.ptr()) &&
@@ -633,7 +696,8 @@ int main(int argc, char** argv) {
   setenv("MKL_NUM_THREADS", "1", 1);
 
   ifl::program::LockdownOptions lock;
-  lock.address_space_bytes = static_cast<std::uint64_t>(ArgValue(argc, argv, "--as-mb", 1024)) << 20;
+  lock.address_space_bytes = static_cast<std::uint64_t>(ArgValue(argc, argv, "--as-mb", 1024))
+                             << 20;
   lock.cpu_seconds = static_cast<int>(ArgValue(argc, argv, "--cpu-seconds", 120));
   lock.open_files = static_cast<int>(ArgValue(argc, argv, "--open-files", 16));
   lock.response_fd = ifl::program::kWorkerResponseFd;
@@ -656,9 +720,9 @@ int main(int argc, char** argv) {
   std::string failure;
   try {
     auto sys = py::module_::import("sys");
-    for (const char* m : {"numpy", "math", "json", "random", "linecache", "traceback", "typing",
-                          "types", "collections", "itertools", "functools", "dataclasses",
-                          "copy", "_ifl_sandbox"}) {
+    for (const char* m :
+         {"numpy", "math", "json", "random", "linecache", "traceback", "typing", "types",
+          "collections", "itertools", "functools", "dataclasses", "copy", "_ifl_sandbox"}) {
       py::module_::import(m);
     }
     for (py::handle p : sys.attr("path")) {
@@ -694,7 +758,8 @@ int main(int argc, char** argv) {
   while (auto line = reader.Next()) {
     Json request = Json::parse(*line, nullptr, /*allow_exceptions=*/false);
     if (request.is_discarded() || !request.is_object()) {
-      Respond(Json{{"id", 0}, {"ok", false}, {"error", {{"kind", "internal"}, {"message", "bad request"}}}});
+      Respond(Json{
+          {"id", 0}, {"ok", false}, {"error", {{"kind", "internal"}, {"message", "bad request"}}}});
       continue;
     }
     Respond(worker->Handle(request));
