@@ -1,0 +1,141 @@
+#include "llm/exchange_provider.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <thread>
+
+namespace ifl::llm {
+namespace {
+
+// Reads `path` once it exists and its size and mtime have held still for one poll, so an
+// editor or agent writing it in pieces is not read half way.
+Result<std::string> ReadWhenStable(const std::filesystem::path& path,
+                                   std::chrono::milliseconds poll) {
+  std::error_code ec;
+  auto size = std::filesystem::file_size(path, ec);
+  auto mtime = std::filesystem::last_write_time(path, ec);
+  for (;;) {
+    std::this_thread::sleep_for(poll);
+    const auto size2 = std::filesystem::file_size(path, ec);
+    const auto mtime2 = std::filesystem::last_write_time(path, ec);
+    if (ec) return MakeError(ErrorCode::kIo, "response file vanished", path.string());
+    if (size2 == size && mtime2 == mtime) break;
+    size = size2, mtime = mtime2;
+  }
+  return ReadFile(path);
+}
+
+}  // namespace
+
+std::string ExchangeProvider::Stem(int n) { return fmt::format("{:04d}", n); }
+
+Result<std::unique_ptr<ExchangeProvider>> ExchangeProvider::Open(const std::filesystem::path& dir,
+                                                                 ExchangeOptions options) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    return MakeError(ErrorCode::kIo, "cannot create the exchange directory: " + ec.message(),
+                     dir.string());
+  }
+  int highest = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 5 && name[4] == '.' && std::isdigit(static_cast<unsigned char>(name[0]))) {
+      try {
+        highest = std::max(highest, std::stoi(name.substr(0, 4)));
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  return std::unique_ptr<ExchangeProvider>(
+      new ExchangeProvider(dir, std::move(options), highest + 1));
+}
+
+std::string RenderPromptMarkdown(int number, const std::vector<Message>& messages,
+                                 const ChatOptions& options, std::string_view response_file) {
+  std::string out = fmt::format("# Request {}\n\n", ExchangeProvider::Stem(number));
+  out += fmt::format(
+      "You are the model. Answer the last message and write your answer, and nothing else, "
+      "to `{}` in this directory (write a temporary file, then rename it).\n\n",
+      response_file);
+  if (!options.role.empty()) out += fmt::format("- agent role: {}\n", options.role);
+  if (!options.episode.empty()) out += fmt::format("- episode: {}\n", options.episode);
+  out += fmt::format("- temperature: {}\n", options.temperature);
+  if (options.max_tokens) out += fmt::format("- max tokens: {}\n", *options.max_tokens);
+  for (std::size_t i = 0; i < messages.size(); ++i) {
+    const Message& m = messages[i];
+    out += fmt::format("\n## Message {} ({})\n\n", i, ToString(m.role));
+    // A fence longer than any backtick run inside keeps the text verbatim.
+    std::size_t run = 0, longest = 0;
+    for (char c : m.text) {
+      run = c == '`' ? run + 1 : 0;
+      longest = std::max(longest, run);
+    }
+    const std::string fence(std::max<std::size_t>(3, longest + 1), '`');
+    out += fence + "text\n" + m.text + (m.text.ends_with('\n') ? "" : "\n") + fence + "\n";
+    for (std::size_t k = 0; k < m.images.size(); ++k) {
+      out += fmt::format(
+          "\n(image {}: {}, {} base64 characters, in the request JSON at "
+          "messages[{}].images[{}])\n",
+          k, m.images[k].mime_type, m.images[k].base64.size(), i, k);
+    }
+  }
+  return out;
+}
+
+Result<ChatResponse> ExchangeProvider::Chat(const std::vector<Message>& messages,
+                                            const ChatOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  int number;
+  {
+    std::lock_guard lock(mutex_);
+    number = next_++;
+  }
+  const std::string stem = Stem(number);
+  const auto response_path = dir_ / (stem + ".response.md");
+  const auto error_path = dir_ / (stem + ".error.md");
+  Json request = RequestToJson(options_.model, messages, options);
+  request["id"] = stem;
+  request["response_file"] = response_path.filename().string();
+  if (!options.role.empty()) request["role"] = options.role;
+  if (!options.episode.empty()) request["episode"] = options.episode;
+  // The prompt first, the request last: request.json appearing means both are complete.
+  IFL_TRY(WriteFileAtomic(
+      dir_ / (stem + ".prompt.md"),
+      RenderPromptMarkdown(number, messages, options, response_path.filename().string())));
+  IFL_TRY(WriteFileAtomic(dir_ / (stem + ".request.json"), request.dump(2) + "\n"));
+  const auto deadline = start + options_.timeout;
+  for (;;) {
+    std::error_code ec;
+    if (std::filesystem::exists(response_path, ec)) {
+      IFL_ASSIGN_OR_RETURN(auto text, ReadWhenStable(response_path, options_.poll_interval));
+      if (text.ends_with("\r\n")) {
+        text.resize(text.size() - 2);
+      } else if (text.ends_with('\n')) {
+        text.pop_back();
+      }
+      ChatResponse response;
+      response.text = std::move(text);
+      response.model = options_.model;
+      response.finish_reason = "stop";
+      response.latency_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      return response;
+    }
+    if (std::filesystem::exists(error_path, ec)) {
+      IFL_ASSIGN_OR_RETURN(auto text, ReadWhenStable(error_path, options_.poll_interval));
+      return MakeError(ErrorCode::kRejected, "the exchange answered with an error: " + text,
+                       error_path.string());
+    }
+    if (std::chrono::steady_clock::now() >= deadline) {
+      return MakeError(ErrorCode::kTimeout,
+                       fmt::format("no answer within {} ms (waited for {})",
+                                   options_.timeout.count(), response_path.string()));
+    }
+    std::this_thread::sleep_for(options_.poll_interval);
+  }
+}
+
+}  // namespace ifl::llm

@@ -1,0 +1,50 @@
+// ExchangeProvider (`exchange:DIR`): a human or an external agent plays the model through
+// files. Each call writes NNNN.request.json and a readable NNNN.prompt.md, then waits for
+// NNNN.response.md (or NNNN.error.md) up to a timeout. Protocol: docs/llm-exchange.md.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+
+#include "llm/provider.h"
+
+namespace ifl::llm {
+
+struct ExchangeOptions {
+  std::chrono::milliseconds timeout{std::chrono::hours(1)};
+  std::chrono::milliseconds poll_interval{200};
+  std::string model = "exchange";  // the name recorded for its answers
+};
+
+class ExchangeProvider final : public Provider {
+ public:
+  // Creates DIR if needed. Numbering continues after the highest NNNN already there, so a
+  // second session never overwrites the first one's files.
+  static Result<std::unique_ptr<ExchangeProvider>> Open(const std::filesystem::path& dir,
+                                                        ExchangeOptions options = {});
+
+  Result<ChatResponse> Chat(const std::vector<Message>& messages,
+                            const ChatOptions& options) override;
+  std::string Model() const override { return options_.model; }
+  std::string Describe() const override { return "exchange:" + dir_.string(); }
+
+  // File stem of request number n ("0007").
+  static std::string Stem(int n);
+
+ private:
+  ExchangeProvider(std::filesystem::path dir, ExchangeOptions options, int next)
+      : dir_(std::move(dir)), options_(std::move(options)), next_(next) {}
+
+  std::filesystem::path dir_;
+  ExchangeOptions options_;
+  std::mutex mutex_;
+  int next_;
+};
+
+// The readable prompt file written for a request.
+std::string RenderPromptMarkdown(int number, const std::vector<Message>& messages,
+                                 const ChatOptions& options, std::string_view response_file);
+
+}  // namespace ifl::llm

@@ -1,0 +1,11 @@
+// SHA-256 (FIPS 180-4) of a byte string as 64 lowercase hex digits: the cache key hash.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace ifl::llm {
+
+std::string Sha256Hex(std::string_view data);
+
+}  // namespace ifl::llm
