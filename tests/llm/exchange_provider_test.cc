@@ -1,0 +1,139 @@
+// exchange:DIR round trips with a helper thread playing the model, the error file, the
+// timeout and numbering across sessions; and command:CMD.
+#include "llm/exchange_provider.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <thread>
+
+#include "llm/command_provider.h"
+#include "test_util.h"
+
+namespace ifl::llm {
+namespace {
+
+using testing::FreshDir;
+using ::testing::HasSubstr;
+
+ExchangeOptions Fast() {
+  ExchangeOptions options;
+  options.poll_interval = std::chrono::milliseconds(5);
+  options.timeout = std::chrono::seconds(30);
+  return options;
+}
+
+// Waits for `path` to appear (the helper's side of the protocol).
+bool WaitFor(const std::filesystem::path& path) {
+  for (int i = 0; i < 6000 && !std::filesystem::exists(path); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return std::filesystem::exists(path);
+}
+
+TEST(ExchangeProvider, RoundTripWithAHelperThreadAnswering) {
+  const auto dir = FreshDir("exchange");
+  auto provider = ExchangeProvider::Open(dir, Fast());
+  ASSERT_TRUE(provider.has_value()) << provider.error().ToString();
+  Json seen_request;
+  std::string seen_prompt;
+  std::thread agent([&] {
+    for (int n = 1; n <= 2; ++n) {
+      const std::string stem = ExchangeProvider::Stem(n);
+      ASSERT_TRUE(WaitFor(dir / (stem + ".request.json")));
+      auto request = ReadJsonFile(dir / (stem + ".request.json"));
+      ASSERT_TRUE(request.has_value());
+      if (n == 1) {
+        seen_request = *request;
+        seen_prompt = *ReadFile(dir / (stem + ".prompt.md"));
+      }
+      const std::string last = (*request)["messages"].back()["content"];
+      std::ofstream(dir / (stem + ".response.md.tmp")) << "answer to " << last << "\n";
+      std::filesystem::rename(dir / (stem + ".response.md.tmp"), dir / (stem + ".response.md"));
+    }
+  });
+  ChatOptions options;
+  options.role = "planner";
+  options.episode = "blocks/1";
+  auto a =
+      (*provider)->Chat({Message::System("Be brief."), Message::User("first ```x```")}, options);
+  auto b = (*provider)->Chat({Message::User("second")}, {});
+  agent.join();
+  ASSERT_TRUE(a.has_value()) << a.error().ToString();
+  ASSERT_TRUE(b.has_value()) << b.error().ToString();
+  EXPECT_EQ(a->text, "answer to first ```x```");  // one trailing newline dropped
+  EXPECT_EQ(b->text, "answer to second");
+  EXPECT_EQ(a->finish_reason, "stop");
+  EXPECT_EQ(seen_request["id"], "0001");
+  EXPECT_EQ(seen_request["role"], "planner");
+  EXPECT_EQ(seen_request["response_file"], "0001.response.md");
+  EXPECT_EQ(seen_request["messages"][0]["role"], "system");
+  EXPECT_THAT(seen_prompt, HasSubstr("## Message 0 (system)"));
+  EXPECT_THAT(seen_prompt, HasSubstr("Be brief."));
+  EXPECT_THAT(seen_prompt, HasSubstr("````text\nfirst ```x```\n````"));  // longer fence
+  EXPECT_THAT(seen_prompt, HasSubstr("0001.response.md"));
+}
+
+TEST(ExchangeProvider, ErrorFileFailsTheCallAndTimeoutIsReported) {
+  const auto dir = FreshDir("exchange");
+  auto options = Fast();
+  auto provider = ExchangeProvider::Open(dir, options);
+  ASSERT_TRUE(provider.has_value());
+  std::thread agent([&] {
+    ASSERT_TRUE(WaitFor(dir / "0001.request.json"));
+    std::ofstream(dir / "0001.error.md") << "I cannot plan this.";
+  });
+  auto refused = (*provider)->Chat({Message::User("impossible")}, {});
+  agent.join();
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_EQ(refused.error().code, ErrorCode::kRejected);
+  EXPECT_THAT(refused.error().message, HasSubstr("I cannot plan this."));
+
+  options.timeout = std::chrono::milliseconds(30);
+  auto impatient = ExchangeProvider::Open(dir, options);
+  ASSERT_TRUE(impatient.has_value());
+  auto late = (*impatient)->Chat({Message::User("anyone?")}, {});
+  ASSERT_FALSE(late.has_value());
+  EXPECT_EQ(late.error().code, ErrorCode::kTimeout);
+  // Numbering continued after the first session's 0001.
+  EXPECT_THAT(late.error().message, HasSubstr("0002.response.md"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "0002.request.json"));
+}
+
+TEST(CommandProvider, PipesTheRequestJsonAndReadsStdout) {
+  // The command echoes the last message's content back, computed from the JSON on stdin.
+  CommandProvider provider(
+      "python3 -c 'import json,sys; r=json.load(sys.stdin); "
+      "sys.stdout.write(r[\"model\"]+\"|\"+r[\"role\"]+\"|\"+r[\"messages\"][-1][\"content\"])'");
+  ChatOptions options;
+  options.role = "codegen";
+  auto r = provider.Chat({Message::User("line1\nline2 \"quoted\"")}, options);
+  ASSERT_TRUE(r.has_value()) << r.error().ToString();
+  EXPECT_EQ(r->text, "command|codegen|line1\nline2 \"quoted\"");
+}
+
+TEST(CommandProvider, FailureShowsStderrAndTimeoutKills) {
+  CommandProvider failing("cat >/dev/null; echo 'no model loaded' >&2; exit 3");
+  auto r = failing.Chat({Message::User("x")}, {});
+  ASSERT_FALSE(r.has_value());
+  EXPECT_THAT(r.error().message, HasSubstr("exit status 3"));
+  EXPECT_THAT(r.error().message, HasSubstr("no model loaded"));
+
+  CommandOptions options;
+  options.timeout = std::chrono::milliseconds(100);
+  CommandProvider slow("sleep 5", options);
+  auto t = slow.Chat({Message::User(std::string(1 << 20, 'x'))}, {});  // stdin never read
+  ASSERT_FALSE(t.has_value());
+  EXPECT_EQ(t.error().code, ErrorCode::kTimeout);
+}
+
+TEST(CommandProvider, ACommandThatIgnoresStdinStillAnswers) {
+  CommandProvider provider("printf 'fixed answer'");
+  auto r = provider.Chat({Message::User(std::string(1 << 20, 'y'))}, {});
+  ASSERT_TRUE(r.has_value()) << r.error().ToString();
+  EXPECT_EQ(r->text, "fixed answer");
+}
+
+}  // namespace
+}  // namespace ifl::llm
