@@ -123,7 +123,10 @@ Result<ChatResponse> CommandProvider::Chat(const std::vector<Message>& messages,
       }
     }
   }
-  if (timed_out) ::kill(-pid, SIGKILL);
+  if (timed_out) {
+    ::kill(-pid, SIGKILL);
+    ::kill(pid, SIGKILL);
+  }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
