@@ -1,4 +1,4 @@
-add_executable(instructflow main.cc commands.cc)
+add_executable(instructflow main.cc commands.cc command_llm.cc)
 target_include_directories(instructflow PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(instructflow PRIVATE ifl_build_flags CLI11::CLI11 spdlog::spdlog)
 # The CLI sits on top: it may use every module that exists.

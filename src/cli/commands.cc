@@ -8,9 +8,10 @@ namespace ifl::cli {
 
 // Command factories, one per file (command_<name>.cc).
 // (none yet: the foundation issue adds `scene` and `check`)
+Command LlmCommand();  // command_llm.cc
 
 const std::vector<Command>& Commands() {
-  static const std::vector<Command> commands = {};
+  static const std::vector<Command> commands = {LlmCommand()};
   return commands;
 }
 
