@@ -7,11 +7,16 @@
 namespace ifl::cli {
 
 // Command factories, one per file (command_<name>.cc).
-Command SceneCommand();
-Command CheckCommand();
+Command SceneCommand();  // command_scene.cc
+Command CheckCommand();  // command_check.cc
+Command LlmCommand();    // command_llm.cc
 
 const std::vector<Command>& Commands() {
-  static const std::vector<Command> commands = {SceneCommand(), CheckCommand()};
+  static const std::vector<Command> commands = {
+      SceneCommand(),
+      CheckCommand(),
+      LlmCommand(),
+  };
   return commands;
 }
 
