@@ -1,6 +1,8 @@
 // `instructflow check`: steps a plan through the task's twin, printing every violation of
-// every step, then executes it with full physics and prints the goal check.
+// every step, then executes it (blocks: full physics; drawing: the lines replayed on the
+// canvas) and prints the goal check. Works on every task of the catalog.
 //   instructflow check --task pyramid --seed 1 --plan plan.json [--noise 0.005]
+//   instructflow check --task star --seed 1 --plan lines.json [--embodied]
 // Exit code: 0 when the plan is feasible in the twin and execution meets the goal, 1 when
 // either fails, 2 on bad input.
 #include <fmt/core.h>
@@ -9,8 +11,7 @@
 #include "cli/scene_source.h"
 #include "core/action.h"
 #include "core/json.h"
-#include "core/rng.h"
-#include "sim/twin.h"
+#include "domains/task_instance.h"
 
 namespace ifl::cli {
 
@@ -20,6 +21,7 @@ struct CheckArgs {
   SceneSource source;
   std::string plan_file;
   double noise = 0.0;
+  bool embodied = false;
 };
 
 CheckArgs& Args() {
@@ -35,30 +37,24 @@ Result<Plan> LoadPlan(const std::string& path) {
 
 int Run() {
   const CheckArgs& args = Args();
-  auto task = args.source.ResolveTask(/*require_task=*/true);
-  if (!task) return Fail(task.error().ToString());
-  const domains::Task& t = **task;
-  auto scene = args.source.Resolve(&t);
-  if (!scene) return Fail(scene.error().ToString());
+  auto instance = args.source.ResolveInstance(domains::InstanceOptions{.embodied = args.embodied});
+  if (!instance) return Fail(instance.error().ToString());
+  const domains::TaskInstance& task = **instance;
+  const domains::TaskInfo& info = task.info();
   auto plan = LoadPlan(args.plan_file);
   if (!plan) return Fail(plan.error().ToString());
-  if (t.validate_plan) {
-    if (auto ok = t.validate_plan(*plan, args.plan_file); !ok) return Fail(ok.error().ToString());
-  }
-  if (int(plan->size()) > t.budget.max_env_steps) {
+  if (auto ok = task.ValidatePlan(*plan, args.plan_file); !ok) return Fail(ok.error().ToString());
+  if (int(plan->size()) > info.budget.max_env_steps) {
     return Fail(fmt::format("{}: the plan has {} actions; task {} executes at most {}",
-                            args.plan_file, plan->size(), t.name, t.budget.max_env_steps));
+                            args.plan_file, plan->size(), info.name, info.budget.max_env_steps));
   }
-  auto model = sim::TwinModel::Build(*scene, t.twin_options);
-  if (!model) return Fail(model.error().ToString());
 
   // Planning check: every step in the twin, every violation printed.
-  sim::Twin twin(*model);
-  twin.Reset();
+  std::unique_ptr<sim::PlanSimulator> twin = task.MakeSimulator();
   int violations = 0;
   for (std::size_t i = 0; i < plan->size(); ++i) {
     const Action& a = (*plan)[i];
-    for (const Violation& v : twin.Step(a, int(i))) {
+    for (const Violation& v : twin->Step(a, int(i))) {
       fmt::print("Step {}, Action {}, Violation: {}\n", i, a.name, v.message);
       ++violations;
     }
@@ -66,19 +62,18 @@ int Run() {
   fmt::print("Twin: {} violation{} in {} step{}\n", violations, violations == 1 ? "" : "s",
              plan->size(), plan->size() == 1 ? "" : "s");
 
-  // Execution: full physics, optional seeded noise on place poses.
-  Rng rng = Rng::Derive({args.source.seed, 0x65786563 /* "exec" */});
-  const sim::ExecutionResult run =
-      sim::Execute(**model, *plan, sim::ExecutionOptions{.place_noise_stddev = args.noise}, rng);
-  int exec_violations = 0;
-  for (std::size_t i = 0; i < run.step_violations.size(); ++i) {
-    for (const Violation& v : run.step_violations[i]) {
+  // Execution: blocks run full physics with optional seeded noise on place poses; drawing
+  // replays the lines on the canvas.
+  auto run = task.Execute(*plan, domains::ExecutionRequest{.place_noise_stddev = args.noise,
+                                                           .seed = args.source.seed});
+  if (!run) return Fail(run.error().ToString());
+  for (std::size_t i = 0; i < run->step_violations.size(); ++i) {
+    for (const Violation& v : run->step_violations[i]) {
       fmt::print("Execution step {}, Action {}, Violation: {}\n", i, (*plan)[i].name, v.message);
-      ++exec_violations;
     }
   }
-  const domains::GoalResult goal = t.check(*scene, run.final_state);
-  fmt::print("Goal ({}): {}: {}\n", t.name, goal.met ? "met" : "not met", goal.reason);
+  const domains::GoalResult& goal = run->goal;
+  fmt::print("Goal ({}): {}: {}\n", info.name, goal.met ? "met" : "not met", goal.reason);
   if (violations > 0) {
     fmt::print("Verdict: infeasible: {} twin violation{}\n", violations,
                violations == 1 ? "" : "s");
@@ -98,11 +93,14 @@ Command CheckCommand() {
             Args().source.AddOptions(*c);
             c->add_option(
                  "--plan", Args().plan_file,
-                 "JSON list of actions: [{\"name\": \"pick\", \"params\": [x, y, z]}, ...]")
+                 "JSON list of actions: [{\"name\": \"pick\", \"params\": [x, y, z]}, ...] or "
+                 "{\"plan\": [...]}")
                 ->required();
             c->add_option("--noise", Args().noise,
-                          "std. dev. (m) of Gaussian noise on executed place x, y")
+                          "std. dev. (m) of Gaussian noise on executed place x, y (blocks)")
                 ->capture_default_str();
+            c->add_flag("--embodied", Args().embodied,
+                        "drawing: check in the embodied twin (UR5e reachability of the pen)");
           },
           Run};
 }

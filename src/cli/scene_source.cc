@@ -4,13 +4,14 @@
 #include <fmt/ranges.h>
 
 #include "domains/scene_json.h"
+#include "domains/task_catalog.h"
 #include "domains/task_registry.h"
 
 namespace ifl::cli {
 
 void SceneSource::AddOptions(CLI::App& command) {
   command.add_option("--task", task,
-                     fmt::format("task name ({})", fmt::join(domains::TaskNames(), ", ")));
+                     fmt::format("task name ({})", fmt::join(domains::CatalogNames(), ", ")));
   command.add_option("--seed", seed, "episode seed of the generated scene")->capture_default_str();
   command.add_option("--scene", scene_file, "load the scene from this JSON file instead");
 }
@@ -20,9 +21,23 @@ Result<const domains::Task*> SceneSource::ResolveTask(bool require_task) const {
     if (!require_task) return nullptr;
     return MakeError(
         ErrorCode::kInvalidArgument,
-        fmt::format("--task is required (valid tasks: {})", fmt::join(domains::TaskNames(), ", ")));
+        fmt::format("--task is required (valid tasks: {})", fmt::join(domains::CatalogNames(), ", ")));
   }
-  return domains::LookupTask(task);
+  IFL_TRY(domains::LookupEntry(task));
+  if (const domains::Task* t = domains::FindTask(task)) return t;
+  return MakeError(ErrorCode::kInvalidArgument,
+                   fmt::format("task {} is not a tabletop task (it has no sim::Scene)", task));
+}
+
+Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ResolveInstance(
+    const domains::InstanceOptions& options) const {
+  if (task.empty()) {
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        fmt::format("--task is required (valid tasks: {})", fmt::join(domains::CatalogNames(), ", ")));
+  }
+  if (!scene_file.empty()) return domains::LoadInstance(task, scene_file, options);
+  return domains::MakeInstance(task, seed, options);
 }
 
 Result<sim::Scene> SceneSource::Resolve(const domains::Task* t) const {
@@ -31,7 +46,7 @@ Result<sim::Scene> SceneSource::Resolve(const domains::Task* t) const {
     return MakeError(ErrorCode::kInvalidArgument,
                      fmt::format("give --task NAME (with --seed N) or --scene FILE (valid tasks: "
                                  "{})",
-                                 fmt::join(domains::TaskNames(), ", ")));
+                                 fmt::join(domains::CatalogNames(), ", ")));
   }
   auto scene = t->SceneForSeed(seed);
   if (!scene) return std::unexpected(scene.error().WithContext(fmt::format("task {}", t->name)));

@@ -5,10 +5,12 @@
 include(IflEmbedText)
 ifl_embed_text(prelude_cc program_api.py ifl::domains ProgramApiPrelude)
 ifl_embed_text(blocks_api_cc blocks/api.py ifl::blocks ProgramApiSource)
+ifl_embed_text(drawing_api_cc drawing/api.py ifl::drawing ProgramApiSource)
 
 # One source per line so that new domains slot in beside these.
 set(IFL_DOMAINS_SRCS
   task_registry.cc
+  task_catalog.cc
   scene_json.cc
   blocks/colors.cc
   blocks/belief_text.cc
@@ -16,8 +18,10 @@ set(IFL_DOMAINS_SRCS
   blocks/goal_checks.cc
   blocks/blocks_tasks.cc
   blocks/program_api.cc
+  blocks/blocks_instance.cc
   drawing/arrow_check.cc
   drawing/canvas.cc
+  drawing/drawing_instance.cc
   drawing/drawing_task.cc
   drawing/drawing_twin.cc
   drawing/embodied_drawing_twin.cc
@@ -25,12 +29,14 @@ set(IFL_DOMAINS_SRCS
   drawing/geometry.cc
   drawing/letter_check.cc
   drawing/obstacle.cc
+  drawing/program_api.cc
   drawing/scene_generator.cc
   drawing/star_check.cc
   drawing/stroke_graph.cc
   drawing/turtle_state.cc
   ${prelude_cc}
   ${blocks_api_cc}
+  ${drawing_api_cc}
 )
 ifl_add_module(NAME domains
   SRCS ${IFL_DOMAINS_SRCS}

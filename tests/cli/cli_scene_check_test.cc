@@ -1,5 +1,6 @@
 // End-to-end tests of `instructflow scene` and `instructflow check`: the built binary is run
 // as a user would, and its exit code, stdout and stderr are checked.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -12,7 +13,10 @@
 #include <sstream>
 #include <string>
 
+#include "core/json.h"
+
 #include "domains/blocks/belief_text.h"
+#include "domains/task_catalog.h"
 #include "domains/task_registry.h"
 
 namespace ifl {
@@ -170,6 +174,76 @@ TEST(CliCheckTest, BuriedPickReportsTheCoveringBlockAndFails) {
                                "between object_5 object"));
   EXPECT_THAT(r.out, HasSubstr("Goal (unstack): "));
   EXPECT_THAT(r.out, HasSubstr("Verdict: infeasible: 1 twin violation\n"));
+}
+
+
+// Drawing goes through the domain-neutral TaskInstance.
+TEST(CliDrawingTest, SceneTextAndJsonOfAStarScene) {
+  const RunResult r = RunCli("scene --task star --seed 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto instance = domains::MakeInstance("star", 1);
+  ASSERT_TRUE(instance);
+  EXPECT_EQ(r.out, (*instance)->StateText() + "\n");
+  EXPECT_THAT(r.out, StartsWith("TurtleState(obstacles=[Obstacle(name=\"obstacle_0\", x_pos="));
+  // The four drawing tasks share a layout per seed.
+  EXPECT_EQ(RunCli("scene --task enclosed --seed 1").out, r.out);
+  EXPECT_NE(RunCli("scene --task star --seed 2").out, r.out);
+
+  const RunResult json = RunCli("scene --task star --seed 1 --json");
+  ASSERT_EQ(json.code, 0) << json.err;
+  EXPECT_THAT(json.out, HasSubstr("\"domain\": \"drawing\""));
+  const fs::path file = WriteTemp("star_scene.json", json.out);
+  // Loaded with or without --task, it prints the same TurtleState.
+  EXPECT_EQ(RunCli("scene --scene " + file.string()).out, r.out);
+  EXPECT_EQ(RunCli("scene --task star --scene " + file.string()).out, r.out);
+}
+
+TEST(CliDrawingTest, BadDrawingSceneIsLocated) {
+  const fs::path file = WriteTemp(
+      "bad_drawing.json",
+      R"({"domain": "drawing", "obstacles": [{"name": "o", "x_pos": 1, "y_pos": 2, "radius": -1, "color": "red"}]})");
+  ExpectOneLineError(RunCli("check --task star --scene " + file.string() +
+                            " --plan tests/data/plans/star_seed1.json"),
+                     "obstacles[0].radius");
+}
+
+TEST(CliDrawingTest, StarFixtureIsFeasibleAndMeetsTheGoal) {
+  const RunResult r = RunCli("check --task star --seed 1 --plan tests/data/plans/star_seed1.json");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Twin: 0 violations in 5 steps"));
+  EXPECT_THAT(r.out, HasSubstr("Goal (star): met: "));
+  EXPECT_THAT(r.out, HasSubstr("Verdict: feasible, goal met\n"));
+  // The same lines are not an arrow.
+  const RunResult arrow =
+      RunCli("check --task arrow --seed 1 --plan tests/data/plans/star_seed1.json");
+  EXPECT_EQ(arrow.code, 1);
+  EXPECT_THAT(arrow.out, HasSubstr("Goal (arrow): not met: "));
+  EXPECT_THAT(arrow.out, HasSubstr("Verdict: feasible, goal not met\n"));
+}
+
+TEST(CliDrawingTest, LineThroughAnObstacleNamesItAndFails) {
+  auto instance = domains::MakeInstance("star", 1);
+  ASSERT_TRUE(instance);
+  const Json scene = Json::parse((*instance)->SceneJson().dump());
+  const Json& o = scene["obstacles"][0];
+  const double x = o["x_pos"].get<double>();
+  const double y = o["y_pos"].get<double>();
+  const fs::path file = WriteTemp(
+      "through.json", fmt::format(R"([{{"name": "draw_line", "params": [{}, {}, {}, {}]}}])",
+                                  x - 1.0, y, x + 1.0, y));
+  const RunResult r = RunCli("check --task star --seed 1 --plan " + file.string());
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Step 0, Action draw_line, Violation: " +
+                               o["name"].get<std::string>() + "\n"));
+  EXPECT_THAT(r.out, HasSubstr("Verdict: infeasible: 1 twin violation\n"));
+}
+
+TEST(CliDrawingTest, BlocksSkillInADrawingPlanIsAnError) {
+  const fs::path file =
+      WriteTemp("pick_on_canvas.json", R"([{"name": "pick", "params": [0, -0.5, 0.02]}])");
+  const RunResult r = RunCli("check --task letters --seed 1 --plan " + file.string());
+  EXPECT_EQ(r.code, 2);
+  ExpectOneLineError(r, file.string() + "[0]");
 }
 
 }  // namespace
