@@ -159,6 +159,8 @@ TEST_P(CliCheckFixtureTest, HandWrittenPlanIsFeasibleAndMeetsTheGoal) {
 
 INSTANTIATE_TEST_SUITE_P(PaperTasks, CliCheckFixtureTest,
                          ::testing::Values("pyramid", "line", "packing", "unstack"));
+INSTANTIATE_TEST_SUITE_P(DrawingTasks, CliCheckFixtureTest,
+                         ::testing::Values("star", "arrow", "letters", "enclosed"));
 INSTANTIATE_TEST_SUITE_P(HardTasks, CliCheckFixtureTest,
                          ::testing::Values("unstack-deep", "pyramid-6", "tower-4", "packing-tight",
                                            "line-cluttered", "reach-corner"));

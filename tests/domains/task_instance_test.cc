@@ -202,7 +202,8 @@ TEST_P(FixturePlanTest, ExecutingTheFixtureMeetsTheGoal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, FixturePlanTest,
-                         ::testing::Values("star", "pyramid", "line", "packing", "unstack",
+                         ::testing::Values("star", "arrow", "letters", "enclosed", "pyramid", "line",
+                                           "packing", "unstack",
                                            "unstack-deep", "pyramid-6", "tower-4", "packing-tight",
                                            "line-cluttered", "reach-corner"));
 
