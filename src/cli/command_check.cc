@@ -64,8 +64,8 @@ int Run() {
 
   // Execution: blocks run full physics with optional seeded noise on place poses; drawing
   // replays the lines on the canvas.
-  auto run = task.Execute(*plan, domains::ExecutionRequest{.place_noise_stddev = args.noise,
-                                                           .seed = args.source.seed});
+  auto run = task.Execute(
+      *plan, domains::ExecutionRequest{.place_noise_stddev = args.noise, .seed = args.source.seed});
   if (!run) return Fail(run.error().ToString());
   for (std::size_t i = 0; i < run->step_violations.size(); ++i) {
     for (const Violation& v : run->step_violations[i]) {

@@ -74,8 +74,9 @@ Command SceneCommand() {
   return {"scene",
           [](CLI::App& app) {
             CLI::App* c = app.add_subcommand(
-                "scene", "print a task's scene (the model's state text by default, --json for "
-                         "JSON)");
+                "scene",
+                "print a task's scene (the model's state text by default, --json for "
+                "JSON)");
             Args().source.AddOptions(*c);
             c->add_flag("--json", Args().json, "print the scene as JSON");
           },

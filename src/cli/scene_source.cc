@@ -19,9 +19,9 @@ void SceneSource::AddOptions(CLI::App& command) {
 Result<const domains::Task*> SceneSource::ResolveTask(bool require_task) const {
   if (task.empty()) {
     if (!require_task) return nullptr;
-    return MakeError(
-        ErrorCode::kInvalidArgument,
-        fmt::format("--task is required (valid tasks: {})", fmt::join(domains::CatalogNames(), ", ")));
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("--task is required (valid tasks: {})",
+                                 fmt::join(domains::CatalogNames(), ", ")));
   }
   IFL_TRY(domains::LookupEntry(task));
   if (const domains::Task* t = domains::FindTask(task)) return t;
@@ -32,9 +32,9 @@ Result<const domains::Task*> SceneSource::ResolveTask(bool require_task) const {
 Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ResolveInstance(
     const domains::InstanceOptions& options) const {
   if (task.empty()) {
-    return MakeError(
-        ErrorCode::kInvalidArgument,
-        fmt::format("--task is required (valid tasks: {})", fmt::join(domains::CatalogNames(), ", ")));
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("--task is required (valid tasks: {})",
+                                 fmt::join(domains::CatalogNames(), ", ")));
   }
   if (!scene_file.empty()) return domains::LoadInstance(task, scene_file, options);
   return domains::MakeInstance(task, seed, options);

@@ -23,7 +23,8 @@ CatalogEntry TabletopEntry(const Task& task) {
   e.instantiate = [&task](std::uint64_t seed,
                           const InstanceOptions&) -> Result<std::unique_ptr<TaskInstance>> {
     auto scene = task.SceneForSeed(seed);
-    if (!scene) return std::unexpected(scene.error().WithContext(fmt::format("task {}", task.name)));
+    if (!scene)
+      return std::unexpected(scene.error().WithContext(fmt::format("task {}", task.name)));
     return blocks::MakeTabletopInstance(task, std::move(*scene), seed);
   };
   e.load = [&task](const Json& j, std::string_view where,

@@ -22,11 +22,11 @@ struct CatalogEntry {
   TaskInfo info;
   const Task* tabletop = nullptr;  // the registry Task (blocks, YCB); null for drawing
   std::function<Result<std::unique_ptr<TaskInstance>>(std::uint64_t seed,
-                                                       const InstanceOptions& options)>
+                                                      const InstanceOptions& options)>
       instantiate;
   // `where` prefixes located errors (a file name or "scene").
   std::function<Result<std::unique_ptr<TaskInstance>>(const Json& scene, std::string_view where,
-                                                       const InstanceOptions& options)>
+                                                      const InstanceOptions& options)>
       load;
 
   bool InSuite(std::string_view suite) const;

@@ -45,8 +45,8 @@ struct ExecutionRequest {
 
 struct Outcome {
   std::vector<std::vector<Violation>> step_violations;  // one entry per executed action
-  int executed_actions = 0;  // min(plan size, budget.max_env_steps)
-  Json final_state;          // blocks: {"objects": [{"name", "pose"}], "held"}; drawing: ToJson
+  int executed_actions = 0;                             // min(plan size, budget.max_env_steps)
+  Json final_state;  // blocks: {"objects": [{"name", "pose"}], "held"}; drawing: ToJson
   GoalResult goal;
 };
 

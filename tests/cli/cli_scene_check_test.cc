@@ -14,7 +14,6 @@
 #include <string>
 
 #include "core/json.h"
-
 #include "domains/blocks/belief_text.h"
 #include "domains/task_catalog.h"
 #include "domains/task_registry.h"
@@ -178,7 +177,6 @@ TEST(CliCheckTest, BuriedPickReportsTheCoveringBlockAndFails) {
   EXPECT_THAT(r.out, HasSubstr("Verdict: infeasible: 1 twin violation\n"));
 }
 
-
 // Drawing goes through the domain-neutral TaskInstance.
 TEST(CliDrawingTest, SceneTextAndJsonOfAStarScene) {
   const RunResult r = RunCli("scene --task star --seed 1");
@@ -235,8 +233,9 @@ TEST(CliDrawingTest, LineThroughAnObstacleNamesItAndFails) {
                                   x - 1.0, y, x + 1.0, y));
   const RunResult r = RunCli("check --task star --seed 1 --plan " + file.string());
   EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("Step 0, Action draw_line, Violation: " +
-                               o["name"].get<std::string>() + "\n"));
+  EXPECT_THAT(
+      r.out,
+      HasSubstr("Step 0, Action draw_line, Violation: " + o["name"].get<std::string>() + "\n"));
   EXPECT_THAT(r.out, HasSubstr("Verdict: infeasible: 1 twin violation\n"));
 }
 

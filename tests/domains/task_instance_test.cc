@@ -39,10 +39,11 @@ Plan FixturePlan(const std::string& file) {
 }
 
 TEST(TaskCatalogTest, SuitesHoldTheDocumentedTasks) {
-  EXPECT_THAT(Names(*EntriesInSuite("drawing")), ElementsAre("star", "arrow", "letters", "enclosed"));
-  EXPECT_THAT(Names(*EntriesInSuite("paper")),
-              ElementsAre("star", "arrow", "letters", "enclosed", "pyramid", "line", "packing",
-                          "unstack"));
+  EXPECT_THAT(Names(*EntriesInSuite("drawing")),
+              ElementsAre("star", "arrow", "letters", "enclosed"));
+  EXPECT_THAT(
+      Names(*EntriesInSuite("paper")),
+      ElementsAre("star", "arrow", "letters", "enclosed", "pyramid", "line", "packing", "unstack"));
   const auto hard = *EntriesInSuite("hard");
   EXPECT_EQ(hard.size(), 6u);
   for (const CatalogEntry* e : hard) EXPECT_EQ(e->info.domain, "blocks");
@@ -202,9 +203,9 @@ TEST_P(FixturePlanTest, ExecutingTheFixtureMeetsTheGoal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, FixturePlanTest,
-                         ::testing::Values("star", "arrow", "letters", "enclosed", "pyramid", "line",
-                                           "packing", "unstack",
-                                           "unstack-deep", "pyramid-6", "tower-4", "packing-tight",
+                         ::testing::Values("star", "arrow", "letters", "enclosed", "pyramid",
+                                           "line", "packing", "unstack", "unstack-deep",
+                                           "pyramid-6", "tower-4", "packing-tight",
                                            "line-cluttered", "reach-corner"));
 
 TEST(DrawingInstanceTest, ExecutionReplaysLinesAndMeasuresTheTruth) {

@@ -72,7 +72,8 @@ TEST_F(DrawingProgram, StarFixtureLoadsWithATypedDomainAndGroundsToAStar) {
   // The geometry is a pentagram whatever the obstacles: judge the lines alone.
   drawing::DrawingTwin canvas(drawing::TurtleState{});
   canvas.Reset();
-  for (std::size_t i = 0; i < plan->size(); ++i) EXPECT_TRUE(canvas.Step((*plan)[i], int(i)).empty());
+  for (std::size_t i = 0; i < plan->size(); ++i)
+    EXPECT_TRUE(canvas.Step((*plan)[i], int(i)).empty());
   const drawing::GoalCheck star = drawing::CheckGoal(drawing::DrawingGoal::kStar, canvas.state());
   EXPECT_TRUE(star.passed) << star.reason;
   // Four of the lines are not a star.
@@ -82,8 +83,8 @@ TEST_F(DrawingProgram, StarFixtureLoadsWithATypedDomainAndGroundsToAStar) {
 }
 
 TEST_F(DrawingProgram, TheApiHasNoRemoveObstacleAndTheStateIsReadOnly) {
-  const domains::ProgramApi api = drawing::MakeProgramApi(drawing::TurtleState{
-      {{"obstacle_0", 30.0, 40.0, 5.0, "red"}}, {}});
+  const domains::ProgramApi api =
+      drawing::MakeProgramApi(drawing::TurtleState{{{"obstacle_0", 30.0, 40.0, 5.0, "red"}}, {}});
   EXPECT_THAT(api.python_source, Not(HasSubstr("remove_obstacle")));
   EXPECT_THAT(api.python_source, HasSubstr("[0, 100]"));
   constexpr const char* kMutate = R"(

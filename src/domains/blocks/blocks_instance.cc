@@ -57,9 +57,9 @@ class TabletopInstance final : public domains::TaskInstance {
     const int cap = info().budget.max_env_steps;
     const Plan run_plan(plan.begin(), plan.begin() + std::min<std::ptrdiff_t>(plan.size(), cap));
     Rng rng = Rng::Derive({request.seed, 0x65786563 /* "exec" */});
-    const sim::ExecutionResult run = sim::Execute(
-        *model_, run_plan, sim::ExecutionOptions{.place_noise_stddev = request.place_noise_stddev},
-        rng);
+    const sim::ExecutionResult run =
+        sim::Execute(*model_, run_plan,
+                     sim::ExecutionOptions{.place_noise_stddev = request.place_noise_stddev}, rng);
     domains::Outcome out;
     out.step_violations = run.step_violations;
     out.executed_actions = int(run_plan.size());

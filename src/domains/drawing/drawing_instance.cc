@@ -74,8 +74,8 @@ domains::TaskInfo DrawingInfo(DrawingGoal goal) {
   domains::Budget budget{.protocol_samples = kDrawingSampleBudget,
                          .paper_samples = kDrawingSampleBudget,
                          .max_env_steps = kDrawingMaxEnvSteps};
-  return domains::TaskInfo{std::string(info.name), "drawing", {"paper", "drawing"},
-                           std::string(info.goal_text), budget};
+  return domains::TaskInfo{
+      std::string(info.name), "drawing", {"paper", "drawing"}, std::string(info.goal_text), budget};
 }
 
 std::unique_ptr<domains::TaskInstance> MakeDrawingInstance(
