@@ -1,4 +1,4 @@
 ifl_add_module(NAME sim
-  SRCS ur5e.cc twin.cc
+  SRCS ur5e.cc twin.cc scene.cc ycb_objects.cc ply_mesh.cc
   MODULES core
   LIBS mujoco::mujoco)

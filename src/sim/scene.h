@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/pose.h"
@@ -20,7 +21,28 @@ inline constexpr double kTableTopZ = 0.0;
 inline constexpr double kBlockSize = 0.04;   // cube edge
 inline constexpr double kBlockMass = 0.5;    // kg
 
-enum class ObjectKind { kBlock, kBowl };
+// Blocks and bowls (Arrange-Blocks) and the YCB objects of Arrange-YCB (ycb_objects.h).
+enum class ObjectKind {
+  kBlock,
+  kBowl,
+  kBanana,
+  kStrawberry,
+  kPottedMeatCan,
+  kApple,
+  kPear,
+  kPowerDrill,
+};
+
+// True for the YCB categories.
+constexpr bool IsYcb(ObjectKind kind) {
+  return kind != ObjectKind::kBlock && kind != ObjectKind::kBowl;
+}
+
+// The protocol's category name: "block", "bowl", "banana", "strawberry", "potted_meat_can",
+// "apple", "pear", "power_drill".
+std::string_view ObjectKindName(ObjectKind kind);
+// Inverse of ObjectKindName; nullopt for an unknown name.
+std::optional<ObjectKind> ObjectKindFromName(std::string_view name);
 
 using Rgba = std::array<double, 4>;
 
@@ -30,6 +52,7 @@ struct SceneObject {
   std::string color;     // the protocol's colour name ("green")
   Rgba rgba{0.5, 0.5, 0.5, 1.0};
   // Blocks: the cube centre. Bowls: the protocol's reported pose (≈ dish centre, z = 0.03).
+  // YCB objects: the frame at the mesh's volumetric centroid with the mesh axes (protocol §3.2).
   Pose pose;
 };
 

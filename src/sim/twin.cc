@@ -1,6 +1,6 @@
-// The MuJoCo twin of the Arrange-Blocks tabletop: MJCF generation, kinematic robot,
-// targeted narrow-phase collision queries, settling and the pick/place primitives.
-// See docs/twin.md for the geometry and the parameters.
+// The MuJoCo twin of the Arrange-Blocks and Arrange-YCB tabletops: MJCF generation, kinematic
+// robot, targeted narrow-phase collision queries, settling, the pick/place primitives and the
+// object-named YCB skills with their grasp test. See docs/twin.md and docs/ycb.md.
 #include "sim/twin.h"
 
 #include <fmt/format.h>
@@ -10,11 +10,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <stdexcept>
 
 #include "core/check.h"
+#include "sim/ply_mesh.h"
+#include "sim/ycb_objects.h"
 
 namespace ifl::sim {
 namespace {
@@ -27,6 +30,8 @@ constexpr double kContactTimeConst = 0.008;  // s, solref[0] = 2 * dt, the stiff
 constexpr double kBlockFriction = 0.5;       // PyBullet default lateral friction
 constexpr double kBowlFriction = 1.0;        // bowl.urdf
 constexpr double kTableFriction = 1.0;       // pybullet_data plane
+constexpr double kYcbFriction = 0.5;         // protocol §3.2, lateral
+constexpr double kGravity = 9.8;
 constexpr int kStackSize = 200000;           // mjtNums (1.6 MB) instead of the 11 MB default
 
 // Gripper (protocol §2.4), in the gripper-base frame (tool0 * T(0,0,0.015) * Rz(-pi/2)).
@@ -52,7 +57,6 @@ constexpr double kBowlWallHalfThick = 0.0015;
 constexpr int kBowlWalls = 8;
 
 // Pick/place orientation: roll 0, pitch pi, yaw pi/2 (top-down).
-constexpr double kRotScale = 0.1;  // PRoC3S pose distance: |dp| + 0.1 * angle
 
 std::once_flag g_handler_once;
 
@@ -151,7 +155,44 @@ void AppendBowlGeoms(std::string& x, const std::string& name, const Rgba& rgba) 
   }
 }
 
-std::string GenerateMjcf(const Scene& scene) {
+// Convex pieces of the real meshes, per YCB kind present in the scene (--ycb-dir).
+using MeshPieces = std::map<ObjectKind, std::vector<std::vector<Vec3>>>;
+
+void AppendYcbGeoms(std::string& x, const SceneObject& o, const MeshPieces& meshes) {
+  const YcbObjectInfo& info = YcbInfo(o.kind);
+  const std::string name = XmlEscape(o.name);
+  // The object frame is the mesh centroid (protocol §3.2): the inertial frame sits there, with
+  // the documented mass and the inertia of a solid box of the measured extents.
+  const Vec3& e = info.extents;
+  const double m = info.mass;
+  x += fmt::format("      <inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"{} {} {}\"/>\n", Num(m),
+                   Num(m / 12 * (e.y() * e.y() + e.z() * e.z())),
+                   Num(m / 12 * (e.x() * e.x() + e.z() * e.z())),
+                   Num(m / 12 * (e.x() * e.x() + e.y() * e.y())));
+  const std::string common = fmt::format("rgba=\"{}\" friction=\"{} 0.005 0.0001\"",
+                                         RgbaStr(o.rgba), Num(kYcbFriction));
+  if (auto it = meshes.find(o.kind); it != meshes.end()) {
+    for (std::size_t k = 0; k < it->second.size(); ++k) {
+      x += fmt::format("      <geom name=\"{}/{}\" type=\"mesh\" mesh=\"{}/{}\" {}/>\n", name, k,
+                       info.category, k, common);
+    }
+    return;
+  }
+  for (std::size_t k = 0; k < info.pieces.size(); ++k) {
+    const YcbPiece& p = info.pieces[k];
+    if (p.shape == YcbPiece::Shape::kSphere) {
+      x += fmt::format("      <geom name=\"{}/{}\" type=\"sphere\" size=\"{}\" pos=\"{}\" {}/>\n",
+                       name, k, Num(p.half_extents.x()), Vec(p.position), common);
+    } else {
+      const Quat q(Eigen::AngleAxisd(p.yaw, Vec3::UnitZ()));
+      x += fmt::format(
+          "      <geom name=\"{}/{}\" type=\"box\" size=\"{}\" pos=\"{}\" quat=\"{}\" {}/>\n", name,
+          k, Vec(p.half_extents), Vec(p.position), QuatStr(q), common);
+    }
+  }
+}
+
+std::string GenerateMjcf(const Scene& scene, const MeshPieces& meshes) {
   std::string x;
   x += "<mujoco model=\"instructflow_twin\">\n";
   x += "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
@@ -163,6 +204,20 @@ std::string GenerateMjcf(const Scene& scene) {
   x += fmt::format("    <geom condim=\"3\" solref=\"{} 1\" solimp=\"0.95 0.99 0.001\"/>\n",
                    Num(kContactTimeConst));
   x += "  </default>\n";
+  if (!meshes.empty()) {
+    x += "  <asset>\n";
+    for (const auto& [kind, pieces] : meshes) {
+      for (std::size_t k = 0; k < pieces.size(); ++k) {
+        std::string verts;
+        for (const Vec3& v : pieces[k]) {
+          verts += fmt::format("{:.6g} {:.6g} {:.6g} ", v.x(), v.y(), v.z());
+        }
+        x += fmt::format("    <mesh name=\"{}/{}\" vertex=\"{}\"/>\n", ObjectKindName(kind), k,
+                         verts);
+      }
+    }
+    x += "  </asset>\n";
+  }
   x += "  <worldbody>\n";
   // The table: the infinite plane z = 0 (the workspace slab and the ground of PRoC3S).
   x += fmt::format(
@@ -187,8 +242,11 @@ std::string GenerateMjcf(const Scene& scene) {
           "      <geom name=\"{}\" type=\"box\" size=\"{} {} {}\" mass=\"{}\" rgba=\"{}\" "
           "friction=\"{} 0.005 0.0001\"/>\n",
           name, Num(h), Num(h), Num(h), Num(kBlockMass), RgbaStr(o.rgba), Num(kBlockFriction));
-    } else {
+    } else if (o.kind == ObjectKind::kBowl) {
       AppendBowlGeoms(x, name, o.rgba);
+    } else {
+      x += fmt::format("      <freejoint name=\"{}\"/>\n", name);
+      AppendYcbGeoms(x, o, meshes);
     }
     x += "    </body>\n";
   }
@@ -240,8 +298,8 @@ mjModel* LoadFromString(const std::string& xml, std::string& error) {
   return m;
 }
 
-double PoseDistance(const Pose& a, const Pose& b) {
-  return (a.position - b.position).norm() + kRotScale * AngleBetween(a.orientation, b.orientation);
+double PoseDistance(const Pose& a, const Pose& b, double rot_scale) {
+  return (a.position - b.position).norm() + rot_scale * AngleBetween(a.orientation, b.orientation);
 }
 
 Violation MakeViolation(ViolationKind kind, std::string message, int index,
@@ -288,10 +346,31 @@ Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
     return MakeError(ErrorCode::kInvalidArgument, "invalid twin options");
   }
 
+  MeshPieces meshes;
+  if (!options.ycb_mesh_dir.empty()) {
+    for (const auto& o : scene.objects) {
+      if (!IsYcb(o.kind) || meshes.contains(o.kind)) continue;
+      const YcbObjectInfo& info = YcbInfo(o.kind);
+      const std::filesystem::path file = std::filesystem::path(options.ycb_mesh_dir) /
+                                         std::string(info.folder) / "google_16k" /
+                                         "nontextured.ply";
+      IFL_ASSIGN_OR_RETURN(TriangleMesh mesh, ReadPly(file));
+      const Vec3 centroid = VolumeCentroid(mesh);
+      for (Vec3& v : mesh.vertices) v -= centroid;
+      const int n =
+          options.ycb_mesh_pieces > 0 ? options.ycb_mesh_pieces : AutomaticPieceCount(mesh);
+      auto pieces = SplitIntoPieces(mesh, n);
+      if (pieces.empty()) {
+        return MakeError(ErrorCode::kInvalidArgument, "the mesh encloses no volume",
+                         file.string());
+      }
+      meshes.emplace(o.kind, std::move(pieces));
+    }
+  }
   std::shared_ptr<TwinModel> tm(new TwinModel());
   tm->scene_ = scene;
   tm->options_ = options;
-  tm->mjcf_ = GenerateMjcf(scene);
+  tm->mjcf_ = GenerateMjcf(scene, meshes);
   std::string error;
   tm->model_ = LoadFromString(tm->mjcf_, error);
   if (tm->model_ == nullptr) {
@@ -304,6 +383,7 @@ Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
     IFL_CHECK(l.body >= 0, "body {} missing in the generated model", o.name);
     l.geom_begin = m->body_geomadr[l.body];
     l.geom_end = l.geom_begin + m->body_geomnum[l.body];
+    l.mass = m->body_mass[l.body];
     if (m->body_jntnum[l.body] == 1) {
       const int j = m->body_jntadr[l.body];
       l.qpos = m->jnt_qposadr[j];
@@ -318,10 +398,10 @@ Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
     return g;
   };
   tm->robot_geoms_ = {{geom("robot/left_pad"), "gripper finger"},
-                      {geom("robot/right_pad"), "gripper finger"},
-                      {geom("robot/palm_bar"), "gripper finger"},
-                      {geom("robot/wrist2"), "robot arm body"},
-                      {geom("robot/wrist3"), "robot arm body"}};
+                      {geom("robot/right_pad"), "gripper finger"}};
+  if (options.palm_bar) tm->robot_geoms_.push_back({geom("robot/palm_bar"), "gripper finger"});
+  tm->robot_geoms_.push_back({geom("robot/wrist2"), "robot arm body"});
+  tm->robot_geoms_.push_back({geom("robot/wrist3"), "robot arm body"});
   const auto mocap = [&](const char* name) {
     const int b = mj_name2id(m, mjOBJ_BODY, name);
     IFL_CHECK(b >= 0 && m->body_mocapid[b] >= 0, "mocap body {} missing", name);
@@ -599,20 +679,297 @@ std::vector<Violation> Twin::Place(const Vec3& target, int index) {
   CollectCollisions(index, out);
   if (!MoveTo(release, index, out)) return out;
   CollectCollisions(index, out);
+  if (!ReleaseAndJudge(index, out)) return out;
+  MoveTo(hover, index, out);  // its IK counts, but no collision check
+  return out;
+}
+
+bool Twin::ReleaseAndJudge(int index, std::vector<Violation>& out) {
+  const auto& opt = model_->options_;
   const int first = attachments_.front().object;
   const Pose before = ObjectPose(first);
   attachments_.clear();  // release
   Settle();
   const Pose after = ObjectPose(first);
-  const double drift = PoseDistance(before, after);
+  const double drift = PoseDistance(before, after, opt.drift_rot_scale);
   if (opt.stability_check && drift > opt.drift_threshold) {
     out.push_back(MakeViolation(ViolationKind::kUnstablePlacement, "Unstable placement", index,
                                 {model_->scene_.objects[first].name},
                                 {{"drift", drift}, {"threshold", opt.drift_threshold}}));
+    return false;
+  }
+  return true;
+}
+
+int Twin::ObjectIndex(const std::string& name) const {
+  const auto& objects = model_->scene_.objects;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+GraspAnalysis Twin::AnalyzeGrasp(const std::string& object, const Pose& grasp) {
+  const int i = ObjectIndex(object);
+  IFL_CHECK(i >= 0, "unknown object {}", object);
+  return AnalyzeAt(i, ObjectPose(i) * grasp);
+}
+
+GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
+  // Rays across the pad faces, in the tip frame: x = pad width, y = closing axis (pads at
+  // y = +-stroke/2), z = approach (the pads reach from the tip back to z = -0.035).
+  constexpr int kRowsX = 5, kRowsZ = 7;
+  constexpr double kPadHalfWidth = 0.008, kPadLength = 0.035, kFar = 0.3, kTouch = 0.001;
+  const double half = kGripperStroke / 2;
+  const mjModel* m = m_;
+  mjData* d = data_;
+  mj_kinematics(m, d);
+  const Mat3 r = tip.Rotation();
+  const Vec3 ax = r.col(0), ay = r.col(1), az = r.col(2);
+  const int n = static_cast<int>(model_->layout_.size());
+  struct Span {
+    double lo = 1e9, hi = -1e9;
+    bool hit() const { return lo <= hi; }
+  };
+  struct Row {
+    double x, z;
+    Span target;
+  };
+  std::vector<Row> rows;
+  GraspAnalysis a;
+  for (int ix = 0; ix < kRowsX; ++ix) {
+    for (int iz = 0; iz < kRowsZ; ++iz) {
+      const double x = -kPadHalfWidth + 2 * kPadHalfWidth * ix / (kRowsX - 1);
+      const double z = -kPadLength * (iz + 0.5) / kRowsZ;
+      const Vec3 o = tip.position + x * ax + z * az;
+      for (int j = 0; j < n; ++j) {
+        bool attached = false;
+        for (const auto& at : attachments_) attached |= at.object == j;
+        if (attached) continue;
+        const auto& l = model_->layout_[j];
+        Span span;
+        for (int g = l.geom_begin; g < l.geom_end; ++g) {
+          const Vec3 c(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+          const Vec3 rel = c - o;
+          if ((rel - rel.dot(ay) * ay).norm() > m->geom_rbound[g]) continue;
+          const auto cast = [&](const Vec3& from, const Vec3& dir) {
+            const mjtNum pnt[3] = {from.x(), from.y(), from.z()};
+            const mjtNum vec[3] = {dir.x(), dir.y(), dir.z()};
+            if (m->geom_type[g] == mjGEOM_MESH) return mj_rayMesh(m, d, g, pnt, vec);
+            return mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g,
+                               pnt, vec, m->geom_type[g]);
+          };
+          const double d_plus = cast(o + kFar * ay, -ay);
+          if (d_plus >= 0) span.hi = std::max(span.hi, kFar - d_plus);
+          const double d_minus = cast(o - kFar * ay, ay);
+          if (d_minus >= 0) span.lo = std::min(span.lo, -kFar + d_minus);
+        }
+        if (!span.hit() || span.hi <= -half || span.lo >= half) continue;  // not between
+        if (j == object) {
+          rows.push_back({x, z, span});
+        } else if (a.other_object.empty()) {
+          a.other_object = model_->scene_.objects[j].name;
+        }
+      }
+    }
+  }
+  if (rows.empty()) {
+    a.outcome = GraspAnalysis::Outcome::kNothingBetween;
+    return a;
+  }
+  double hi = -1e9, lo = 1e9;
+  for (const Row& row : rows) {
+    a.width = std::max(a.width, row.target.hi - row.target.lo);
+    a.reaches_past_pad |= row.target.hi > half || row.target.lo < -half;
+    hi = std::max(hi, row.target.hi);
+    lo = std::min(lo, row.target.lo);
+  }
+  if (a.width > kGripperStroke) {
+    a.outcome = GraspAnalysis::Outcome::kTooWide;
+    return a;
+  }
+  if (!a.other_object.empty()) {
+    a.outcome = GraspAnalysis::Outcome::kOtherObject;
+    return a;
+  }
+  // The pads close until they touch: the +y pad at the largest hi, the -y pad at the smallest
+  // lo; contact points within 1 mm of the pad plane (soft pads).
+  std::vector<Vec3> left, right;
+  for (const Row& row : rows) {
+    if (row.target.hi >= hi - kTouch) left.emplace_back(row.x, row.target.hi, row.z);
+    if (row.target.lo <= lo + kTouch) right.emplace_back(row.x, row.target.lo, row.z);
+  }
+  const auto centroid = [](const std::vector<Vec3>& pts) {
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& p : pts) c += p;
+    return Vec3(c / static_cast<double>(pts.size()));
+  };
+  const auto patch_radius = [&](const std::vector<Vec3>& pts) {
+    const Vec3 c = centroid(pts);
+    double sum = 0.0;
+    for (const Vec3& p : pts) sum += std::hypot(p.x() - c.x(), p.z() - c.z());
+    return std::max(model_->options_.min_torsion_radius, sum / static_cast<double>(pts.size()));
+  };
+  const auto& opt = model_->options_;
+  const Vec3 grip = tip * Vec3(0.5 * (centroid(left) + centroid(right)));
+  const int body = model_->layout_[object].body;
+  const Vec3 com(d->xipos[3 * body], d->xipos[3 * body + 1], d->xipos[3 * body + 2]);
+  const double mass = model_->layout_[object].mass;
+  const Vec3 weight(0, 0, -mass * kGravity);
+  a.weight = mass * kGravity;
+  a.torque = std::abs((com - grip).cross(weight).dot(ay));
+  a.com_offset = a.weight > 0 ? a.torque / a.weight : 0.0;
+  const double friction = opt.pad_friction * opt.grip_force;
+  a.friction_capacity = 2 * friction;
+  a.torsion_capacity = friction * (patch_radius(left) + patch_radius(right));
+  a.load = std::pow(a.weight / a.friction_capacity, 2) + std::pow(a.torque / a.torsion_capacity, 2);
+  a.outcome = a.load <= 1.0 ? GraspAnalysis::Outcome::kHolds : GraspAnalysis::Outcome::kUnstable;
+  return a;
+}
+
+std::vector<Violation> Twin::PickObject(int object, const Pose& grasp, int index) {
+  const auto& opt = model_->options_;
+  const std::string& name = model_->scene_.objects[object].name;
+  std::vector<Violation> out;
+  if (!attachments_.empty()) {
+    const std::string& held = model_->scene_.objects[attachments_.back().object].name;
+    out.push_back(MakeViolation(ViolationKind::kBadArguments,
+                                fmt::format("Tried to pick {} while holding {}", name, held),
+                                index, {name, held}));
     return out;
   }
+  // The current pose, not the initial one (protocol §7 item 10).
+  const Pose obj = ObjectPose(object);
+  Pose tip = obj * grasp;
+  tip.position.z() += opt.grasp_pick_offset;
+  Pose hover = tip;
+  hover.position.z() += opt.hover_height;
+  if (!MoveTo(hover, index, out)) return out;
+  CollectCollisions(index, out);
+  if (!MoveTo(tip, index, out)) return out;
+  std::vector<Violation> at_grasp;
+  CollectCollisions(index, at_grasp);
+  const GraspAnalysis a = model_->layout_[object].movable
+                              ? AnalyzeAt(object, tip)
+                              : GraspAnalysis{};
+  using Outcome = GraspAnalysis::Outcome;
+  const auto infeasible = [&](const char* reason, std::vector<std::string> extra = {}) {
+    std::vector<std::string> entities = {name, reason};
+    for (auto& e : extra) entities.push_back(std::move(e));
+    out.push_back(MakeViolation(ViolationKind::kInfeasibleGrasp, "Infeasible grasp", index,
+                                std::move(entities),
+                                {{"width", a.width}, {"stroke", kGripperStroke}}));
+  };
+  if (a.outcome == Outcome::kTooWide) {
+    // The pads land on the object because it is wider than the open gripper: say so instead
+    // of reporting the pad-object contact as a collision.
+    for (auto& v : at_grasp) {
+      if (!(v.entities.size() >= 2 && v.entities[0] == name && v.entities[1] == "gripper finger"))
+        out.push_back(std::move(v));
+    }
+    infeasible("wider than the stroke");
+    return out;
+  }
+  for (auto& v : at_grasp) out.push_back(std::move(v));
+  if (!out.empty()) return out;
+  if (!model_->layout_[object].movable) {
+    infeasible("fixed object");
+    return out;
+  }
+  if (a.outcome == Outcome::kNothingBetween) {
+    infeasible("nothing between the pads");
+    return out;
+  }
+  if (a.outcome == Outcome::kOtherObject) {
+    infeasible("another object between the pads", {a.other_object});
+    return out;
+  }
+  if (a.outcome == Outcome::kUnstable) {
+    out.push_back(MakeViolation(ViolationKind::kUnstableGrasp, "Unstable grasp", index, {name},
+                                {{"load", a.load},
+                                 {"weight", a.weight},
+                                 {"torque", a.torque},
+                                 {"torsion_capacity", a.torsion_capacity},
+                                 {"com_offset", a.com_offset}}));
+    return out;
+  }
+  // The grasp holds: attach whatever the pads closed on (protocol §7 item 12).
+  attachments_.push_back({object, ForwardKinematics(joints_).Inverse() * obj});
+  if (!MoveTo(hover, index, out)) return out;
+  CollectCollisions(index, out);
+  return out;
+}
+
+std::vector<Violation> Twin::PlaceObject(int object, const Pose& grasp, const Pose& pose,
+                                         int index) {
+  const auto& opt = model_->options_;
+  const std::string& name = model_->scene_.objects[object].name;
+  std::vector<Violation> out;
+  if (attachments_.empty()) {
+    out.push_back(MakeViolation(ViolationKind::kNotHolding,
+                                "Tried to place while not holding an object", index, {name}));
+    return out;
+  }
+  if (attachments_.back().object != object) {
+    const std::string& held = model_->scene_.objects[attachments_.back().object].name;
+    out.push_back(MakeViolation(ViolationKind::kNotHolding,
+                                fmt::format("Tried to place {} while holding {}", name, held),
+                                index, {name, held}));
+    return out;
+  }
+  const Pose tip = pose * grasp;
+  Pose hover = tip;
+  hover.position.z() += opt.hover_height;
+  if (!MoveTo(hover, index, out)) return out;
+  CollectCollisions(index, out);
+  if (!MoveTo(tip, index, out)) return out;
+  CollectCollisions(index, out);
+  if (!ReleaseAndJudge(index, out)) return out;
   MoveTo(hover, index, out);  // its IK counts, but no collision check
   return out;
+}
+
+std::vector<Violation> Twin::StepObjectSkill(const Action& action, int index) {
+  std::vector<Violation> out;
+  const bool pick = action.name == "pick";
+  const std::size_t arity = pick ? 2 : 3;
+  bool ok = action.params.size() == arity;
+  const std::string* name = ok ? std::get_if<std::string>(&action.params[0]) : nullptr;
+  const Pose* grasp = ok ? std::get_if<Pose>(&action.params[1]) : nullptr;
+  const Pose* pose = ok && !pick ? std::get_if<Pose>(&action.params[2]) : nullptr;
+  ok = name != nullptr && grasp != nullptr && Finite(*grasp) && (pick || (pose && Finite(*pose)));
+  if (!ok) {
+    out.push_back(MakeViolation(
+        ViolationKind::kBadArguments,
+        fmt::format("{} expects {}, got {}", action.name,
+                    pick ? "[object_name, grasp]" : "[object_name, grasp, pose]",
+                    action.ToString()),
+        index, {action.name}, {{"arity", static_cast<double>(action.params.size())}}));
+    return out;
+  }
+  const int object = ObjectIndex(*name);
+  if (object < 0) {
+    std::string names;
+    for (const auto& o : model_->scene_.objects) names += (names.empty() ? "" : ", ") + o.name;
+    out.push_back(MakeViolation(
+        ViolationKind::kBadArguments,
+        fmt::format("{}: unknown object '{}' (objects: {})", action.name, *name, names), index,
+        {action.name, *name}));
+    return out;
+  }
+  // Table bounds (protocol §7 item 14: the YCB env has none): the pick's tip, the place's
+  // target centroid.
+  Vec3 p = pick ? (ObjectPose(object) * *grasp).position : pose->position;
+  const auto bound = [&](const char* msg, const char* axis, double v, double b) {
+    out.push_back(MakeViolation(ViolationKind::kOutOfBounds, msg, index, {axis, *name},
+                                {{axis, v}, {"bound", b}}));
+    return out;
+  };
+  if (p.x() < kTableXMin) return bound("x < TABLE_BOUNDS", "x", p.x(), kTableXMin);
+  if (p.x() > kTableXMax) return bound("x > TABLE_BOUNDS", "x", p.x(), kTableXMax);
+  if (p.y() < kTableYMin) return bound("y < TABLE_BOUNDS", "y", p.y(), kTableYMin);
+  if (p.y() > kTableYMax) return bound("y > TABLE_BOUNDS", "y", p.y(), kTableYMax);
+  return pick ? PickObject(object, *grasp, index) : PlaceObject(object, *grasp, *pose, index);
 }
 
 std::vector<Violation> Twin::Step(const Action& action, int index) {
@@ -620,10 +977,14 @@ std::vector<Violation> Twin::Step(const Action& action, int index) {
   if (action.name != "pick" && action.name != "place") {
     out.push_back(MakeViolation(
         ViolationKind::kUnknownAction,
-        fmt::format("Unknown action '{}': this twin offers pick([x, y, z]) and place([x, y, z])",
+        fmt::format("Unknown action '{}': this twin offers pick([x, y, z]), place([x, y, z]), "
+                    "pick([object_name, grasp]) and place([object_name, grasp, pose])",
                     action.name),
         index, {action.name}));
     return out;
+  }
+  if (!action.params.empty() && std::holds_alternative<std::string>(action.params[0])) {
+    return StepObjectSkill(action, index);
   }
   std::array<double, 3> p{};
   bool ok = action.params.size() == 3;
@@ -695,6 +1056,9 @@ ExecutionResult Execute(const TwinModel& model, const Plan& plan, const Executio
   for (std::size_t i = 0; i < plan.size(); ++i) {
     Action a = plan[i];
     if (a.name == "place" && options.place_noise_stddev > 0 && a.params.size() == 3) {
+      if (auto* pose = std::get_if<Pose>(&a.params[2])) {  // place [object_name, grasp, pose]
+        for (int k = 0; k < 2; ++k) pose->position[k] += rng.Normal(0.0, options.place_noise_stddev);
+      }
       for (int k = 0; k < 2; ++k) {
         if (auto* v = std::get_if<double>(&a.params[k])) {
           *v += rng.Normal(0.0, options.place_noise_stddev);

@@ -1,5 +1,7 @@
-// The physics twin of the Arrange-Blocks tabletop (UR5e + Robotiq 2F-85 on MuJoCo) with the
-// PRoC3S primitives (protocol §2.8): pick [x, y, z] and place [x, y, z].
+// The physics twin of the Arrange-Blocks and Arrange-YCB tabletops (UR5e + Robotiq 2F-85 on
+// MuJoCo) with the PRoC3S primitives: pick [x, y, z] and place [x, y, z] (protocol §2.8), and
+// the object-named skills pick [object_name, grasp] and place [object_name, grasp, pose]
+// (§3.4; grasp = RavenGrasp in the object frame, pose = the object's target centroid frame).
 //
 // TwinModel is immutable (one per scene, shared by every thread); Twin is the mutable state
 // of one thread. Every sample starts from the complete initial state via Reset().
@@ -14,6 +16,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/violation.h"
+#include "sim/grasp_analysis.h"
 #include "sim/scene.h"
 #include "sim/simulator.h"
 #include "sim/ur5e.h"
@@ -40,6 +43,23 @@ struct TwinOptions {
   // (PyBullet's "distance <= 0" with a 0.1 mm tolerance against exactly touching faces).
   double collision_tolerance = 1e-4;  // m
   std::string log_prefix = "[Twin]";
+
+  // The drift measure: |dp| + drift_rot_scale * angle (blocks 0.1; YCB 0.01).
+  double drift_rot_scale = 0.1;
+  // Blocks gripper: pads + palm bar; the YCB gripper (robotiq_2f_85_nobar) has pads only.
+  bool palm_bar = true;
+  // Object-named pick: the tip goes to object_pose * grasp shifted by this in world z
+  // (protocol §3.4: -0.015). The place target has no such shift, so the object is released
+  // this much above its target pose.
+  double grasp_pick_offset = -0.015;  // m
+  // Quasi-static lift test of object-named picks (docs/ycb.md).
+  double grip_force = 20.0;     // N per pad (Robotiq 2F-85 minimum grip force)
+  double pad_friction = 0.7;    // Coulomb coefficient, pad on object
+  double min_torsion_radius = 0.002;  // m, soft-pad patch radius for a point-like contact
+  // When set, YCB objects are built from the convex pieces of the real meshes in
+  // DIR/<id>_<name>/google_16k/nontextured.ply instead of the primitive compounds.
+  std::string ycb_mesh_dir;
+  int ycb_mesh_pieces = 0;  // convex pieces per mesh; 0 = by aspect ratio (1-4)
 };
 
 struct ObjectState {
@@ -100,6 +120,7 @@ class TwinModel {
     int qvel = -1;
     int geom_begin = 0, geom_end = 0;  // [begin, end) geom ids
     bool movable = false;
+    double mass = 0.0;
   };
   struct CheckerGeom {
     int geom = -1;
@@ -126,6 +147,9 @@ class Twin final : public PlanSimulator {
   void Reset() override;
   std::vector<Violation> Step(const Action& action, int index) override;
   WorldState State() const;
+  // Closing the pads with the tip at `object`'s current pose * `grasp` (no pick offset):
+  // what the object-named pick's grasp test decides. IFL_CHECK-fails on an unknown name.
+  GraspAnalysis AnalyzeGrasp(const std::string& object, const Pose& grasp);
 
  private:
   friend ExecutionResult Execute(const TwinModel& model, const Plan& plan,
@@ -148,6 +172,15 @@ class Twin final : public PlanSimulator {
   void SetObjectPose(int object, const Pose& pose);
   std::vector<Violation> Pick(const Vec3& target, int index);
   std::vector<Violation> Place(const Vec3& target, int index);
+  std::vector<Violation> PickObject(int object, const Pose& grasp, int index);
+  std::vector<Violation> PlaceObject(int object, const Pose& grasp, const Pose& pose, int index);
+  std::vector<Violation> StepObjectSkill(const Action& action, int index);
+  // Grasp test with the tip at `tip` (world), against the current state.
+  GraspAnalysis AnalyzeAt(int object, const Pose& tip);
+  // Release the held objects, settle, and judge the drift of the first one; false when the
+  // placement was unstable (a violation is appended).
+  bool ReleaseAndJudge(int index, std::vector<Violation>& out);
+  int ObjectIndex(const std::string& name) const;
 
   std::shared_ptr<const TwinModel> model_;
   const mjModel_* m_ = nullptr;      // model_->model(), or the execution copy
