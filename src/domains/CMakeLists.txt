@@ -8,6 +8,11 @@ set(IFL_DOMAINS_SRCS
   blocks/scene_generators.cc
   blocks/goal_checks.cc
   blocks/blocks_tasks.cc
+  ycb/ycb_geometry.cc
+  ycb/ycb_scenes.cc
+  ycb/ycb_goal_checks.cc
+  ycb/grasp_sampler.cc
+  ycb/ycb_tasks.cc
 )
 ifl_add_module(NAME domains
   SRCS ${IFL_DOMAINS_SRCS}

@@ -52,13 +52,13 @@ Result<sim::SceneObject> ObjectFromJson(const Json& j, const std::string& where)
   sim::SceneObject o;
   IFL_ASSIGN_OR_RETURN(o.name, Field<std::string>(j, "name", where));
   IFL_ASSIGN_OR_RETURN(std::string category, Field<std::string>(j, "category", where));
-  if (category == "block") {
-    o.kind = sim::ObjectKind::kBlock;
-  } else if (category == "bowl") {
-    o.kind = sim::ObjectKind::kBowl;
+  if (auto kind = sim::ObjectKindFromName(category)) {
+    o.kind = *kind;
   } else {
     return MakeError(ErrorCode::kParse,
-                     fmt::format("unknown category '{}' (expected block or bowl)", category),
+                     fmt::format("unknown category '{}' (expected block, bowl, banana, "
+                                 "strawberry, potted_meat_can, apple, pear or power_drill)",
+                                 category),
                      where + ".category");
   }
   IFL_ASSIGN_OR_RETURN(o.color, Field<std::string>(j, "color", where));
@@ -97,7 +97,7 @@ OrderedJson SceneToJson(const sim::Scene& scene) {
   for (const sim::SceneObject& o : scene.objects) {
     OrderedJson j;
     j["name"] = o.name;
-    j["category"] = o.kind == sim::ObjectKind::kBowl ? "bowl" : "block";
+    j["category"] = sim::ObjectKindName(o.kind);
     j["color"] = o.color;
     j["rgba"] = RgbaToJson(o.rgba);
     j["pose"] = PoseToJson(o.pose);

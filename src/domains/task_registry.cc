@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "domains/blocks/blocks_tasks.h"
+#include "domains/ycb/ycb_tasks.h"
 
 namespace ifl::domains {
 
@@ -15,6 +16,7 @@ namespace {
 std::vector<Task> BuildRegistry() {
   std::vector<Task> all;
   for (Task& t : blocks::BlocksTasks()) all.push_back(std::move(t));
+  for (Task& t : ycb::YcbTasks()) all.push_back(std::move(t));
   // Stable order: the paper suite first, then the hard suite.
   std::stable_partition(all.begin(), all.end(), [](const Task& t) { return t.suite == "paper"; });
   return all;

@@ -712,7 +712,9 @@ int Twin::ObjectIndex(const std::string& name) const {
 GraspAnalysis Twin::AnalyzeGrasp(const std::string& object, const Pose& grasp) {
   const int i = ObjectIndex(object);
   IFL_CHECK(i >= 0, "unknown object {}", object);
-  return AnalyzeAt(i, ObjectPose(i) * grasp);
+  Pose tip = ObjectPose(i) * grasp;
+  tip.position.z() += model_->options_.grasp_pick_offset;
+  return AnalyzeAt(i, tip);
 }
 
 GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
@@ -1070,6 +1072,62 @@ ExecutionResult Execute(const TwinModel& model, const Plan& plan, const Executio
   }
   result.final_state = twin.State();
   return result;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Settling for goal checks
+
+bool SettleResult::Touching(const std::string& a, const std::string& b) const {
+  for (const auto& [x, y] : contacts) {
+    if ((x == a && y == b) || (x == b && y == a)) return true;
+  }
+  return false;
+}
+
+Result<SettleResult> SettleState(const Scene& scene, const WorldState& state,
+                                 const TwinOptions& options, double seconds) {
+  Scene settled = scene;
+  for (auto& o : settled.objects) {
+    if (const ObjectState* s = state.Find(o.name)) o.pose = s->pose;
+  }
+  TwinOptions opt = options;
+  opt.settle_max_time = seconds;
+  IFL_ASSIGN_OR_RETURN(auto model, TwinModel::Build(settled, opt));
+  Twin twin(model);
+  twin.Settle();
+  SettleResult r;
+  r.state = twin.State();
+  const mjModel* m = model->model();
+  mjData* d = twin.data_;
+  mj_forward(m, d);
+  std::vector<int> object_of_body(m->nbody, -1);
+  for (std::size_t i = 0; i < model->layout_.size(); ++i) {
+    object_of_body[model->layout_[i].body] = static_cast<int>(i);
+  }
+  const int table = mj_name2id(m, mjOBJ_GEOM, "table");
+  std::vector<std::pair<int, int>> pairs;  // object indices, -1 = table
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.dist > 1e-3) continue;
+    const auto who = [&](int g) {
+      if (g == table) return -1;
+      return object_of_body[m->geom_bodyid[g]];
+    };
+    int a = who(con.geom1), b = who(con.geom2);
+    if ((a < 0 && con.geom1 != table) || (b < 0 && con.geom2 != table) || a == b) continue;
+    if (a > b) std::swap(a, b);
+    if (std::find(pairs.begin(), pairs.end(), std::make_pair(a, b)) == pairs.end()) {
+      pairs.emplace_back(a, b);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const auto& x, const auto& y) {
+    const auto key = [](const auto& p) { return std::make_pair(std::max(p.first, p.second), std::min(p.first, p.second)); };
+    return key(x) < key(y);
+  });
+  for (const auto& [a, b] : pairs) {
+    r.contacts.emplace_back(a < 0 ? "table" : scene.objects[a].name, scene.objects[b].name);
+  }
+  return r;
 }
 
 }  // namespace ifl::sim

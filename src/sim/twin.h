@@ -95,6 +95,7 @@ struct ExecutionResult {
 };
 
 class Twin;
+struct SettleResult;
 
 class TwinModel {
  public:
@@ -113,6 +114,8 @@ class TwinModel {
   friend class Twin;
   friend ExecutionResult Execute(const TwinModel& model, const Plan& plan,
                                  const ExecutionOptions& options, Rng& rng);
+  friend Result<SettleResult> SettleState(const Scene& scene, const WorldState& state,
+                                          const TwinOptions& options, double seconds);
   // Indices into the MuJoCo model, resolved once at build time.
   struct ObjectLayout {
     int body = -1;
@@ -147,13 +150,16 @@ class Twin final : public PlanSimulator {
   void Reset() override;
   std::vector<Violation> Step(const Action& action, int index) override;
   WorldState State() const;
-  // Closing the pads with the tip at `object`'s current pose * `grasp` (no pick offset):
-  // what the object-named pick's grasp test decides. IFL_CHECK-fails on an unknown name.
+  // Closing the pads with the tip where pick [object, grasp] would put it (the object's
+  // current pose * grasp, shifted by grasp_pick_offset): what the pick's grasp test decides.
+  // IFL_CHECK-fails on an unknown name.
   GraspAnalysis AnalyzeGrasp(const std::string& object, const Pose& grasp);
 
  private:
   friend ExecutionResult Execute(const TwinModel& model, const Plan& plan,
                                  const ExecutionOptions& options, Rng& rng);
+  friend Result<SettleResult> SettleState(const Scene& scene, const WorldState& state,
+                                          const TwinOptions& options, double seconds);
   struct Attachment {
     int object = -1;  // index into the scene's objects
     Pose tip_T_obj;
@@ -193,5 +199,17 @@ class Twin final : public PlanSimulator {
 
 ExecutionResult Execute(const TwinModel& model, const Plan& plan, const ExecutionOptions& options,
                         Rng& rng);
+
+// A state left to settle, for goal checks: the scene's free objects start at `state`'s poses
+// (at rest; the robot is away and holds nothing) and physics runs until everything is at rest
+// or `seconds` pass. Reports the settled state and every touching pair ("table" for the
+// table plane), each pair once, in scene order.
+struct SettleResult {
+  WorldState state;
+  std::vector<std::pair<std::string, std::string>> contacts;
+  bool Touching(const std::string& a, const std::string& b) const;
+};
+Result<SettleResult> SettleState(const Scene& scene, const WorldState& state,
+                                 const TwinOptions& options, double seconds = 1.0);
 
 }  // namespace ifl::sim

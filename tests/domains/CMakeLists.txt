@@ -4,3 +4,4 @@ ifl_add_test(NAME domains_blocks_scene_test
 ifl_add_test(NAME domains_blocks_goal_test
   SRCS blocks_goal_test.cc
   DEPS ifl::domains)
+add_subdirectory(ycb)

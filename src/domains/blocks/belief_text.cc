@@ -21,7 +21,7 @@ std::string PyRound2(double x) {
 }
 
 std::string_view CategoryName(sim::ObjectKind kind) {
-  return kind == sim::ObjectKind::kBowl ? "bowl" : "block";
+  return sim::ObjectKindName(kind);
 }
 
 std::string ObjectText(const sim::SceneObject& object) {

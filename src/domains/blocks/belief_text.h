@@ -13,7 +13,7 @@ namespace ifl::blocks {
 // Python's str(round(x, 2)): 0.02 -> "0.02", 0.1 -> "0.1", 0 -> "0.0", -0.001 -> "-0.0".
 std::string PyRound2(double x);
 
-// "block" or "bowl".
+// "block", "bowl", or a YCB category ("banana"): sim::ObjectKindName.
 std::string_view CategoryName(sim::ObjectKind kind);
 
 // RavenObject(category="block", color="red", pose=[...]).
