@@ -761,12 +761,17 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
             return mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g,
                                pnt, vec, m->geom_type[g]);
           };
+          // This geom's section on the row; only sections reaching between the open pads
+          // count (a part of the object beyond a pad is not squeezed).
           const double d_plus = cast(o + kFar * ay, -ay);
-          if (d_plus >= 0) span.hi = std::max(span.hi, kFar - d_plus);
           const double d_minus = cast(o - kFar * ay, ay);
-          if (d_minus >= 0) span.lo = std::min(span.lo, -kFar + d_minus);
+          if (d_plus < 0 || d_minus < 0) continue;
+          const double g_hi = kFar - d_plus, g_lo = -kFar + d_minus;
+          if (g_hi <= -half || g_lo >= half) continue;
+          span.hi = std::max(span.hi, g_hi);
+          span.lo = std::min(span.lo, g_lo);
         }
-        if (!span.hit() || span.hi <= -half || span.lo >= half) continue;  // not between
+        if (!span.hit()) continue;  // nothing of this object between the pads on this row
         if (j == object) {
           rows.push_back({x, z, span});
         } else if (a.other_object.empty()) {

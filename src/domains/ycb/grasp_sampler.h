@@ -1,7 +1,8 @@
 // Top-down grasps that hold: RavenGrasp values (object frame, roll 0, pitch pi, yaw, position
 // (x, y, +0.005) as the protocol's GraspSampler, §1.4) drawn over the object's footprint and
 // kept only when the twin's grasp test says the pads close on the object (at most 85 mm
-// apart, nothing else between them, not reaching past a pad) and the lift test passes.
+// apart, nothing else between them, not reaching past a pad) and the lift test passes, and
+// the pick itself, run in the twin from the initial state, is feasible and holds the object.
 #pragma once
 
 #include <memory>
