@@ -92,7 +92,7 @@ TEST(CliSceneTest, JsonOutputLoadsBackWithScene) {
 TEST(CliSceneTest, UnknownTaskListsTheValidNames) {
   const RunResult r = RunCli("scene --task stack --seed 1");
   ExpectOneLineError(r, "unknown task 'stack'");
-  EXPECT_THAT(r.err, HasSubstr("pyramid, line, packing, unstack, unstack-deep"));
+  EXPECT_THAT(r.err, HasSubstr("pyramid, line, packing, unstack, ycb-packing, ycb-stacking, unstack-deep"));
   ExpectOneLineError(
       RunCli("check --task stack --seed 1 --plan tests/data/plans/pyramid_seed1.json"),
       "unknown task 'stack'");

@@ -39,11 +39,12 @@ bool SamePoses(const sim::Scene& a, const sim::Scene& b) {
 
 TEST(RegistryTest, NamesSuitesAndLookup) {
   EXPECT_THAT(domains::TaskNames("paper"),
-              ::testing::ElementsAre("pyramid", "line", "packing", "unstack"));
+              ::testing::ElementsAre("pyramid", "line", "packing", "unstack", "ycb-packing",
+                                     "ycb-stacking"));
   EXPECT_THAT(domains::TaskNames("hard"),
               ::testing::ElementsAre("unstack-deep", "pyramid-6", "tower-4", "packing-tight",
                                      "line-cluttered", "reach-corner"));
-  EXPECT_EQ(domains::TaskNames("all").size(), 10u);
+  EXPECT_EQ(domains::TaskNames("all").size(), 12u);
   auto unknown = domains::LookupTask("stack");
   ASSERT_FALSE(unknown);
   EXPECT_EQ(unknown.error().code, ErrorCode::kNotFound);
