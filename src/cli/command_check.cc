@@ -1,6 +1,7 @@
 // `instructflow check`: steps a plan through the task's twin, printing every violation of
 // every step, then executes it with full physics and prints the goal check.
 //   instructflow check --task pyramid --seed 1 --plan plan.json [--noise 0.005]
+//                      [--ycb-dir DIR]  (YCB objects from the real meshes)
 // Exit code: 0 when the plan is feasible in the twin and execution meets the goal, 1 when
 // either fails, 2 on bad input.
 #include <fmt/core.h>
@@ -20,6 +21,7 @@ struct CheckArgs {
   SceneSource source;
   std::string plan_file;
   double noise = 0.0;
+  std::string ycb_dir;
 };
 
 CheckArgs& Args() {
@@ -49,7 +51,9 @@ int Run() {
     return Fail(fmt::format("{}: the plan has {} actions; task {} executes at most {}",
                             args.plan_file, plan->size(), t.name, t.budget.max_env_steps));
   }
-  auto model = sim::TwinModel::Build(*scene, t.twin_options);
+  sim::TwinOptions twin_options = t.twin_options;
+  twin_options.ycb_mesh_dir = args.ycb_dir;
+  auto model = sim::TwinModel::Build(*scene, twin_options);
   if (!model) return Fail(model.error().ToString());
 
   // Planning check: every step in the twin, every violation printed.
@@ -103,6 +107,9 @@ Command CheckCommand() {
             c->add_option("--noise", Args().noise,
                           "std. dev. (m) of Gaussian noise on executed place x, y")
                 ->capture_default_str();
+            c->add_option("--ycb-dir", Args().ycb_dir,
+                          "YCB dataset folder: build YCB objects from "
+                          "<id>_<name>/google_16k/nontextured.ply as convex pieces");
           },
           Run};
 }
