@@ -19,15 +19,15 @@ struct GraspAnalysis {
     kUnstable,        // the pads touch, but the object would slip or turn when lifted
   };
   Outcome outcome = Outcome::kNothingBetween;
-  double width = 0.0;         // m, widest section of the object between the pads
+  double width = 0.0;             // m, widest section of the object between the pads
   bool reaches_past_pad = false;  // part of the object lies outside an open pad's inner face
-  std::string other_object;   // kOtherObject: its name
+  std::string other_object;       // kOtherObject: its name
   // Lift test (kHolds / kUnstable): weight, gravity torque about the grasp axis, and what the
   // pads can resist; load = (weight / friction)^2 + (torque / torsion)^2 must be <= 1.
-  double weight = 0.0;           // N
+  double weight = 0.0;             // N
   double friction_capacity = 0.0;  // N, 2 * mu * grip force
-  double torque = 0.0;           // N·m
-  double torsion_capacity = 0.0;  // N·m
+  double torque = 0.0;             // N·m
+  double torsion_capacity = 0.0;   // N·m
   double load = 0.0;
   double com_offset = 0.0;  // m, centroid distance from the grasp axis (horizontal)
 };

@@ -32,8 +32,7 @@ struct Element {
 int TypeSize(const std::string& t) {
   if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
   if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
-      t == "float32")
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32")
     return 4;
   if (t == "double" || t == "float64") return 8;
   return 0;
@@ -225,8 +224,8 @@ Result<TriangleMesh> ReadPly(const std::filesystem::path& path) {
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     for (int v : mesh.triangles[f]) {
       if (v < 0 || v >= nv) {
-        return MakeError(ErrorCode::kParse,
-                         fmt::format("face {} uses vertex {} of {}", f, v, nv), where);
+        return MakeError(ErrorCode::kParse, fmt::format("face {} uses vertex {} of {}", f, v, nv),
+                         where);
       }
     }
   }

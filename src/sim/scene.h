@@ -18,8 +18,8 @@ inline constexpr double kTableXMax = 0.3;
 inline constexpr double kTableYMin = -0.8;
 inline constexpr double kTableYMax = -0.2;
 inline constexpr double kTableTopZ = 0.0;
-inline constexpr double kBlockSize = 0.04;   // cube edge
-inline constexpr double kBlockMass = 0.5;    // kg
+inline constexpr double kBlockSize = 0.04;  // cube edge
+inline constexpr double kBlockMass = 0.5;   // kg
 
 // Blocks and bowls (Arrange-Blocks) and the YCB objects of Arrange-YCB (ycb_objects.h).
 enum class ObjectKind {
@@ -47,9 +47,9 @@ std::optional<ObjectKind> ObjectKindFromName(std::string_view name);
 using Rgba = std::array<double, 4>;
 
 struct SceneObject {
-  std::string name;      // "object_3"
+  std::string name;  // "object_3"
   ObjectKind kind = ObjectKind::kBlock;
-  std::string color;     // the protocol's colour name ("green")
+  std::string color;  // the protocol's colour name ("green")
   Rgba rgba{0.5, 0.5, 0.5, 1.0};
   // Blocks: the cube centre. Bowls: the protocol's reported pose (≈ dish centre, z = 0.03).
   // YCB objects: the frame at the mesh's volumetric centroid with the mesh axes (protocol §3.2).

@@ -32,7 +32,7 @@ constexpr double kBowlFriction = 1.0;        // bowl.urdf
 constexpr double kTableFriction = 1.0;       // pybullet_data plane
 constexpr double kYcbFriction = 0.5;         // protocol §3.2, lateral
 constexpr double kGravity = 9.8;
-constexpr int kStackSize = 200000;           // mjtNums (1.6 MB) instead of the 11 MB default
+constexpr int kStackSize = 200000;  // mjtNums (1.6 MB) instead of the 11 MB default
 
 // Gripper (protocol §2.4), in the gripper-base frame (tool0 * T(0,0,0.015) * Rz(-pi/2)).
 constexpr double kGripperBaseOffset = 0.015;
@@ -169,8 +169,8 @@ void AppendYcbGeoms(std::string& x, const SceneObject& o, const MeshPieces& mesh
                    Num(m / 12 * (e.y() * e.y() + e.z() * e.z())),
                    Num(m / 12 * (e.x() * e.x() + e.z() * e.z())),
                    Num(m / 12 * (e.x() * e.x() + e.y() * e.y())));
-  const std::string common = fmt::format("rgba=\"{}\" friction=\"{} 0.005 0.0001\"",
-                                         RgbaStr(o.rgba), Num(kYcbFriction));
+  const std::string common =
+      fmt::format("rgba=\"{}\" friction=\"{} 0.005 0.0001\"", RgbaStr(o.rgba), Num(kYcbFriction));
   if (auto it = meshes.find(o.kind); it != meshes.end()) {
     for (std::size_t k = 0; k < it->second.size(); ++k) {
       x += fmt::format("      <geom name=\"{}/{}\" type=\"mesh\" mesh=\"{}/{}\" {}/>\n", name, k,
@@ -361,8 +361,7 @@ Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
           options.ycb_mesh_pieces > 0 ? options.ycb_mesh_pieces : AutomaticPieceCount(mesh);
       auto pieces = SplitIntoPieces(mesh, n);
       if (pieces.empty()) {
-        return MakeError(ErrorCode::kInvalidArgument, "the mesh encloses no volume",
-                         file.string());
+        return MakeError(ErrorCode::kInvalidArgument, "the mesh encloses no volume", file.string());
       }
       meshes.emplace(o.kind, std::move(pieces));
     }
@@ -841,8 +840,8 @@ std::vector<Violation> Twin::PickObject(int object, const Pose& grasp, int index
   if (!attachments_.empty()) {
     const std::string& held = model_->scene_.objects[attachments_.back().object].name;
     out.push_back(MakeViolation(ViolationKind::kBadArguments,
-                                fmt::format("Tried to pick {} while holding {}", name, held),
-                                index, {name, held}));
+                                fmt::format("Tried to pick {} while holding {}", name, held), index,
+                                {name, held}));
     return out;
   }
   // The current pose, not the initial one (protocol §7 item 10).
@@ -856,9 +855,8 @@ std::vector<Violation> Twin::PickObject(int object, const Pose& grasp, int index
   if (!MoveTo(tip, index, out)) return out;
   std::vector<Violation> at_grasp;
   CollectCollisions(index, at_grasp);
-  const GraspAnalysis a = model_->layout_[object].movable
-                              ? AnalyzeAt(object, tip)
-                              : GraspAnalysis{};
+  const GraspAnalysis a =
+      model_->layout_[object].movable ? AnalyzeAt(object, tip) : GraspAnalysis{};
   using Outcome = GraspAnalysis::Outcome;
   const auto infeasible = [&](const char* reason, std::vector<std::string> extra = {}) {
     std::vector<std::string> entities = {name, reason};
@@ -1064,7 +1062,8 @@ ExecutionResult Execute(const TwinModel& model, const Plan& plan, const Executio
     Action a = plan[i];
     if (a.name == "place" && options.place_noise_stddev > 0 && a.params.size() == 3) {
       if (auto* pose = std::get_if<Pose>(&a.params[2])) {  // place [object_name, grasp, pose]
-        for (int k = 0; k < 2; ++k) pose->position[k] += rng.Normal(0.0, options.place_noise_stddev);
+        for (int k = 0; k < 2; ++k)
+          pose->position[k] += rng.Normal(0.0, options.place_noise_stddev);
       }
       for (int k = 0; k < 2; ++k) {
         if (auto* v = std::get_if<double>(&a.params[k])) {
@@ -1126,7 +1125,9 @@ Result<SettleResult> SettleState(const Scene& scene, const WorldState& state,
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const auto& x, const auto& y) {
-    const auto key = [](const auto& p) { return std::make_pair(std::max(p.first, p.second), std::min(p.first, p.second)); };
+    const auto key = [](const auto& p) {
+      return std::make_pair(std::max(p.first, p.second), std::min(p.first, p.second));
+    };
     return key(x) < key(y);
   });
   for (const auto& [a, b] : pairs) {

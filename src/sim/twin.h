@@ -53,8 +53,8 @@ struct TwinOptions {
   // this much above its target pose.
   double grasp_pick_offset = -0.015;  // m
   // Quasi-static lift test of object-named picks (docs/ycb.md).
-  double grip_force = 20.0;     // N per pad (Robotiq 2F-85 minimum grip force)
-  double pad_friction = 0.7;    // Coulomb coefficient, pad on object
+  double grip_force = 20.0;           // N per pad (Robotiq 2F-85 minimum grip force)
+  double pad_friction = 0.7;          // Coulomb coefficient, pad on object
   double min_torsion_radius = 0.002;  // m, soft-pad patch radius for a point-like contact
   // When set, YCB objects are built from the convex pieces of the real meshes in
   // DIR/<id>_<name>/google_16k/nontextured.ply instead of the primitive compounds.

@@ -65,11 +65,11 @@ std::vector<YcbObjectInfo> BuildTable() {
                    {Sphere(-0.00045, 0.00015, -0.00075, 0.03595),
                     Box(-0.00045, 0.00015, -0.0347, 0.015, 0.015, 0.002)}));
   // Pear lying on its side along y: body sphere, neck sphere, flat base.
-  t.push_back(Make(ObjectKind::kPear, "pear", "016_pear", "green", Vec3(-0.0666, -0.0322, -0.0002),
-                   Vec3(0.0000, 0.0682, 0.0655), Vec3(-0.0325, 0.0111, 0.0300), 0.049,
-                   {Sphere(-0.0008, -0.01045, 0.00265, 0.03285),
-                    Sphere(-0.0008, 0.0361, -0.0092, 0.021),
-                    Box(-0.0008, 0.005, -0.0282, 0.012, 0.030, 0.002)}));
+  t.push_back(
+      Make(ObjectKind::kPear, "pear", "016_pear", "green", Vec3(-0.0666, -0.0322, -0.0002),
+           Vec3(0.0000, 0.0682, 0.0655), Vec3(-0.0325, 0.0111, 0.0300), 0.049,
+           {Sphere(-0.0008, -0.01045, 0.00265, 0.03285), Sphere(-0.0008, 0.0361, -0.0092, 0.021),
+            Box(-0.0008, 0.005, -0.0282, 0.012, 0.030, 0.002)}));
   // Power drill lying flat: barrel along x, handle along -y, battery pack at the handle's end.
   t.push_back(Make(ObjectKind::kPowerDrill, "power_drill", "035_power_drill", "orange",
                    Vec3(-0.1381, -0.0832, -0.0032), Vec3(0.0461, 0.1043, 0.0541),

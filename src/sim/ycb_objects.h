@@ -22,9 +22,9 @@ struct YcbPiece {
 
 struct YcbObjectInfo {
   ObjectKind kind = ObjectKind::kBanana;
-  std::string_view category;  // "banana"
-  std::string_view folder;    // "011_banana", the YCB dataset folder
-  std::string_view color;     // the protocol's colour label
+  std::string_view category;    // "banana"
+  std::string_view folder;      // "011_banana", the YCB dataset folder
+  std::string_view color;       // the protocol's colour label
   Vec3 extents = Vec3::Zero();  // axis-aligned extent of the mesh, x × y × z (m)
   // Mesh bounds relative to the centroid (the object frame).
   Vec3 bounds_min = Vec3::Zero();

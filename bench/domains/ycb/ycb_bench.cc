@@ -33,8 +33,8 @@ Plan AppleOnCan(const sim::Scene& scene) {
   const auto& can = sim::YcbInfo(sim::ObjectKind::kPottedMeatCan);
   const auto& apple = sim::YcbInfo(sim::ObjectKind::kApple);
   const Vec3 c = scene.Find("object_1")->pose.position;
-  const Pose target = Pose::FromXyzRpy(c.x(), c.y(), can.com_height + can.bounds_max.z() +
-                                                        apple.com_height, 0, 0, 0);
+  const Pose target = Pose::FromXyzRpy(
+      c.x(), c.y(), can.com_height + can.bounds_max.z() + apple.com_height, 0, 0, 0);
   const Pose g = ycb::MakeGrasp(0, 0, 0);
   return {Action{"pick", {std::string("object_2"), g}},
           Action{"place", {std::string("object_2"), g, target}}};
@@ -47,7 +47,8 @@ void BM_FeasiblePickPlace(benchmark::State& state) {
   for (auto _ : state) {
     twin.Reset();
     std::size_t n = 0;
-    for (std::size_t i = 0; i < plan.size(); ++i) n += twin.Step(plan[i], static_cast<int>(i)).size();
+    for (std::size_t i = 0; i < plan.size(); ++i)
+      n += twin.Step(plan[i], static_cast<int>(i)).size();
     IFL_CHECK(n == 0, "the benchmark plan must be feasible");
     benchmark::DoNotOptimize(n);
   }
@@ -57,9 +58,9 @@ BENCHMARK(BM_FeasiblePickPlace)->Unit(benchmark::kMillisecond);
 void BM_FeasiblePickPlaceOnTable(benchmark::State& state) {
   const Fixture f = Stacking();
   const Pose g = ycb::MakeGrasp(0, 0, 0);
-  const Plan plan = {Action{"pick", {std::string("object_0"), g}},
-                     Action{"place", {std::string("object_0"), g,
-                                      Pose::FromXyzRpy(0.0, -0.5, 0.0213, 0, 0, 0)}}};
+  const Plan plan = {
+      Action{"pick", {std::string("object_0"), g}},
+      Action{"place", {std::string("object_0"), g, Pose::FromXyzRpy(0.0, -0.5, 0.0213, 0, 0, 0)}}};
   sim::Twin twin(f.model);
   twin.Reset();
   std::size_t first = 0;
@@ -71,7 +72,8 @@ void BM_FeasiblePickPlaceOnTable(benchmark::State& state) {
   for (auto _ : state) {
     twin.Reset();
     std::size_t n = 0;
-    for (std::size_t i = 0; i < plan.size(); ++i) n += twin.Step(plan[i], static_cast<int>(i)).size();
+    for (std::size_t i = 0; i < plan.size(); ++i)
+      n += twin.Step(plan[i], static_cast<int>(i)).size();
     benchmark::DoNotOptimize(n);
   }
 }

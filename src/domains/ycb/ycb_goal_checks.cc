@@ -54,7 +54,8 @@ domains::GoalResult CheckPackingYcb(const sim::Scene& scene, const sim::WorldSta
                                  "bottom is {:.3f} m above it)",
                                  Label(o), LowestPoint(o.kind, s->pose))};
     }
-    offsets += fmt::format("{}{} dx {:+.3f} dy {:+.3f}", offsets.empty() ? "" : ", ", o.name, dx, dy);
+    offsets +=
+        fmt::format("{}{} dx {:+.3f} dy {:+.3f}", offsets.empty() ? "" : ", ", o.name, dx, dy);
   }
   return {true, "every object rests on the table within 0.06 of the centre: " + offsets};
 }

@@ -16,8 +16,8 @@ sim::SceneObject MakeYcbObject(int index, const YcbSpec& spec, double x, double 
   o.kind = spec.kind;
   o.color = spec.color;
   if (auto rgba = blocks::ColorRgba(spec.color)) o.rgba = *rgba;
-  o.pose = Pose::FromXyzRpy(x, y, sim::kTableTopZ + sim::YcbInfo(spec.kind).com_height, 0.0, 0.0,
-                            yaw);
+  o.pose =
+      Pose::FromXyzRpy(x, y, sim::kTableTopZ + sim::YcbInfo(spec.kind).com_height, 0.0, 0.0, yaw);
   return o;
 }
 
@@ -58,8 +58,8 @@ Result<sim::Scene> GenerateYcbScene(const std::vector<YcbSpec>& specs, const Aab
     if (ok) return scene;
   }
   return MakeError(ErrorCode::kInternal,
-                   fmt::format("no contact-free placement of {} objects in {} rounds",
-                               specs.size(), kMaxRounds));
+                   fmt::format("no contact-free placement of {} objects in {} rounds", specs.size(),
+                               kMaxRounds));
 }
 
 Result<sim::Scene> GeneratePackingYcbScene(Rng& rng) {
@@ -68,11 +68,10 @@ Result<sim::Scene> GeneratePackingYcbScene(Rng& rng) {
   const double sy = 0.8 * (sim::kTableYMax - sim::kTableYMin) / 2;
   const Aabb region{Vec3(kTableCenterX - sx, kTableCenterY - sy, 0),
                     Vec3(kTableCenterX + sx, kTableCenterY + sy, 0)};
-  IFL_ASSIGN_OR_RETURN(sim::Scene scene,
-                       GenerateYcbScene({{K::kBanana, "yellow"},
-                                         {K::kStrawberry, "red"},
-                                         {K::kStrawberry, "red"}},
-                                        region, rng));
+  IFL_ASSIGN_OR_RETURN(
+      sim::Scene scene,
+      GenerateYcbScene({{K::kBanana, "yellow"}, {K::kStrawberry, "red"}, {K::kStrawberry, "red"}},
+                       region, rng));
   sim::Fixture square;
   square.name = kPackingSquareName;
   square.pose = Pose::Translation(Vec3(kTableCenterX, kTableCenterY, 0.0005));

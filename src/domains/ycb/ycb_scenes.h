@@ -18,8 +18,8 @@ inline constexpr double kTableCenterX = 0.0;
 inline constexpr double kTableCenterY = -0.5;
 inline constexpr double kPackingHalf = 0.06;  // the goal: within 0.06 of the centre in x and y
 inline constexpr const char* kPackingSquareName = "packing_square";
-inline constexpr int kMaxRounds = 1000;     // whole-scene placement rounds (protocol)
-inline constexpr double kOverhang = 0.4;    // AABB shrunk by 0.4 x the object's extent per side
+inline constexpr int kMaxRounds = 1000;   // whole-scene placement rounds (protocol)
+inline constexpr double kOverhang = 0.4;  // AABB shrunk by 0.4 x the object's extent per side
 inline constexpr double kSpawnClearance = 0.002;  // m between any two pieces' boxes
 
 struct YcbSpec {

@@ -44,12 +44,24 @@ Status ValidateYcbPlan(const Plan& plan, std::string_view where) {
 std::vector<domains::Task> YcbTasks() {
   // Protocol §5.2 budgets: YCB-Packing 1000, YCB-Stacking 250; the paper uses 1000.
   return {
-      {"ycb-packing", "ycb", "paper",
+      {"ycb-packing",
+       "ycb",
+       "paper",
        "Place all of the items within 0.06 of the center of the table in a square region",
-       {1000, 1000, 20}, YcbTwinOptions(), GeneratePackingYcbScene, CheckPackingYcb,
+       {1000, 1000, 20},
+       YcbTwinOptions(),
+       GeneratePackingYcbScene,
+       CheckPackingYcb,
        ValidateYcbPlan},
-      {"ycb-stacking", "ycb", "paper", "Stack any object on any other object", {250, 1000, 20},
-       YcbTwinOptions(), GenerateStackingYcbScene, CheckStackingYcb, ValidateYcbPlan},
+      {"ycb-stacking",
+       "ycb",
+       "paper",
+       "Stack any object on any other object",
+       {250, 1000, 20},
+       YcbTwinOptions(),
+       GenerateStackingYcbScene,
+       CheckStackingYcb,
+       ValidateYcbPlan},
   };
 }
 

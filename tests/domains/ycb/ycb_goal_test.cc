@@ -15,8 +15,8 @@
 namespace ifl::ycb {
 namespace {
 
-using ::testing::HasSubstr;
 using sim::ObjectKind;
+using ::testing::HasSubstr;
 constexpr double kPi = std::numbers::pi;
 
 sim::WorldState StateOf(const sim::Scene& s) {
@@ -129,14 +129,16 @@ TEST(YcbGoalTest, HandWrittenPackingPlanPassesInTheTwinAndMeetsTheGoal) {
   // its middle, clear of the banana's pads.
   const Plan plan = {
       Action{"pick", {std::string("object_0"), banana_grasp}},
-      Action{"place", {std::string("object_0"), banana_grasp,
-                       RestAt(ObjectKind::kBanana, 0.0, -0.5)}},
+      Action{"place",
+             {std::string("object_0"), banana_grasp, RestAt(ObjectKind::kBanana, 0.0, -0.5)}},
       Action{"pick", {std::string("object_1"), berry_grasp}},
-      Action{"place", {std::string("object_1"), berry_grasp,
-                       RestAt(ObjectKind::kStrawberry, -0.058, -0.445)}},
+      Action{
+          "place",
+          {std::string("object_1"), berry_grasp, RestAt(ObjectKind::kStrawberry, -0.058, -0.445)}},
       Action{"pick", {std::string("object_2"), berry_grasp}},
-      Action{"place", {std::string("object_2"), berry_grasp,
-                       RestAt(ObjectKind::kStrawberry, -0.058, -0.555)}},
+      Action{
+          "place",
+          {std::string("object_2"), berry_grasp, RestAt(ObjectKind::kStrawberry, -0.058, -0.555)}},
   };
   const sim::WorldState final_state = RunFeasible(*task, *scene, plan);
   const auto r = task->check(*scene, final_state);

@@ -1,5 +1,7 @@
 // The YCB primitive compounds: fitted to the protocol's measured extents and resting heights,
 // documented masses, and at rest where the scene puts them.
+#include "sim/ycb_objects.h"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -8,7 +10,6 @@
 #include "domains/ycb/ycb_goal_checks.h"
 #include "domains/ycb/ycb_scenes.h"
 #include "sim/twin.h"
-#include "sim/ycb_objects.h"
 
 namespace ifl::ycb {
 namespace {
@@ -49,8 +50,8 @@ TEST(YcbObjectsTest, EveryObjectRestsWhereTheSceneSpawnsIt) {
   int i = 0;
   for (ObjectKind kind : sim::YcbKinds()) {
     // A row along x, yaws varied.
-    s.objects.push_back(MakeYcbObject(i, {kind, "red"}, -0.25 + 0.1 * i, i % 2 ? -0.35 : -0.65,
-                                      0.4 * i));
+    s.objects.push_back(
+        MakeYcbObject(i, {kind, "red"}, -0.25 + 0.1 * i, i % 2 ? -0.35 : -0.65, 0.4 * i));
     ++i;
   }
   sim::WorldState state;

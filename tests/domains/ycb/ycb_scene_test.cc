@@ -13,8 +13,8 @@
 namespace ifl::ycb {
 namespace {
 
-using ::testing::HasSubstr;
 using sim::ObjectKind;
+using ::testing::HasSubstr;
 
 sim::Scene SceneOf(const std::string& task, std::uint64_t seed) {
   const auto* t = domains::FindTask(task);
@@ -116,8 +116,7 @@ TEST(YcbSceneTest, BeliefTextAndJsonRoundTrip) {
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     EXPECT_EQ(back->objects[i].kind, s.objects[i].kind);
     EXPECT_LT((back->objects[i].pose.position - s.objects[i].pose.position).norm(), 1e-12);
-    EXPECT_LT(AngleBetween(back->objects[i].pose.orientation, s.objects[i].pose.orientation),
-              1e-9);
+    EXPECT_LT(AngleBetween(back->objects[i].pose.orientation, s.objects[i].pose.orientation), 1e-9);
   }
   // A loaded scene builds a twin.
   EXPECT_TRUE(sim::TwinModel::Build(*back, YcbTwinOptions()));
@@ -126,8 +125,10 @@ TEST(YcbSceneTest, BeliefTextAndJsonRoundTrip) {
 TEST(YcbSceneTest, ImpossibleRegionIsAnErrorNotAnEndlessLoop) {
   Rng rng(1);
   const Aabb tiny{Vec3(-0.05, -0.55, 0), Vec3(0.05, -0.45, 0)};
-  auto r = GenerateYcbScene({{ObjectKind::kApple, "red"}, {ObjectKind::kApple, "red"},
-                             {ObjectKind::kApple, "red"}, {ObjectKind::kApple, "red"}},
+  auto r = GenerateYcbScene({{ObjectKind::kApple, "red"},
+                             {ObjectKind::kApple, "red"},
+                             {ObjectKind::kApple, "red"},
+                             {ObjectKind::kApple, "red"}},
                             tiny, rng);
   ASSERT_FALSE(r);
   EXPECT_THAT(r.error().message, HasSubstr("1000 rounds"));

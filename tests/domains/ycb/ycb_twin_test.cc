@@ -2,14 +2,13 @@
 // feasible hand-written plans, the grasp sampler, re-picking a moved object, real meshes.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
-#include <array>
 #include <fstream>
 #include <numbers>
-
-#include <unistd.h>
 
 #include "domains/task_registry.h"
 #include "domains/ycb/grasp_sampler.h"
@@ -62,8 +61,8 @@ TEST(YcbTwinTest, CentredGraspHoldsAndPlaceIsFeasible) {
   EXPECT_TRUE(v.empty()) << Messages(v);
   ASSERT_TRUE(twin.State().held);
   // Held 0.15 above the table at hover.
-  EXPECT_NEAR(twin.State().objects[0].pose.position.z(), sim::YcbInfo(ObjectKind::kApple).com_height + 0.15,
-              1e-3);
+  EXPECT_NEAR(twin.State().objects[0].pose.position.z(),
+              sim::YcbInfo(ObjectKind::kApple).com_height + 0.15, 1e-3);
   v = twin.Step(Place("object_0", g, Rest(ObjectKind::kApple, 0.1, -0.6)), 1);
   EXPECT_TRUE(v.empty()) << Messages(v);
   const auto s = twin.State();
@@ -218,12 +217,14 @@ TEST(YcbTwinTest, RepickUsesTheCurrentPoseNotTheInitialOne) {
   sim::Twin twin(model);
   const Pose g = MakeGrasp(0, 0, 0.3);
   ASSERT_TRUE(twin.Step(Pick("object_0", g), 0).empty());
-  ASSERT_TRUE(twin.Step(Place("object_0", g, Rest(ObjectKind::kStrawberry, 0.15, -0.35)), 1).empty());
+  ASSERT_TRUE(
+      twin.Step(Place("object_0", g, Rest(ObjectKind::kStrawberry, 0.15, -0.35)), 1).empty());
   // PRoC3S would target the initial pose (0, -0.5) and close on nothing.
   auto v = twin.Step(Pick("object_0", g), 2);
   EXPECT_TRUE(v.empty()) << Messages(v);
   ASSERT_EQ(twin.State().held, "object_0");
-  ASSERT_TRUE(twin.Step(Place("object_0", g, Rest(ObjectKind::kStrawberry, -0.1, -0.6)), 3).empty());
+  ASSERT_TRUE(
+      twin.Step(Place("object_0", g, Rest(ObjectKind::kStrawberry, -0.1, -0.6)), 3).empty());
   EXPECT_NEAR(twin.State().objects[0].pose.position.x(), -0.1, 5e-3);
   EXPECT_NEAR(twin.State().objects[0].pose.position.y(), -0.6, 5e-3);
 }
@@ -252,8 +253,8 @@ TEST(YcbTwinTest, SampledGraspsHoldWhatTheyGrasp) {
       ++holds;
       // The protocol's sampler (x, y ~ U(-0.04, 0.04) around the centroid) for comparison.
       for (int k = 0; k < 20; ++k) {
-        const Pose pg = MakeGrasp(rng.Uniform(-0.04, 0.04), rng.Uniform(-0.04, 0.04),
-                                  rng.Uniform(-kPi, kPi));
+        const Pose pg =
+            MakeGrasp(rng.Uniform(-0.04, 0.04), rng.Uniform(-0.04, 0.04), rng.Uniform(-kPi, kPi));
         twin.Reset();
         const auto pv = twin.Step(Pick(o.name, pg), 0);
         protocol_holds += pv.empty() && twin.State().held == o.name;
@@ -321,8 +322,8 @@ void WritePlyBox(const std::filesystem::path& file, const Vec3& lo, const Vec3& 
 }
 
 TEST(YcbMeshTest, RealMeshDirectoryBuildsConvexPiecesInTheCentroidFrame) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("ifl_ycb_mesh_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("ifl_ycb_mesh_" + std::to_string(::getpid()));
   // The "apple": a 0.05 x 0.05 x 0.08 box whose mesh origin is off its centroid, like YCB's.
   WritePlyBox(dir / "013_apple/google_16k/nontextured.ply", Vec3(-0.01, -0.02, 0.0),
               Vec3(0.04, 0.03, 0.08), false);
