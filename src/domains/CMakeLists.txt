@@ -1,4 +1,11 @@
-# Tasks of every benchmark domain: scene generators, belief text, goal checks, registry.
+# Tasks of every benchmark domain: scene generators, belief text, goal checks, registry, and
+# the Python API files model-written programs run against.
+#
+# Program API files (*.py) are embedded into the library at build time (cmake/IflEmbedText.cmake).
+include(IflEmbedText)
+ifl_embed_text(prelude_cc program_api.py ifl::domains ProgramApiPrelude)
+ifl_embed_text(blocks_api_cc blocks/api.py ifl::blocks ProgramApiSource)
+
 # One source per line so that new domains slot in beside these.
 set(IFL_DOMAINS_SRCS
   task_registry.cc
@@ -8,6 +15,7 @@ set(IFL_DOMAINS_SRCS
   blocks/scene_generators.cc
   blocks/goal_checks.cc
   blocks/blocks_tasks.cc
+  blocks/program_api.cc
   drawing/arrow_check.cc
   drawing/canvas.cc
   drawing/drawing_task.cc
@@ -26,6 +34,8 @@ set(IFL_DOMAINS_SRCS
   ycb/ycb_goal_checks.cc
   ycb/grasp_sampler.cc
   ycb/ycb_tasks.cc
+  ${prelude_cc}
+  ${blocks_api_cc}
 )
 ifl_add_module(NAME domains
   SRCS ${IFL_DOMAINS_SRCS}
