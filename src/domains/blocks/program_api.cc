@@ -6,15 +6,7 @@ namespace ifl::blocks {
 
 namespace {
 
-std::string_view CategoryName(sim::ObjectKind kind) {
-  switch (kind) {
-    case sim::ObjectKind::kBlock:
-      return "block";
-    case sim::ObjectKind::kBowl:
-      return "bowl";
-  }
-  return "block";
-}
+std::string_view CategoryName(sim::ObjectKind kind) { return sim::ObjectKindName(kind); }
 
 }  // namespace
 
