@@ -1,1 +1,2 @@
 add_subdirectory(drawing)
+add_subdirectory(ycb)

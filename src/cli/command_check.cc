@@ -2,6 +2,7 @@
 // every step, then executes it (blocks: full physics; drawing: the lines replayed on the
 // canvas) and prints the goal check. Works on every task of the catalog.
 //   instructflow check --task pyramid --seed 1 --plan plan.json [--noise 0.005]
+//                      [--ycb-dir DIR]  (YCB objects from the real meshes)
 //   instructflow check --task star --seed 1 --plan lines.json [--embodied]
 // Exit code: 0 when the plan is feasible in the twin and execution meets the goal, 1 when
 // either fails, 2 on bad input.
@@ -22,6 +23,7 @@ struct CheckArgs {
   std::string plan_file;
   double noise = 0.0;
   bool embodied = false;
+  std::string ycb_dir;
 };
 
 CheckArgs& Args() {
@@ -37,7 +39,8 @@ Result<Plan> LoadPlan(const std::string& path) {
 
 int Run() {
   const CheckArgs& args = Args();
-  auto instance = args.source.ResolveInstance(domains::InstanceOptions{.embodied = args.embodied});
+  auto instance = args.source.ResolveInstance(
+      domains::InstanceOptions{.embodied = args.embodied, .ycb_mesh_dir = args.ycb_dir});
   if (!instance) return Fail(instance.error().ToString());
   const domains::TaskInstance& task = **instance;
   const domains::TaskInfo& info = task.info();
@@ -101,6 +104,9 @@ Command CheckCommand() {
                 ->capture_default_str();
             c->add_flag("--embodied", Args().embodied,
                         "drawing: check in the embodied twin (UR5e reachability of the pen)");
+            c->add_option("--ycb-dir", Args().ycb_dir,
+                          "YCB dataset folder: build YCB objects from "
+                          "<id>_<name>/google_16k/nontextured.ply as convex pieces");
           },
           Run};
 }

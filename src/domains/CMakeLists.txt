@@ -34,6 +34,11 @@ set(IFL_DOMAINS_SRCS
   drawing/star_check.cc
   drawing/stroke_graph.cc
   drawing/turtle_state.cc
+  ycb/ycb_geometry.cc
+  ycb/ycb_scenes.cc
+  ycb/ycb_goal_checks.cc
+  ycb/grasp_sampler.cc
+  ycb/ycb_tasks.cc
   ${prelude_cc}
   ${blocks_api_cc}
   ${drawing_api_cc}

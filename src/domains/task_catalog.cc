@@ -21,16 +21,16 @@ CatalogEntry TabletopEntry(const Task& task) {
   e.info = blocks::TabletopInfo(task);
   e.tabletop = &task;
   e.instantiate = [&task](std::uint64_t seed,
-                          const InstanceOptions&) -> Result<std::unique_ptr<TaskInstance>> {
+                          const InstanceOptions& options) -> Result<std::unique_ptr<TaskInstance>> {
     auto scene = task.SceneForSeed(seed);
     if (!scene)
       return std::unexpected(scene.error().WithContext(fmt::format("task {}", task.name)));
-    return blocks::MakeTabletopInstance(task, std::move(*scene), seed);
+    return blocks::MakeTabletopInstance(task, std::move(*scene), seed, options);
   };
   e.load = [&task](const Json& j, std::string_view where,
-                   const InstanceOptions&) -> Result<std::unique_ptr<TaskInstance>> {
+                   const InstanceOptions& options) -> Result<std::unique_ptr<TaskInstance>> {
     IFL_ASSIGN_OR_RETURN(sim::Scene scene, SceneFromJson(j, where));
-    return blocks::MakeTabletopInstance(task, std::move(scene), 0);
+    return blocks::MakeTabletopInstance(task, std::move(scene), 0, options);
   };
   return e;
 }

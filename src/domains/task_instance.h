@@ -35,6 +35,9 @@ struct InstanceOptions {
   // Drawing: simulators are the embodied twin (UR5e reachability, the paper's runs) instead
   // of the planar one. Other domains ignore it.
   bool embodied = false;
+  // Tabletop YCB: build YCB objects from the real meshes under this dataset folder
+  // (<id>_<name>/google_16k/nontextured.ply) instead of primitive compounds. Empty: primitives.
+  std::string ycb_mesh_dir;
 };
 
 // Execution of a found plan (the paper's "real" run after CCSP).

@@ -8,3 +8,4 @@ add_subdirectory(drawing)
 ifl_add_test(NAME domains_task_instance_test
   SRCS task_instance_test.cc
   DEPS ifl::domains)
+add_subdirectory(ycb)

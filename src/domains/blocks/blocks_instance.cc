@@ -96,8 +96,11 @@ domains::TaskInfo TabletopInfo(const domains::Task& task) {
 
 Result<std::unique_ptr<domains::TaskInstance>> MakeTabletopInstance(const domains::Task& task,
                                                                     sim::Scene scene,
-                                                                    std::uint64_t seed) {
-  auto model = sim::TwinModel::Build(scene, task.twin_options);
+                                                                    std::uint64_t seed,
+                                                                    const domains::InstanceOptions& options) {
+  sim::TwinOptions twin_options = task.twin_options;
+  twin_options.ycb_mesh_dir = options.ycb_mesh_dir;
+  auto model = sim::TwinModel::Build(scene, twin_options);
   if (!model) return std::unexpected(model.error().WithContext(fmt::format("task {}", task.name)));
   return std::make_unique<TabletopInstance>(task, std::move(scene), std::move(*model), seed);
 }

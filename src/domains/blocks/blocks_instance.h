@@ -20,6 +20,7 @@ domains::TaskInfo TabletopInfo(const domains::Task& task);
 // outlive the instance (registry tasks are static).
 Result<std::unique_ptr<domains::TaskInstance>> MakeTabletopInstance(const domains::Task& task,
                                                                     sim::Scene scene,
-                                                                    std::uint64_t seed);
+                                                                    std::uint64_t seed,
+                                                                    const domains::InstanceOptions& options = {});
 
 }  // namespace ifl::blocks
