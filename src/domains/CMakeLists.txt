@@ -1,8 +1,21 @@
+# Tasks of every benchmark domain: scene generators, belief text, goal checks, registry.
 # Program API files (*.py) are embedded into the library at build time (cmake/IflEmbedText.cmake).
 include(IflEmbedText)
 ifl_embed_text(prelude_cc program_api.py ifl::domains ProgramApiPrelude)
 ifl_embed_text(blocks_api_cc blocks/api.py ifl::blocks ProgramApiSource)
 
+set(IFL_DOMAINS_SRCS
+  task_registry.cc
+  scene_json.cc
+  blocks/colors.cc
+  blocks/belief_text.cc
+  blocks/scene_generators.cc
+  blocks/goal_checks.cc
+  blocks/blocks_tasks.cc
+  blocks/program_api.cc
+  ${prelude_cc}
+  ${blocks_api_cc}
+)
 ifl_add_module(NAME domains
-  SRCS blocks/program_api.cc ${prelude_cc} ${blocks_api_cc}
+  SRCS ${IFL_DOMAINS_SRCS}
   MODULES core sim)
