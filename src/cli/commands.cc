@@ -9,9 +9,12 @@ namespace ifl::cli {
 // Command factories, one per file (command_<name>.cc).
 Command SceneCommand();
 Command CheckCommand();
+Command RunCommand();
+Command DemoCommand();
 
 const std::vector<Command>& Commands() {
-  static const std::vector<Command> commands = {SceneCommand(), CheckCommand()};
+  static const std::vector<Command> commands = {SceneCommand(), CheckCommand(), RunCommand(),
+                                                DemoCommand()};
   return commands;
 }
 

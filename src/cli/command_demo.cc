@@ -1,0 +1,101 @@
+// `instructflow demo`: replays a shipped model transcript (data/transcripts/<task>-seed<N>
+// .jsonl, recorded from a model with `run --llm-record`) through the live twin and prints the
+// same trace as `run`. Needs no model and no network.
+//   instructflow demo [--task unstack --seed 0]
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "cli/commands.h"
+#include "cli/episode_runner.h"
+#include "cli/scene_source.h"
+#include "core/json.h"
+
+namespace ifl::cli {
+
+namespace {
+
+struct DemoArgs {
+  SceneSource source;
+  EpisodeArgs episode;
+  std::string transcript;
+};
+
+DemoArgs& Args() {
+  static DemoArgs args;
+  return args;
+}
+
+std::vector<std::string> Shipped() {
+  std::vector<std::string> out;
+  for (const auto& dir : methods::DataDirectories()) {
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir + "/transcripts", ec)) {
+      if (e.path().extension() == ".jsonl") out.push_back(e.path().stem().string());
+    }
+    if (!out.empty()) break;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+int Run() {
+  DemoArgs& args = Args();
+  if (args.source.task.empty()) args.source.task = "unstack";
+  auto task = args.source.ResolveTask(/*require_task=*/true);
+  if (!task) return Fail(task.error().ToString());
+  auto scene = args.source.Resolve(*task);
+  if (!scene) return Fail(scene.error().ToString());
+  std::string path = args.transcript;
+  if (path.empty()) {
+    const std::string name = fmt::format("{}-seed{}.jsonl", (*task)->name, args.source.seed);
+    for (const auto& dir : methods::DataDirectories()) {
+      const std::string candidate = dir + "/transcripts/" + name;
+      if (std::filesystem::exists(candidate)) {
+        path = candidate;
+        break;
+      }
+    }
+    if (path.empty()) {
+      const auto shipped = Shipped();
+      return Fail(fmt::format(
+          "no shipped transcript for task {} seed {} (looked for transcripts/{} in {}); {}",
+          (*task)->name, args.source.seed, name, fmt::join(methods::DataDirectories(), ", "),
+          shipped.empty() ? std::string("no transcripts are shipped in this build")
+                          : fmt::format("shipped: {}", fmt::join(shipped, ", "))));
+    }
+  }
+  if (std::filesystem::exists(path + ".options.json")) {
+    auto text = ReadFile(path + ".options.json");
+    if (!text) return Fail(text.error().ToString());
+    auto j = ParseJson(*text, path + ".options.json");
+    if (!j) return Fail(j.error().ToString());
+    if (auto ok = args.episode.FromJson(*j, path + ".options.json"); !ok) {
+      return Fail(ok.error().ToString());
+    }
+  }
+  fmt::print("Replaying the recorded model transcript {}\n", path);
+  return RunEpisodeCommand(args.episode, **task, args.source.seed, *scene, "replay:" + path,
+                           /*no_cache=*/true);
+}
+
+}  // namespace
+
+Command DemoCommand() {
+  return {"demo",
+          [](CLI::App& app) {
+            CLI::App* c = app.add_subcommand(
+                "demo", "replay a shipped model transcript through the live twin (no model)");
+            Args().source.seed = 0;
+            Args().source.AddOptions(*c);
+            Args().episode.out_dir = "runs/demo";
+            Args().episode.AddOptions(*c);
+            c->add_option("--transcript", Args().transcript,
+                          "replay this transcript instead of the shipped one");
+          },
+          Run};
+}
+
+}  // namespace ifl::cli

@@ -1,0 +1,72 @@
+// `instructflow run`: one episode of a method on a task scene with a model.
+//   instructflow run --task unstack --seed 0 --llm openai:gpt-4o [--out runs/]
+//   instructflow run --task unstack --seed 0 --llm exchange:DIR --llm-record FILE
+// --llm-record FILE records every answer (record:FILE=SPEC) and writes FILE.options.json with
+// the method options, so `demo` can replay the transcript with the same prompts.
+#include <fmt/core.h>
+
+#include "cli/commands.h"
+#include "cli/episode_runner.h"
+#include "cli/scene_source.h"
+#include "llm/provider_factory.h"
+
+namespace ifl::cli {
+
+namespace {
+
+struct RunArgs {
+  SceneSource source;
+  EpisodeArgs episode;
+  std::string llm;
+  std::string record;
+  bool no_cache = false;
+};
+
+RunArgs& Args() {
+  static RunArgs args;
+  return args;
+}
+
+int Run() {
+  RunArgs& args = Args();
+  auto task = args.source.ResolveTask(/*require_task=*/true);
+  if (!task) return Fail(task.error().ToString());
+  auto scene = args.source.Resolve(*task);
+  if (!scene) return Fail(scene.error().ToString());
+  auto spec = llm::ResolveSpec(args.llm, "");
+  if (!spec) return Fail(spec.error().ToString());
+  std::string provider_spec = *spec;
+  if (!args.record.empty()) {
+    provider_spec = fmt::format("record:{}={}", args.record, *spec);
+    Json side = args.episode.ToJson();
+    side["task"] = (*task)->name;
+    side["seed"] = args.source.seed;
+    side["llm"] = *spec;
+    side["note"] = "options of the run that recorded the transcript beside this file";
+    if (auto ok = WriteFileAtomic(args.record + ".options.json", side.dump(2) + "\n"); !ok) {
+      return Fail(ok.error().ToString());
+    }
+  }
+  return RunEpisodeCommand(args.episode, **task, args.source.seed, *scene, provider_spec,
+                           args.no_cache);
+}
+
+}  // namespace
+
+Command RunCommand() {
+  return {"run",
+          [](CLI::App& app) {
+            CLI::App* c = app.add_subcommand("run", "run one planning episode with a model");
+            Args().source.AddOptions(*c);
+            Args().episode.AddOptions(*c);
+            c->add_option("--llm", Args().llm,
+                          "provider spec: openai:MODEL[@URL], replay:FILE, record:FILE=SPEC, "
+                          "exchange:DIR, command:CMD (default $INSTRUCTFLOW_LLM)");
+            c->add_option("--llm-record", Args().record,
+                          "append every model answer to this transcript (JSON lines)");
+            c->add_flag("--no-cache", Args().no_cache, "do not use the response cache");
+          },
+          Run};
+}
+
+}  // namespace ifl::cli

@@ -1,0 +1,80 @@
+#include "cli/episode_runner.h"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include "cli/commands.h"
+#include "llm/provider_factory.h"
+#include "methods/episode_record.h"
+#include "methods/text_trace.h"
+
+namespace ifl::cli {
+
+void EpisodeArgs::AddOptions(CLI::App& c) {
+  c.add_option("--method", method, "planning method (instructflow)")->capture_default_str();
+  c.add_option("--max-rounds", max_rounds, "feedback rounds after round 0")->capture_default_str();
+  c.add_option("--reasoning", reasoning,
+               "spatial/density reasoning nodes: computed from the state, or llm")
+      ->capture_default_str();
+  c.add_option("--budget", budget, "CCSP samples per round (0: the task's paper budget)")
+      ->capture_default_str();
+  c.add_option("--threads", threads, "CCSP worker threads (results do not depend on it)")
+      ->capture_default_str();
+  c.add_option("--out", out_dir, "directory of the episode record")->capture_default_str();
+  c.add_flag("--no-record", no_record, "do not write the episode record");
+}
+
+Result<methods::MethodOptions> EpisodeArgs::ToMethodOptions() const {
+  methods::MethodOptions o;
+  IFL_ASSIGN_OR_RETURN(o.instructflow.reasoning, agents::ParseReasoningMode(reasoning));
+  if (max_rounds < 0) {
+    return MakeError(ErrorCode::kInvalidArgument, "--max-rounds must be 0 or more");
+  }
+  o.instructflow.max_feedback_rounds = max_rounds;
+  o.instructflow.budget = budget;
+  o.instructflow.threads = std::max(1, threads);
+  return o;
+}
+
+Json EpisodeArgs::ToJson() const {
+  return {
+      {"method", method}, {"max_rounds", max_rounds}, {"reasoning", reasoning}, {"budget", budget}};
+}
+
+Status EpisodeArgs::FromJson(const Json& j, std::string_view where) {
+  try {
+    method = j.value("method", method);
+    max_rounds = j.value("max_rounds", max_rounds);
+    reasoning = j.value("reasoning", reasoning);
+    budget = j.value("budget", budget);
+  } catch (const Json::exception& e) {
+    return MakeError(ErrorCode::kParse, e.what(), std::string(where));
+  }
+  return {};
+}
+
+int RunEpisodeCommand(const EpisodeArgs& args, const domains::Task& task, std::uint64_t seed,
+                      const sim::Scene& scene, const std::string& provider_spec, bool no_cache) {
+  auto options = args.ToMethodOptions();
+  if (!options) return Fail(options.error().ToString());
+  auto method = methods::MakeMethod(args.method, *options);
+  if (!method) return Fail(method.error().ToString());
+  llm::ProviderOptions provider_options;
+  provider_options.cache = !no_cache;
+  auto provider = llm::MakeProvider(provider_spec, provider_options);
+  if (!provider) return Fail(provider.error().ToString());
+  program::ProgramRuntime runtime;
+  methods::TextTrace trace(stdout, args.progress_bar && isatty(fileno(stdout)) != 0);
+  methods::MethodServices services{provider->get(), &runtime, &trace};
+  methods::EpisodeSpec spec{&task, seed, scene, provider_spec};
+  auto outcome = (*method)->RunEpisode(spec, services);
+  if (!outcome) return Fail(outcome.error().ToString());
+  if (!args.no_record) {
+    auto path = methods::WriteEpisodeRecord(outcome->record, args.out_dir);
+    if (!path) return Fail(path.error().ToString());
+    fmt::print("Episode record: {}\n", path->string());
+  }
+  return outcome->success ? 0 : 1;
+}
+
+}  // namespace ifl::cli

@@ -1,0 +1,225 @@
+#include "methods/instructflow_method.h"
+
+#include <fmt/core.h>
+
+#include <chrono>
+
+#include "agents/code_generator.h"
+#include "agents/constraint_generator.h"
+#include "agents/failure_diagnostics.h"
+#include "agents/prompt_library.h"
+#include "constraints/printer.h"
+#include "core/check.h"
+#include "constraints/vocabulary.h"
+#include "domains/blocks/belief_text.h"
+#include "domains/blocks/program_api.h"
+#include "domains/scene_json.h"
+#include "graph/graph_diff.h"
+#include "methods/episode_observer.h"
+#include "methods/episode_record.h"
+#include "methods/plan_check.h"
+
+namespace ifl::methods {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+Json ConstraintRecord(const agents::InducedConstraint& c) {
+  Json categories = Json::array();
+  for (const auto& a : constraints::Classify(c.reply.constraint)) {
+    categories.push_back({{"atom", constraints::Print(c.reply.constraint.atoms[a.atom_index])},
+                          {"category", constraints::ToString(a.category)},
+                          {"relational", a.relational}});
+  }
+  return {{"as_written", c.reply.text},
+          {"printed", c.printed},
+          {"diagnosis", c.reply.explanation},
+          {"atoms", categories}};
+}
+
+}  // namespace
+
+Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
+                                                      MethodServices& services) {
+  IFL_CHECK(spec.task != nullptr && services.provider != nullptr && services.runtime != nullptr,
+            "RunEpisode needs a task, a provider and a runtime");
+  const domains::Task& task = *spec.task;
+  if (task.domain != "blocks") {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("InstructFlow runs Arrange-Blocks tasks; task {} is in domain {}",
+                                 task.name, task.domain));
+  }
+  const auto episode_start = Clock::now();
+  EpisodeObserver* observer = services.observer;
+  if (observer != nullptr) observer->OnEpisodeStart(spec, Name());
+
+  IFL_ASSIGN_OR_RETURN(auto model, sim::TwinModel::Build(spec.scene, task.twin_options));
+  const domains::ProgramApi api = blocks::MakeProgramApi(spec.scene);
+  agents::TaskInputs inputs;
+  inputs.goal = task.goal;
+  inputs.state_text = blocks::BeliefText(spec.scene);
+  inputs.scene = &spec.scene;
+  IFL_ASSIGN_OR_RETURN(inputs.preamble, agents::SharedPreamble(task.domain, api.python_source));
+
+  auto accounting = std::make_shared<llm::Accounting>();
+  std::vector<agents::ModelExchange> exchanges;
+  agents::AgentContext context;
+  context.provider = services.provider;
+  context.options.temperature = options_.temperature;
+  context.options.episode = fmt::format("{}/{}/seed{}", Name(), task.name, spec.seed);
+  context.options.accounting = accounting.get();
+  context.log = &exchanges;
+
+  const std::int64_t budget = options_.budget > 0 ? options_.budget : task.budget.paper_samples;
+  Json record;
+  record["schema"] = kEpisodeSchema;
+  record["method"] = Name();
+  record["task"] = task.name;
+  record["domain"] = task.domain;
+  record["seed"] = spec.seed;
+  record["goal"] = task.goal;
+  record["llm"] = spec.llm_spec;
+  record["model"] = services.provider->Model();
+  record["options"] = {{"max_feedback_rounds", options_.max_feedback_rounds},
+                       {"reasoning", agents::ToString(options_.reasoning)},
+                       {"ccsp_budget", budget},
+                       {"ccsp_threads", options_.threads},
+                       {"temperature", options_.temperature}};
+  record["initial_state"] = inputs.state_text;
+  record["scene"] = Json::parse(domains::SceneToJson(spec.scene).dump());
+  record["rounds"] = Json::array();
+
+  EpisodeOutcome outcome;
+  auto finish = [&](bool success, std::string status, int rounds, std::string reason) {
+    outcome.success = success;
+    outcome.status = std::move(status);
+    outcome.feedback_rounds = rounds;
+    outcome.reason = std::move(reason);
+    Json ex = Json::array();
+    for (const auto& e : exchanges) ex.push_back(agents::ToJson(e));
+    record["exchanges"] = std::move(ex);
+    record["tokens"] = accounting->ToJson();
+    record["timings"] = {{"total_seconds", Since(episode_start)}};
+    record["result"] = {{"success", outcome.success},
+                        {"status", outcome.status},
+                        {"feedback_rounds", outcome.feedback_rounds},
+                        {"reason", outcome.reason}};
+    outcome.record = std::move(record);
+    if (observer != nullptr) observer->OnResult(outcome);
+    return outcome;
+  };
+  auto agent_failure = [&](Json& round_json, int round, const Error& error) {
+    round_json["error"] = error.ToString();
+    record["rounds"].push_back(std::move(round_json));
+    const bool parse = error.code == ErrorCode::kParse;
+    return finish(false, parse ? "agent_error" : "llm_error", round, error.ToString());
+  };
+
+  graph::InstructionGraph graph;
+  std::string code;
+  std::string constraint_text;
+  for (int round = 0;; ++round) {
+    context.round = round;
+    if (observer != nullptr) observer->OnRoundStart(round);
+    Json round_json = {{"round", round}};
+    Json timings = Json::object();
+
+    // Planner.
+    auto t0 = Clock::now();
+    Result<agents::PlannerResult> planned =
+        round == 0
+            ? agents::ConstructGraph(context, inputs)
+            : agents::ReviseGraph(context, inputs, graph, constraint_text, options_.reasoning);
+    timings["planner_seconds"] = Since(t0);
+    round_json["timings"] = timings;
+    if (!planned) return agent_failure(round_json, round, planned.error());
+    std::optional<graph::GraphDiff> diff;
+    if (round > 0) diff = graph::Diff(graph, planned->graph);
+    graph = std::move(planned->graph);
+    round_json["graph"] = GraphRecord(graph, diff ? &*diff : nullptr);
+    Json warnings = Json::array();
+    for (const auto& w : planned->warnings) warnings.push_back(w.ToString());
+    round_json["graph"]["warnings"] = warnings;
+    round_json["graph"]["computed_nodes"] = planned->computed_nodes;
+    if (observer != nullptr) observer->OnGraph(round, graph, diff ? &*diff : nullptr);
+
+    // Code generator.
+    t0 = Clock::now();
+    Result<agents::GeneratedProgram> program =
+        round == 0 ? agents::GenerateProgram(context, inputs, graph)
+                   : agents::RepairProgram(context, inputs, graph, code,
+                                           diff ? diff->rewritten_subgoals : std::vector<int>{});
+    timings["codegen_seconds"] = Since(t0);
+    round_json["timings"] = timings;
+    if (!program) return agent_failure(round_json, round, program.error());
+    code = program->code;
+    Json program_json = {{"code", code}, {"warnings", program->warnings}};
+    if (program->diff) {
+      program_json["diff"] = agents::ToJson(*program->diff);
+      program_json["lines_changed"] = program->diff->lines_changed();
+      program_json["requested_blocks"] = program->requested_blocks;
+      program_json["unrequested_changes"] = program->unrequested_changes;
+    }
+    round_json["program"] = std::move(program_json);
+    if (observer != nullptr) observer->OnProgram(round, *program);
+
+    // Check: sandbox load, CCSP, execution, goal.
+    PlanCheckOptions check_options;
+    check_options.budget = budget;
+    check_options.threads = options_.threads;
+    check_options.ground_batch = options_.ground_batch;
+    check_options.episode_seed = spec.seed;
+    check_options.round = std::uint64_t(round);
+    if (observer != nullptr) {
+      check_options.on_progress = [observer](const ccsp::CcspProgress& p) {
+        observer->OnCcspProgress(p);
+      };
+    }
+    t0 = Clock::now();
+    PlanCheck check =
+        CheckProgram(code, task, spec.scene, api, model, *services.runtime, check_options);
+    timings["check_seconds"] = Since(t0);
+    round_json["check"] = ToJson(check);
+    round_json["timings"] = timings;
+    if (observer != nullptr) observer->OnCheck(round, check);
+    if (check.outcome == CheckOutcome::kSuccess) {
+      record["rounds"].push_back(std::move(round_json));
+      return finish(true, "success", round,
+                    fmt::format("goal met in round {}: {}", round, check.goal->reason));
+    }
+    if (round >= options_.max_feedback_rounds) {
+      record["rounds"].push_back(std::move(round_json));
+      return finish(
+          false, "failure", round,
+          fmt::format("no success within {} feedback round{}; last check: {}",
+                      options_.max_feedback_rounds, options_.max_feedback_rounds == 1 ? "" : "s",
+                      ToString(check.outcome)));
+    }
+
+    // Constraint generator.
+    agents::FailureContext failure;
+    failure.kind = check.failure_kind();
+    failure.statistics = check.ccsp ? &check.ccsp->statistics : nullptr;
+    failure.examples = check.examples;
+    if (check.goal) failure.goal_reason = check.goal->reason;
+    if (check.execution) failure.final_state = &check.execution->final_state;
+    const std::string diagnostics = agents::ComputeDiagnostics(spec.scene, failure);
+    round_json["diagnostics"] = diagnostics;
+    t0 = Clock::now();
+    auto constraint =
+        agents::InduceConstraint(context, inputs, {code, check.feedback, diagnostics});
+    timings["constraints_seconds"] = Since(t0);
+    round_json["timings"] = timings;
+    if (!constraint) return agent_failure(round_json, round, constraint.error());
+    round_json["constraint"] = ConstraintRecord(*constraint);
+    constraint_text = constraint->ForPlanner();
+    if (observer != nullptr) observer->OnConstraint(round, *constraint);
+    record["rounds"].push_back(std::move(round_json));
+  }
+}
+
+}  // namespace ifl::methods
