@@ -1,0 +1,190 @@
+// The InstructFlow loop end to end on the live twin and sandbox, driven by hand-written
+// fixture replies (tests/data/fixtures/*.fixture.jsonl, NOT model output): success in round 0;
+// collision -> constraint -> revision with reasoning nodes -> repaired program that succeeds;
+// a program error -> traceback feedback; a malformed graph -> a re-ask; the feedback budget;
+// and a complete episode record.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "domains/task_registry.h"
+#include "llm/accounting.h"
+#include "methods/episode_record.h"
+#include "methods/instructflow_method.h"
+#include "scripted_provider.h"
+
+namespace ifl::methods {
+namespace {
+
+using ::testing::HasSubstr;
+
+using sim::Rgba;
+
+sim::Scene StackedScene(bool covered) {
+  sim::Scene scene;
+  auto add = [&](std::string name, sim::ObjectKind kind, std::string color, Rgba rgba, double x,
+                 double y, double z) {
+    scene.objects.push_back(
+        {std::move(name), kind, std::move(color), rgba, Pose::FromXyzRpy(x, y, z, 0, 0, 0)});
+  };
+  add("object_4", sim::ObjectKind::kBlock, "green", {0, 1, 0, 1}, 0.1, -0.5, 0.02);
+  if (covered) {
+    add("object_5", sim::ObjectKind::kBlock, "teal", {0, 0.5, 0.5, 1}, 0.1, -0.5, 0.06);
+    add("object_6", sim::ObjectKind::kBlock, "yellow", {1, 1, 0, 1}, 0.1, -0.5, 0.10);
+  }
+  add("object_7", sim::ObjectKind::kBowl, "green", {0, 1, 0, 1}, -0.15, -0.6, 0.03);
+  add("object_8", sim::ObjectKind::kBlock, "red", {1, 0, 0, 1}, -0.1, -0.35, 0.02);
+  return scene;
+}
+
+struct Episode {
+  EpisodeOutcome outcome;
+  std::shared_ptr<testing::ScriptedProvider> provider;
+};
+
+program::RuntimeOptions TestRuntimeOptions() {
+  program::RuntimeOptions o;
+  o.limits.start_timeout = std::chrono::milliseconds(60'000);
+  o.limits.load_timeout = std::chrono::milliseconds(20'000);
+  o.limits.call_timeout = std::chrono::milliseconds(4'000);
+  return o;
+}
+
+Episode RunFixture(const std::string& fixture, bool covered, int max_rounds = 5) {
+  auto loaded = testing::ScriptedProvider::Load(testing::FixturePath(fixture));
+  EXPECT_TRUE(loaded) << loaded.error().ToString();
+  auto scripted = std::make_shared<testing::ScriptedProvider>(std::move(*loaded));
+  llm::AccountedProvider provider(scripted, nullptr);
+  static program::ProgramRuntime runtime(TestRuntimeOptions());
+  InstructFlowOptions options;
+  options.max_feedback_rounds = max_rounds;
+  options.budget = 40;
+  InstructFlowMethod method(options);
+  EpisodeSpec spec{domains::FindTask("unstack"), 7, StackedScene(covered), "fixture:" + fixture};
+  MethodServices services{&provider, &runtime, nullptr};
+  auto outcome = method.RunEpisode(spec, services);
+  EXPECT_TRUE(outcome) << outcome.error().ToString();
+  EXPECT_TRUE(MissingRecordFields(outcome->record).empty())
+      << ::testing::PrintToString(MissingRecordFields(outcome->record));
+  return {std::move(*outcome), scripted};
+}
+
+std::vector<std::string> Roles(const testing::ScriptedProvider& p) {
+  std::vector<std::string> out;
+  for (const auto& c : p.calls()) out.push_back(c.role);
+  return out;
+}
+
+TEST(InstructFlowLoop, SuccessInRoundZero) {
+  auto e = RunFixture("success_round0.fixture.jsonl", /*covered=*/false);
+  EXPECT_TRUE(e.outcome.success) << e.outcome.reason;
+  EXPECT_EQ(e.outcome.status, "success");
+  EXPECT_EQ(e.outcome.feedback_rounds, 0);
+  EXPECT_EQ(Roles(*e.provider), (std::vector<std::string>{"planner", "codegen"}));
+  const Json& r = e.outcome.record;
+  ASSERT_EQ(r["rounds"].size(), 1u);
+  EXPECT_EQ(r["rounds"][0]["check"]["outcome"], "success");
+  EXPECT_TRUE(r["rounds"][0]["check"]["goal"]["met"].get<bool>());
+  EXPECT_TRUE(r["rounds"][0]["check"]["ccsp"]["feasible"].get<bool>());
+  EXPECT_EQ(r["tokens"]["total"]["calls"], 2);
+  EXPECT_EQ(r["tokens"]["total"]["prompt_tokens"], 200);
+}
+
+TEST(InstructFlowLoop, CollisionConstraintRevisionAndRepair) {
+  auto e = RunFixture("collision_repair.fixture.jsonl", /*covered=*/true);
+  EXPECT_TRUE(e.outcome.success) << e.outcome.reason;
+  EXPECT_EQ(e.outcome.feedback_rounds, 1);
+  EXPECT_EQ(Roles(*e.provider),
+            (std::vector<std::string>{"planner", "codegen", "constraints", "planner", "codegen"}));
+  const Json& r0 = e.outcome.record["rounds"][0];
+  EXPECT_EQ(r0["check"]["outcome"], "infeasible");
+  EXPECT_THAT(r0["check"]["feedback"].get<std::string>(), HasSubstr("Collision"));
+  // The diagnostics name the covering blocks and their heights.
+  EXPECT_THAT(r0["diagnostics"].get<std::string>(), HasSubstr("objects stacked on object_4"));
+  EXPECT_THAT(r0["diagnostics"].get<std::string>(), HasSubstr("x_offset: failing"));
+  EXPECT_THAT(r0["constraint"]["printed"].get<std::string>(),
+              HasSubstr("ClearOf(gripper, object_5)"));
+  // The constraint generator saw the feedback, the program and the diagnostics.
+  const std::string& cg_prompt = e.provider->calls()[2].messages[1].text;
+  EXPECT_THAT(cg_prompt, HasSubstr("occurrences: Step 0, Action pick"));
+  EXPECT_THAT(cg_prompt, HasSubstr("# Subgoal 1: Pick object_4"));
+  EXPECT_THAT(cg_prompt, HasSubstr("objects stacked on object_4: object_5"));
+  // The planner's revision got the constraint; the new graph has reasoning nodes upstream.
+  EXPECT_THAT(e.provider->calls()[3].messages[1].text, HasSubstr("ClearOf(gripper, object_5)"));
+  const Json& r1 = e.outcome.record["rounds"][1];
+  EXPECT_EQ(r1["graph"]["computed_nodes"], Json::array({"n3"}));
+  EXPECT_EQ(r1["graph"]["diff"]["added"].size(), 6u);
+  EXPECT_EQ(r1["graph"]["diff"]["rewritten_subgoals"], Json::array({1, 2, 3, 4}));
+  // The repair prompt asked for those blocks only; the diff is recorded.
+  EXPECT_THAT(e.provider->calls()[4].messages[1].text, HasSubstr("subgoals 1, 2, 3, 4"));
+  EXPECT_GT(r1["program"]["lines_changed"].get<int>(), 0);
+  EXPECT_EQ(r1["check"]["outcome"], "success");
+  EXPECT_TRUE(r1["check"]["goal"]["met"].get<bool>());
+}
+
+TEST(InstructFlowLoop, ProgramErrorGivesTracebackFeedback) {
+  auto e = RunFixture("program_error.fixture.jsonl", /*covered=*/false);
+  EXPECT_TRUE(e.outcome.success) << e.outcome.reason;
+  const Json& r0 = e.outcome.record["rounds"][0];
+  EXPECT_EQ(r0["check"]["outcome"], "program_error");
+  const std::string& cg_prompt = e.provider->calls()[2].messages[1].text;
+  EXPECT_THAT(cg_prompt, HasSubstr("KeyError"));
+  EXPECT_THAT(cg_prompt, HasSubstr("Traceback"));
+  EXPECT_THAT(cg_prompt, HasSubstr("object_44"));
+}
+
+TEST(InstructFlowLoop, MalformedGraphIsReasked) {
+  auto e = RunFixture("malformed_graph.fixture.jsonl", /*covered=*/false);
+  EXPECT_TRUE(e.outcome.success) << e.outcome.reason;
+  EXPECT_EQ(Roles(*e.provider), (std::vector<std::string>{"planner", "planner", "codegen"}));
+  const Json& ex = e.outcome.record["exchanges"];
+  ASSERT_EQ(ex.size(), 3u);
+  EXPECT_EQ(ex[0]["attempt"], 1);
+  EXPECT_THAT(ex[0]["error"].get<std::string>(), HasSubstr("n9"));
+  EXPECT_EQ(ex[1]["attempt"], 2);
+  EXPECT_TRUE(ex[1]["error"].is_null());
+  EXPECT_THAT(e.provider->calls()[1].messages.back().text, HasSubstr("n9"));
+}
+
+TEST(InstructFlowLoop, FeedbackBudgetIsRespected) {
+  auto e = RunFixture("budget.fixture.jsonl", /*covered=*/true, /*max_rounds=*/2);
+  EXPECT_FALSE(e.outcome.success);
+  EXPECT_EQ(e.outcome.status, "failure");
+  EXPECT_EQ(e.outcome.feedback_rounds, 2);
+  EXPECT_EQ(e.outcome.record["rounds"].size(), 3u);
+  // Round 0, 2 feedback rounds; no constraint call after the last round.
+  EXPECT_EQ(Roles(*e.provider),
+            (std::vector<std::string>{"planner", "codegen", "constraints", "planner", "codegen",
+                                      "constraints", "planner", "codegen"}));
+  EXPECT_FALSE(e.outcome.record["rounds"][2].contains("constraint"));
+  EXPECT_THAT(e.outcome.reason, HasSubstr("2 feedback rounds"));
+}
+
+TEST(InstructFlowLoop, RecordHasTheDocumentedFields) {
+  auto e = RunFixture("collision_repair.fixture.jsonl", /*covered=*/true);
+  const Json& r = e.outcome.record;
+  EXPECT_EQ(r["schema"], std::string(kEpisodeSchema));
+  EXPECT_EQ(r["method"], "instructflow");
+  EXPECT_EQ(r["task"], "unstack");
+  EXPECT_EQ(r["seed"], 7);
+  EXPECT_EQ(r["exchanges"].size(), 5u);
+  for (const auto& x : r["exchanges"]) {
+    EXPECT_FALSE(x["messages"].empty());
+    EXPECT_FALSE(x["reply"].get<std::string>().empty());
+  }
+  for (const auto& round : r["rounds"]) {
+    EXPECT_TRUE(round["graph"]["dot"].get<std::string>().starts_with("digraph"));
+    EXPECT_TRUE(round["check"]["ccsp"].contains("statistics"));
+    EXPECT_TRUE(round["timings"].contains("check_seconds"));
+  }
+  EXPECT_TRUE(r["rounds"][1]["program"]["diff"].contains("unified"));
+  // A record missing a field is reported.
+  Json broken = r;
+  broken["rounds"][1].erase("program");
+  broken.erase("tokens");
+  const auto missing = MissingRecordFields(broken);
+  EXPECT_THAT(missing, ::testing::Contains("tokens"));
+  EXPECT_THAT(missing, ::testing::Contains("rounds[1].program"));
+}
+
+}  // namespace
+}  // namespace ifl::methods
