@@ -1,6 +1,7 @@
 // `instructflow demo`: replays a shipped model transcript (data/transcripts/<task>-seed<N>
 // .jsonl, recorded from a model with `run --llm-record`) through the live twin and prints the
-// same trace as `run`. Needs no model and no network.
+// same trace as `run`. Needs no model and no network. The options file beside the transcript
+// (written by `run --llm-record`) supplies the method options and the recorded scene.
 //   instructflow demo [--task unstack --seed 0]
 #include <fmt/core.h>
 #include <fmt/ranges.h>
@@ -12,6 +13,7 @@
 #include "cli/episode_runner.h"
 #include "cli/scene_source.h"
 #include "core/json.h"
+#include "domains/scene_json.h"
 
 namespace ifl::cli {
 
@@ -74,6 +76,11 @@ int Run() {
     if (!j) return Fail(j.error().ToString());
     if (auto ok = args.episode.FromJson(*j, path + ".options.json"); !ok) {
       return Fail(ok.error().ToString());
+    }
+    if (j->contains("scene") && args.source.scene_file.empty()) {
+      auto recorded = domains::SceneFromJson((*j)["scene"], path + ".options.json#/scene");
+      if (!recorded) return Fail(recorded.error().ToString());
+      scene = std::move(*recorded);
     }
   }
   fmt::print("Replaying the recorded model transcript {}\n", path);

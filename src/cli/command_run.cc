@@ -2,12 +2,13 @@
 //   instructflow run --task unstack --seed 0 --llm openai:gpt-4o [--out runs/]
 //   instructflow run --task unstack --seed 0 --llm exchange:DIR --llm-record FILE
 // --llm-record FILE records every answer (record:FILE=SPEC) and writes FILE.options.json with
-// the method options, so `demo` can replay the transcript with the same prompts.
+// the method options and the scene, so `demo` can replay the transcript with the same prompts.
 #include <fmt/core.h>
 
 #include "cli/commands.h"
 #include "cli/episode_runner.h"
 #include "cli/scene_source.h"
+#include "domains/scene_json.h"
 #include "llm/provider_factory.h"
 
 namespace ifl::cli {
@@ -42,6 +43,8 @@ int Run() {
     side["task"] = (*task)->name;
     side["seed"] = args.source.seed;
     side["llm"] = *spec;
+    // The scene itself, so a replay does not depend on the scene generator staying the same.
+    side["scene"] = Json::parse(domains::SceneToJson(*scene).dump());
     side["note"] = "options of the run that recorded the transcript beside this file";
     if (auto ok = WriteFileAtomic(args.record + ".options.json", side.dump(2) + "\n"); !ok) {
       return Fail(ok.error().ToString());

@@ -69,6 +69,7 @@ void TextTrace::OnProgram(int /*round*/, const agents::GeneratedProgram& p) {
   fmt::print(out_, "\n");
   for (const auto& w : p.warnings) fmt::print(out_, "  warning: {}\n", w);
   last_quarter_ = -1;
+  last_completed_ = -1;
 }
 
 void TextTrace::OnCcspProgress(const ccsp::CcspProgress& p) {
@@ -85,8 +86,9 @@ void TextTrace::OnCcspProgress(const ccsp::CcspProgress& p) {
     return;
   }
   const int quarter = p.finished ? 4 : int(f * 4);
-  if (quarter == last_quarter_) return;
+  if (quarter == last_quarter_ || p.completed == last_completed_) return;
   last_quarter_ = quarter;
+  last_completed_ = p.completed;
   fmt::print(out_, "CCSP {}/{}{}\n", p.completed, p.budget, p.feasible_found ? " (feasible)" : "");
 }
 

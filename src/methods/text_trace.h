@@ -3,6 +3,7 @@
 // constraint, and at the end the episode result.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 
 #include "methods/episode_observer.h"
@@ -29,6 +30,7 @@ class TextTrace final : public EpisodeObserver {
   std::FILE* out_;
   bool bar_;
   int last_quarter_ = -1;
+  std::int64_t last_completed_ = -1;
 };
 
 }  // namespace ifl::methods

@@ -3,3 +3,8 @@ ifl_add_test(NAME methods_loop_test
   DEPS ifl::methods)
 target_include_directories(methods_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(methods_loop_test instructflow-worker)
+
+add_test(NAME cli.run_record_demo_roundtrip
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/methods/cli_roundtrip.sh $<TARGET_FILE:instructflow>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run_record_demo_roundtrip PROPERTIES LABELS unit)

@@ -5,9 +5,14 @@
 // and a complete episode record.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include "domains/task_registry.h"
 #include "llm/accounting.h"
+#include "llm/record_provider.h"
+#include "llm/replay_provider.h"
 #include "methods/episode_record.h"
 #include "methods/instructflow_method.h"
 #include "scripted_provider.h"
@@ -49,12 +54,31 @@ program::RuntimeOptions TestRuntimeOptions() {
   return o;
 }
 
-Episode RunFixture(const std::string& fixture, bool covered, int max_rounds = 5) {
+program::ProgramRuntime& Runtime() {
+  static program::ProgramRuntime runtime(TestRuntimeOptions());
+  return runtime;
+}
+
+Result<EpisodeOutcome> RunWith(llm::Provider& provider, bool covered, int max_rounds) {
+  InstructFlowOptions options;
+  options.max_feedback_rounds = max_rounds;
+  options.budget = 40;
+  InstructFlowMethod method(options);
+  EpisodeSpec spec{domains::FindTask("unstack"), 7, StackedScene(covered), provider.Describe()};
+  MethodServices services{&provider, &Runtime(), nullptr};
+  return method.RunEpisode(spec, services);
+}
+
+// `record_to`: also record the answers as a transcript (llm::RecordProvider).
+Episode RunFixture(const std::string& fixture, bool covered, int max_rounds = 5,
+                   const std::filesystem::path& record_to = {}) {
   auto loaded = testing::ScriptedProvider::Load(testing::FixturePath(fixture));
   EXPECT_TRUE(loaded) << loaded.error().ToString();
   auto scripted = std::make_shared<testing::ScriptedProvider>(std::move(*loaded));
-  llm::AccountedProvider provider(scripted, nullptr);
-  static program::ProgramRuntime runtime(TestRuntimeOptions());
+  std::shared_ptr<llm::Provider> inner = scripted;
+  if (!record_to.empty()) inner = std::make_shared<llm::RecordProvider>(inner, record_to);
+  llm::AccountedProvider provider(inner, nullptr);
+  auto& runtime = Runtime();
   InstructFlowOptions options;
   options.max_feedback_rounds = max_rounds;
   options.budget = 40;
@@ -184,6 +208,28 @@ TEST(InstructFlowLoop, RecordHasTheDocumentedFields) {
   const auto missing = MissingRecordFields(broken);
   EXPECT_THAT(missing, ::testing::Contains("tokens"));
   EXPECT_THAT(missing, ::testing::Contains("rounds[1].program"));
+}
+
+// What `run --llm-record` writes, `demo` (strict replay) serves: the replayed episode sends
+// exactly the recorded requests and ends the same way.
+TEST(InstructFlowLoop, RecordedTranscriptReplaysToTheSameOutcome) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("ifl_loop_transcript_" + std::to_string(::getpid()) + ".jsonl");
+  std::filesystem::remove(path);
+  auto recorded = RunFixture("collision_repair.fixture.jsonl", /*covered=*/true, 5, path);
+  ASSERT_TRUE(recorded.outcome.success);
+  auto replay = llm::ReplayProvider::Open(path, /*strict=*/true);
+  ASSERT_TRUE(replay) << replay.error().ToString();
+  EXPECT_EQ((*replay)->size(), 5u);
+  auto replayed = RunWith(**replay, /*covered=*/true, 5);
+  ASSERT_TRUE(replayed) << replayed.error().ToString();
+  EXPECT_TRUE(replayed->success) << replayed->reason;
+  EXPECT_EQ(replayed->feedback_rounds, recorded.outcome.feedback_rounds);
+  EXPECT_EQ(replayed->record["rounds"][1]["program"]["code"],
+            recorded.outcome.record["rounds"][1]["program"]["code"]);
+  EXPECT_EQ(replayed->record["rounds"][0]["check"]["ccsp"]["modes"],
+            recorded.outcome.record["rounds"][0]["check"]["ccsp"]["modes"]);
+  std::filesystem::remove(path);
 }
 
 }  // namespace
