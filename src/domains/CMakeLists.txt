@@ -1,4 +1,5 @@
 # Tasks of every benchmark domain: scene generators, belief text, goal checks, registry.
+# One source per line so that new domains slot in beside these.
 # Program API files (*.py) are embedded into the library at build time (cmake/IflEmbedText.cmake).
 include(IflEmbedText)
 ifl_embed_text(prelude_cc program_api.py ifl::domains ProgramApiPrelude)
@@ -15,6 +16,19 @@ set(IFL_DOMAINS_SRCS
   blocks/program_api.cc
   ${prelude_cc}
   ${blocks_api_cc}
+  drawing/arrow_check.cc
+  drawing/canvas.cc
+  drawing/drawing_task.cc
+  drawing/drawing_twin.cc
+  drawing/embodied_drawing_twin.cc
+  drawing/enclosed_check.cc
+  drawing/geometry.cc
+  drawing/letter_check.cc
+  drawing/obstacle.cc
+  drawing/scene_generator.cc
+  drawing/star_check.cc
+  drawing/stroke_graph.cc
+  drawing/turtle_state.cc
 )
 ifl_add_module(NAME domains
   SRCS ${IFL_DOMAINS_SRCS}

@@ -68,7 +68,7 @@ class InstructionGraph {
   const Node* Find(std::string_view id) const;
   std::optional<std::size_t> IndexOf(std::string_view id) const;
 
-  std::vector<const Node*> PlanningNodes() const;  // plan order
+  std::vector<const Node*> PlanningNodes() const;   // plan order
   std::vector<const Node*> ReasoningNodes() const;  // listed order
   std::vector<Subgoal> Subgoals() const;            // planning nodes, k = 1, 2, ...
   std::vector<Edge> Edges() const;                  // in node order, then input order
@@ -77,8 +77,14 @@ class InstructionGraph {
   // only point back).
   std::vector<std::size_t> TopologicalOrder() const;
   // The reasoning nodes a node depends on, directly or through other reasoning nodes (not
-  // through earlier planning nodes), in topological order: the fragments Encode(...) of eq. (3) combines with a planning node's subgoal.
+  // through earlier planning nodes), in topological order: the fragments Encode(...) of eq. (3)
+  // combines with a planning node's subgoal.
   std::vector<const Node*> ReasoningContext(std::string_view id) const;
+
+  // Replaces a node's output, e.g. with a spatial relation graph computed exactly from the
+  // state in place of the model's placeholder; for a planning node the subgoal too. Inputs stay
+  // resolved as built. Returns false if no node has that id.
+  bool SetOutput(std::string_view id, std::string output, Json payload = nullptr);
 
   bool operator==(const InstructionGraph& other) const { return nodes_ == other.nodes_; }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace ifl::sim {
@@ -236,7 +237,9 @@ TEST(TwinTest, GripperDescendingOntoABowlRimCollides) {
   twin.Reset();
   EXPECT_THAT(twin.Step(Act("pick", 0.2, -0.7, 0.02), 0), IsEmpty());
   EXPECT_THAT(twin.Step(Act("place", 0.0, -0.5, 0.03), 1), IsEmpty());
-  const ObjectState* b = twin.State().Find("object_1");
+  const WorldState after = twin.State();
+  const ObjectState* b = after.Find("object_1");
+  ASSERT_NE(b, nullptr);
   EXPECT_NEAR(b->pose.position.x(), 0.0, 0.01);
   EXPECT_NEAR(b->pose.position.y(), -0.5, 0.01);
   EXPECT_NEAR(b->pose.position.z(), 0.035, 0.01);  // on the bowl floor (top at z ≈ 0.015)
@@ -252,8 +255,20 @@ TEST(TwinTest, HeldObjectCollisionsAreNamed) {
   const auto v = twin.Step(Act("place", 0.0, -0.5, 0.0), 1);
   ASSERT_FALSE(v.empty());
   EXPECT_EQ(v[0].message, "[Twin] Collision detected between object_0 object held object");
-  EXPECT_EQ(v[0].entities,
-            (std::vector<std::string>{"object_0", "held object", "object_1"}));
+  EXPECT_EQ(v[0].entities, (std::vector<std::string>{"object_0", "held object", "object_1"}));
+}
+
+TEST(TwinTest, WristCollisionsAreTheRobotArmBody) {
+  Scene scene;
+  scene.objects = {Block("object_0", 0.0, -0.5, 0.02)};
+  auto model = Build(scene);
+  Twin twin(model);
+  // A grasp 16 cm below the block's centre: the fingers and the palm end up under the table
+  // (not checked), the wrist (tool0 at z ≈ 0.03) inside the block.
+  const auto v = twin.Step(Act("pick", 0.0, -0.5, -0.14), 0);
+  EXPECT_EQ(Messages(v), (std::vector<std::string>{
+                             "[Twin] Collision detected between object_0 object robot arm body"}));
+  EXPECT_FALSE(twin.State().held.has_value());
 }
 
 TEST(TwinTest, LogPrefixComesFromTheOptions) {
@@ -308,6 +323,34 @@ TEST(TwinTest, ResetLeavesNoTrace) {
     EXPECT_EQ(used.Step(probe[i], i), expected[i]) << "step " << i;
   }
   ExpectIdentical(used.State(), expected_state);
+}
+
+TEST(TwinTest, TwinsOnOneModelInTwoThreadsMatchASerialRun) {
+  Scene scene;
+  scene.objects = {Block("object_0", -0.02, -0.5, 0.02), Block("object_1", 0.02, -0.5, 0.02),
+                   Block("object_2", 0.15, -0.5, 0.02)};
+  auto model = Build(scene);
+  const Plan plan = {Act("pick", 0.15, -0.5, 0.02), Act("place", 0.035, -0.5, 0.06)};
+  Twin serial(model);
+  RunPlan(serial, plan);
+  const WorldState expected = serial.State();
+  WorldState results[2];
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t) {
+    threads.emplace_back([&, t] {
+      Twin twin(model);
+      for (int k = 0; k < 3; ++k) {
+        twin.Reset();
+        RunPlan(twin, plan);
+      }
+      results[t] = twin.State();
+    });
+  }
+  for (auto& th : threads) th.join();
+  ExpectIdentical(results[0], expected);
+  ExpectIdentical(results[1], expected);
+  // The offset drop really moved things, so the comparison is not trivially between rest states.
+  EXPECT_GT((expected.Find("object_2")->pose.position - Vec3(0.035, -0.5, 0.085)).norm(), 0.01);
 }
 
 TEST(TwinTest, ModelBuildRejectsBadScenes) {
