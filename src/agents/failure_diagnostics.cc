@@ -174,6 +174,10 @@ std::string ComputeDiagnostics(const sim::Scene& scene, const FailureContext& co
     for (const auto& p : st.parameters) {
       out += fmt::format("  {}: failing: {}; passing: {}\n", p.name, Range(p.failing),
                          Range(p.passing));
+      // Per top failure mode: where in the range the samples showing it fell.
+      for (const auto& [mode, summary] : p.by_mode) {
+        out += fmt::format("    samples with \"{}\": {}\n", mode, Range(summary));
+      }
     }
   }
   if (context.kind == FailureKind::kGoalNotMet) {

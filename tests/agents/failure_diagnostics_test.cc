@@ -74,6 +74,10 @@ TEST(FailureDiagnostics, InstabilityAndParameterRanges) {
   p.name = "x_offset";
   p.failing.count = 10;
   p.failing.numeric = ccsp::SummariseNumbers({0.01, 0.02, 0.03});
+  ccsp::ValueSummary mode;
+  mode.count = 4;
+  mode.numeric = ccsp::SummariseNumbers({0.02, 0.03});
+  p.by_mode.emplace_back("Step 1, Action place, Violation: Unstable placement", mode);
   st.parameters.push_back(p);
   c.statistics = &st;
   const std::string d = ComputeDiagnostics(s, c);
@@ -82,6 +86,8 @@ TEST(FailureDiagnostics, InstabilityAndParameterRanges) {
       d, HasSubstr("footprint overlap with the blocks below the place point: 75%"));  // 0.25 + 0.5
   EXPECT_THAT(d, HasSubstr("x_offset: failing: 10 samples, min 0.010"));
   EXPECT_THAT(d, HasSubstr("passing: no samples"));
+  EXPECT_THAT(d, HasSubstr("samples with \"Step 1, Action place, Violation: Unstable placement\": "
+                           "4 samples, min 0.020"));
 }
 
 }  // namespace
