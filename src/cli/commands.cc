@@ -7,14 +7,16 @@
 namespace ifl::cli {
 
 // Command factories, one per file (command_<name>.cc).
-Command SceneCommand();
-Command CheckCommand();
-Command RunCommand();
-Command DemoCommand();
+Command SceneCommand();  // command_scene.cc
+Command CheckCommand();  // command_check.cc
+Command LlmCommand();    // command_llm.cc
+Command RunCommand();    // command_run.cc
+Command DemoCommand();   // command_demo.cc
 
 const std::vector<Command>& Commands() {
-  static const std::vector<Command> commands = {SceneCommand(), CheckCommand(), RunCommand(),
-                                                DemoCommand()};
+  static const std::vector<Command> commands = {
+      SceneCommand(), CheckCommand(), LlmCommand(), RunCommand(), DemoCommand(),
+  };
   return commands;
 }
 

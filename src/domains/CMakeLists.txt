@@ -1,10 +1,12 @@
-# Tasks of every benchmark domain: scene generators, belief text, goal checks, registry.
-# One source per line so that new domains slot in beside these.
+# Tasks of every benchmark domain: scene generators, belief text, goal checks, registry, and
+# the Python API files model-written programs run against.
+#
 # Program API files (*.py) are embedded into the library at build time (cmake/IflEmbedText.cmake).
 include(IflEmbedText)
 ifl_embed_text(prelude_cc program_api.py ifl::domains ProgramApiPrelude)
 ifl_embed_text(blocks_api_cc blocks/api.py ifl::blocks ProgramApiSource)
 
+# One source per line so that new domains slot in beside these.
 set(IFL_DOMAINS_SRCS
   task_registry.cc
   scene_json.cc
@@ -14,8 +16,6 @@ set(IFL_DOMAINS_SRCS
   blocks/goal_checks.cc
   blocks/blocks_tasks.cc
   blocks/program_api.cc
-  ${prelude_cc}
-  ${blocks_api_cc}
   drawing/arrow_check.cc
   drawing/canvas.cc
   drawing/drawing_task.cc
@@ -29,6 +29,8 @@ set(IFL_DOMAINS_SRCS
   drawing/star_check.cc
   drawing/stroke_graph.cc
   drawing/turtle_state.cc
+  ${prelude_cc}
+  ${blocks_api_cc}
 )
 ifl_add_module(NAME domains
   SRCS ${IFL_DOMAINS_SRCS}
