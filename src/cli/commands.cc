@@ -10,12 +10,12 @@ namespace ifl::cli {
 Command SceneCommand();  // command_scene.cc
 Command CheckCommand();  // command_check.cc
 Command LlmCommand();    // command_llm.cc
+Command RunCommand();    // command_run.cc
+Command DemoCommand();   // command_demo.cc
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
-      SceneCommand(),
-      CheckCommand(),
-      LlmCommand(),
+      SceneCommand(), CheckCommand(), LlmCommand(), RunCommand(), DemoCommand(),
   };
   return commands;
 }
