@@ -18,3 +18,9 @@ foreach(module IN LISTS IFL_MODULE_ORDER)
     target_link_libraries(instructflow PRIVATE ifl::${module})
   endif()
 endforeach()
+
+# `build/instructflow` for users (the README's commands); the binary itself stays next to
+# instructflow-worker, which the runtime looks for beside the running executable.
+add_custom_command(TARGET instructflow POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:instructflow> ${PROJECT_BINARY_DIR}/instructflow
+  VERBATIM)
