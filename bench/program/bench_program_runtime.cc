@@ -1,15 +1,18 @@
 // Costs of the sandboxed program runtime: grounding a 6-action plan (paper Figure 5) in
-// batches and one call at a time, and starting a worker (fork + exec + interpreter + numpy +
-// lockdown). Reports the worker's resident memory.
+// batches and one call at a time, and starting a worker until it is ready, both by fork +
+// exec (interpreter + numpy + lockdown) and forked from the zygote (lockdown only). Reports
+// the workers' resident and private memory and the zygote's.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "core/rng.h"
 #include "domains/blocks/program_api.h"
 #include "program/python_program.h"
+#include "program/worker_zygote.h"
 
 namespace ifl::program {
 namespace {
@@ -109,21 +112,65 @@ void BM_GroundBatch(benchmark::State& state) {
 }
 BENCHMARK(BM_GroundBatch)->Arg(1)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
+// Private (not shared with the zygote or other processes) memory of `pid`, bytes.
+double PrivateBytes(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/smaps_rollup");
+  std::string key;
+  double kb = 0;
+  while (in >> key) {
+    std::uint64_t value = 0;
+    if (key == "Private_Clean:" || key == "Private_Dirty:") {
+      in >> value;
+      kb += static_cast<double>(value);
+    }
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return kb * 1024.0;
+}
+
+// Arg 0: fork + exec; arg 1: forked from the zygote (started once, outside the timing).
 void BM_WorkerStart(benchmark::State& state) {
   auto exe = FindWorkerExecutable();
   if (!exe) {
     state.SkipWithError(exe.error().message.c_str());
     return;
   }
-  double rss = 0;
-  for (auto _ : state) {
-    WorkerProcess worker(*exe, SandboxLimits{});
-    if (!worker.Spawn() || !worker.WaitReady()) state.SkipWithError("worker did not start");
-    rss = static_cast<double>(worker.ResidentBytes()) / (1024.0 * 1024.0);
+  const SandboxLimits limits;
+  std::shared_ptr<WorkerZygote> zygote;
+  if (state.range(0) == 1) {
+    zygote = std::make_shared<WorkerZygote>(*exe, limits.start_timeout);
+    if (Status s = zygote->Start(); !s) {
+      state.SkipWithError(s.error().message.c_str());
+      return;
+    }
   }
+  double rss = 0;
+  double priv = 0;
+  double ready_ms = 0;
+  for (auto _ : state) {
+    WorkerProcess worker(*exe, limits, zygote);
+    if (!worker.Spawn() || !worker.WaitReady() ||
+        worker.from_zygote() != (zygote != nullptr)) {
+      state.SkipWithError("worker did not start as asked");
+      break;
+    }
+    ready_ms += static_cast<double>(worker.start_time().count()) / 1000.0;
+    state.PauseTiming();
+    rss = static_cast<double>(worker.ResidentBytes()) / (1024.0 * 1024.0);
+    priv = PrivateBytes(worker.pid()) / (1024.0 * 1024.0);
+    worker.Kill();
+    state.ResumeTiming();
+  }
+  state.SetLabel(zygote ? "zygote fork" : "fork+exec");
+  state.counters["spawn_to_ready_ms"] = ready_ms / static_cast<double>(state.iterations());
   state.counters["worker_rss_MB"] = rss;
+  state.counters["worker_private_MB"] = priv;
+  if (zygote) {
+    state.counters["zygote_rss_MB"] = static_cast<double>(zygote->ResidentBytes()) / (1 << 20);
+  }
 }
-BENCHMARK(BM_WorkerStart)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_WorkerStart)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 }  // namespace
 }  // namespace ifl::program

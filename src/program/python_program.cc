@@ -112,6 +112,11 @@ ProgramRuntime::ProgramRuntime(RuntimeOptions options) : options_(std::move(opti
 
 ProgramRuntime::~ProgramRuntime() = default;
 
+std::shared_ptr<WorkerZygote> ProgramRuntime::zygote() const {
+  std::lock_guard lock(mutex_);
+  return zygote_;
+}
+
 ProgramResult<std::unique_ptr<WorkerProcess>> ProgramRuntime::TakeWorker() {
   std::lock_guard lock(mutex_);
   if (options_.worker.empty()) {
@@ -121,15 +126,18 @@ ProgramResult<std::unique_ptr<WorkerProcess>> ProgramRuntime::TakeWorker() {
     }
     options_.worker = *found;
   }
+  if (options_.start == WorkerStart::kZygote && zygote_ == nullptr) {
+    zygote_ = std::make_shared<WorkerZygote>(options_.worker, options_.limits.start_timeout);
+  }
   std::unique_ptr<WorkerProcess> worker = std::move(spare_);
   if (worker == nullptr || !worker->alive()) {
-    worker = std::make_unique<WorkerProcess>(options_.worker, options_.limits);
+    worker = std::make_unique<WorkerProcess>(options_.worker, options_.limits, zygote_);
     if (Status s = worker->Spawn(); !s) {
       return std::unexpected(MakeProgramError(ProgramErrorKind::kInternal, s.error().message));
     }
   }
   if (options_.keep_spare_worker) {
-    spare_ = std::make_unique<WorkerProcess>(options_.worker, options_.limits);
+    spare_ = std::make_unique<WorkerProcess>(options_.worker, options_.limits, zygote_);
     if (!spare_->Spawn()) spare_.reset();
   }
   return worker;
@@ -151,6 +159,10 @@ ProgramResult<std::unique_ptr<PythonProgram>> ProgramRuntime::LoadCode(
   std::unique_ptr<PythonProgram> program(new PythonProgram());
   program->executable_ = options_.worker;
   program->limits_ = options_.limits;
+  {
+    std::lock_guard lock(mutex_);
+    program->zygote_ = zygote_;
+  }
   program->api_ = api;
   program->code_ = std::move(code);
   program->note_ = std::move(note);
@@ -164,7 +176,7 @@ ProgramResult<std::unique_ptr<PythonProgram>> ProgramRuntime::LoadCode(
 PythonProgram::~PythonProgram() = default;
 
 ProgramResult<void> PythonProgram::Reload() {
-  if (worker_ == nullptr) worker_ = std::make_unique<WorkerProcess>(executable_, limits_);
+  if (worker_ == nullptr) worker_ = std::make_unique<WorkerProcess>(executable_, limits_, zygote_);
   if (!worker_->alive()) {
     if (Status s = worker_->Spawn(); !s) {
       return std::unexpected(MakeProgramError(ProgramErrorKind::kInternal, s.error().message));

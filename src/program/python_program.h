@@ -53,6 +53,8 @@ class PythonProgram final : public Grounder {
   // Resident memory of the current worker, bytes.
   std::uint64_t WorkerResidentBytes() const { return worker_->ResidentBytes(); }
   pid_t WorkerPid() const { return worker_->pid(); }
+  // Whether the current worker was forked by the zygote.
+  bool WorkerFromZygote() const { return worker_->from_zygote(); }
   static constexpr int kMaxReplacementsPerBatch = 3;
 
  private:
@@ -63,6 +65,7 @@ class PythonProgram final : public Grounder {
 
   std::filesystem::path executable_;
   SandboxLimits limits_;
+  std::shared_ptr<WorkerZygote> zygote_;  // null: replacements are fork + exec
   domains::ProgramApi api_;
   std::string code_;
   std::string note_;
@@ -73,10 +76,16 @@ class PythonProgram final : public Grounder {
   std::mutex mutex_;  // one call at a time per worker
 };
 
+// How workers are started. kZygote forks them from a prepared template process (a few ms;
+// docs/program-runtime.md); kExec is a fresh fork + exec each time (~0.5 s, the fallback the
+// zygote path also uses when the template cannot be started).
+enum class WorkerStart { kZygote, kExec };
+
 struct RuntimeOptions {
   SandboxLimits limits;
   std::filesystem::path worker;   // empty: FindWorkerExecutable()
   bool keep_spare_worker = true;  // start the next worker while the current one is used
+  WorkerStart start = WorkerStart::kZygote;
 };
 
 class ProgramRuntime {
@@ -93,12 +102,15 @@ class ProgramRuntime {
                                                          std::string note = {});
 
   const SandboxLimits& limits() const { return options_.limits; }
+  // The fork server (kZygote; null before the first Load or with kExec).
+  std::shared_ptr<WorkerZygote> zygote() const;
 
  private:
   ProgramResult<std::unique_ptr<WorkerProcess>> TakeWorker();
 
   RuntimeOptions options_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
+  std::shared_ptr<WorkerZygote> zygote_;
   std::unique_ptr<WorkerProcess> spare_;
 };
 

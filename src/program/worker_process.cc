@@ -49,8 +49,9 @@ Result<std::filesystem::path> FindWorkerExecutable() {
       fmt::format("{} not found (set IFL_WORKER, or install it next to the binary)", kWorkerName));
 }
 
-WorkerProcess::WorkerProcess(std::filesystem::path executable, SandboxLimits limits)
-    : executable_(std::move(executable)), limits_(limits) {}
+WorkerProcess::WorkerProcess(std::filesystem::path executable, SandboxLimits limits,
+                             std::shared_ptr<WorkerZygote> zygote)
+    : executable_(std::move(executable)), limits_(limits), zygote_(std::move(zygote)) {}
 
 WorkerProcess::~WorkerProcess() {
   Kill();
@@ -76,6 +77,23 @@ Status WorkerProcess::Spawn() {
   void* page = mmap(nullptr, sizeof(WorkerProgress), PROT_READ | PROT_WRITE, MAP_SHARED, memfd, 0);
   progress_ = page == MAP_FAILED ? nullptr : new (page) WorkerProgress();
 
+  spawned_at_ = std::chrono::steady_clock::now();
+  from_zygote_ = false;
+  if (zygote_ != nullptr) {
+    if (auto pid = zygote_->Fork(sv[1], memfd, limits_)) {
+      close(sv[1]);
+      close(memfd);
+      fd_ = sv[0];
+      pid_ = *pid;
+      from_zygote_ = true;
+      return {};
+    }
+    // The zygote could not be started or restarted: fall back to fork + exec.
+  }
+  return SpawnExec(sv, memfd);
+}
+
+Status WorkerProcess::SpawnExec(int sv[2], int memfd) {
   // Everything the child needs is prepared before fork (the host may be multi-threaded).
   const std::string exe = executable_.string();
   std::vector<std::string> args = {exe,
@@ -94,7 +112,6 @@ Status WorkerProcess::Spawn() {
   const pid_t parent = getpid();
   const int devnull = open("/dev/null", O_RDWR | O_CLOEXEC);
 
-  spawned_at_ = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid < 0) {
     close(sv[0]);

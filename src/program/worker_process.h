@@ -1,7 +1,7 @@
-// The host's handle on one sandboxed worker process: spawning it (fork + exec of
-// instructflow-worker with a socket on fds 0/3 and a progress page), one JSON request at a
-// time with wall-clock deadlines, and killing and reaping it. Never throws and never lets a
-// worker's death reach the host (no SIGPIPE, no zombie).
+// The host's handle on one sandboxed worker process: spawning it (forked by the worker
+// zygote, or fork + exec of instructflow-worker, with a socket on fds 0/3 and a progress
+// page), one JSON request at a time with wall-clock deadlines, and killing and reaping it.
+// Never throws and never lets a worker's death reach the host (no SIGPIPE, no zombie).
 #pragma once
 
 #include <sys/types.h>
@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <expected>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -17,6 +18,7 @@
 #include "core/json.h"
 #include "program/sandbox_limits.h"
 #include "program/worker/progress.h"
+#include "program/worker_zygote.h"
 
 namespace ifl::program {
 
@@ -34,12 +36,15 @@ struct WorkerFailure {
 
 class WorkerProcess {
  public:
-  WorkerProcess(std::filesystem::path executable, SandboxLimits limits);
+  // With a zygote, workers are forked from it (falling back to fork + exec if it cannot be
+  // started); without one, every worker is a fresh fork + exec.
+  WorkerProcess(std::filesystem::path executable, SandboxLimits limits,
+                std::shared_ptr<WorkerZygote> zygote = nullptr);
   ~WorkerProcess();
   WorkerProcess(const WorkerProcess&) = delete;
   WorkerProcess& operator=(const WorkerProcess&) = delete;
 
-  // Forks and execs the worker; does not wait for it to be ready.
+  // Starts the worker; does not wait for it to be ready.
   Status Spawn();
   // Waits for the worker's ready line (at most limits.start_timeout after Spawn()).
   Status WaitReady();
@@ -58,14 +63,19 @@ class WorkerProcess {
   std::uint64_t ResidentBytes() const;
   // Time from Spawn() to the ready line.
   std::chrono::microseconds start_time() const { return start_time_; }
+  // Whether the current worker was forked by the zygote (false: fork + exec).
+  bool from_zygote() const { return from_zygote_; }
 
  private:
   std::expected<std::string, WorkerFailure> ReadLine(
       std::chrono::steady_clock::time_point hard_deadline, bool per_item);
+  Status SpawnExec(int sv[2], int memfd);
   WorkerFailure Reap(WorkerFailure::What what, std::string message, bool read_item);
 
   std::filesystem::path executable_;
   SandboxLimits limits_;
+  std::shared_ptr<WorkerZygote> zygote_;
+  bool from_zygote_ = false;
   pid_t pid_ = -1;
   int fd_ = -1;
   WorkerProgress* progress_ = nullptr;

@@ -4,10 +4,20 @@
 // fd 3 and the progress page on fd 4, in a scrubbed environment. It starts the interpreter,
 // imports what plan programs use, installs a C audit hook, locks itself down (lockdown.h) and
 // then serves JSON lines (docs/program-runtime.md) until its input closes.
+//
+// With --zygote it is the fork server of WorkerZygote (program/worker_zygote.h): it starts
+// and prepares the interpreter the same way but does not lock down; it waits on its control
+// socket (fd 3) for fork requests that carry a new worker's socket and progress page, and
+// each forked child installs them, locks itself down and serves as above.
 #include <fcntl.h>
 #include <pybind11/embed.h>
 #include <pybind11/stl.h>
+#include <dirent.h>
+#include <signal.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -47,6 +57,7 @@ WorkerProgress g_local_progress;
 class CappedWriter {
  public:
   explicit CappedWriter(std::size_t cap) : cap_(cap) {}
+  void set_cap(std::size_t cap) { cap_ = cap; }
   std::size_t write(const std::string& s) {
     if (text_.size() < cap_) text_.append(s, 0, std::min(s.size(), cap_ - text_.size()));
     dropped_ += s.size() - std::min(s.size(), cap_ - std::min(cap_, text_.size()));
@@ -318,6 +329,7 @@ Json ToJson(const Failure& f) {
 class Worker {
  public:
   explicit Worker(std::size_t output_cap) : out_(output_cap) {}
+  void SetOutputCap(std::size_t cap) { out_.set_cap(cap); }
 
   void Init() {
     helper_ = py::dict();
@@ -682,26 +694,183 @@ long ArgValue(int argc, char** argv, std::string_view name, long fallback) {
   return fallback;
 }
 
-}  // namespace
+bool HasFlag(int argc, char** argv, std::string_view name) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i] == name) return true;
+  }
+  return false;
+}
 
-int main(int argc, char** argv) {
-  // The progress page, then nothing but 0..3 stays open.
+// What one worker is given: its lockdown and its print() cap.
+struct WorkerSetup {
+  ifl::program::LockdownOptions lock;
+  std::size_t output_cap = 16384;
+};
+
+int ThreadCount() {
+  DIR* dir = opendir("/proc/self/task");
+  if (dir == nullptr) return -1;
+  int n = 0;
+  while (const dirent* e = readdir(dir)) {
+    if (e->d_name[0] != '.') ++n;
+  }
+  closedir(dir);
+  return n;
+}
+
+void MapProgress() {
   void* page = mmap(nullptr, sizeof(WorkerProgress), PROT_READ | PROT_WRITE, MAP_SHARED,
                     ifl::program::kWorkerProgressFd, 0);
   g_progress = page == MAP_FAILED ? &g_local_progress : static_cast<WorkerProgress*>(page);
   close_range(ifl::program::kWorkerProgressFd, ~0u, 0);
+}
+
+void SendPacket(int fd, const Json& j) {
+  const std::string text = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+  while (send(fd, text.data(), text.size(), MSG_NOSIGNAL) < 0 && errno == EINTR) {
+  }
+}
+
+// ---- the fork server -------------------------------------------------------------------------
+
+// In the forked worker: wait to be adopted by the host (the zygote's parent, a child
+// subreaper) once the intermediate process has exited, tie its life to the host's, and put
+// its own socket and progress page on fds 0/3/4. Everything else (the control socket, the
+// zygote's pipe) is closed.
+void BecomeForkedWorker(pid_t host, pid_t intermediate, int sock, int memfd) {
+  PyOS_AfterFork_Child();
+  for (int i = 0; getppid() == intermediate; ++i) {
+    if (i > 200000) _exit(126);  // never adopted
+    usleep(10);
+  }
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != host) _exit(127);  // the host died meanwhile
+  const int s = fcntl(sock, F_DUPFD, 10);
+  const int m = fcntl(memfd, F_DUPFD, 10);
+  if (s < 0 || m < 0) _exit(127);
+  if (dup2(s, ifl::program::kWorkerRequestFd) < 0 || dup2(s, ifl::program::kWorkerResponseFd) < 0 ||
+      dup2(m, ifl::program::kWorkerProgressFd) < 0) {
+    _exit(127);
+  }
+  close_range(ifl::program::kWorkerProgressFd + 1, ~0u, 0);
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);
+}
+
+// Serves fork requests on the control socket (fd 3). Each is one packet: JSON limits plus
+// SCM_RIGHTS [socket, progress memfd]; the answer is {"pid": N} or {"error": "..."}. Returns
+// the setup in the forked worker; in the zygote it returns nullopt when the host closes the
+// socket. The zygote never runs model code: it only parses the host's packets.
+std::optional<WorkerSetup> ServeForks(Worker& worker) {
+  const int ctl = ifl::program::kWorkerResponseFd;
+  const pid_t host = getppid();
+  for (;;) {
+    char data[4096];
+    alignas(cmsghdr) char control[CMSG_SPACE(2 * sizeof(int))];
+    iovec iov{data, sizeof data};
+    msghdr msg{};
+    msg.msg_iov = &iov;
+    msg.msg_iovlen = 1;
+    msg.msg_control = control;
+    msg.msg_controllen = sizeof control;
+    const ssize_t n = recvmsg(ctl, &msg, MSG_CMSG_CLOEXEC);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return std::nullopt;
+    std::vector<int> fds;
+    for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_RIGHTS) {
+        const std::size_t count = (c->cmsg_len - CMSG_LEN(0)) / sizeof(int);
+        for (std::size_t i = 0; i < count; ++i) {
+          int fd;
+          std::memcpy(&fd, CMSG_DATA(c) + i * sizeof(int), sizeof fd);
+          fds.push_back(fd);
+        }
+      }
+    }
+    auto close_all = [&] {
+      for (int fd : fds) close(fd);
+    };
+    const Json request =
+        Json::parse(std::string_view(data, static_cast<std::size_t>(n)), nullptr, false);
+    if (fds.size() != 2 || (msg.msg_flags & (MSG_TRUNC | MSG_CTRUNC)) != 0 ||
+        request.is_discarded() || !request.is_object()) {
+      close_all();
+      SendPacket(ctl, Json{{"error", "malformed fork request"}});
+      continue;
+    }
+    WorkerSetup setup;
+    setup.lock.address_space_bytes = request.value("as_mb", 1024ull) << 20;
+    setup.lock.cpu_seconds = request.value("cpu_seconds", 120);
+    setup.lock.open_files = request.value("open_files", 16);
+    setup.lock.response_fd = ifl::program::kWorkerResponseFd;
+    setup.output_cap = request.value("output_bytes", std::size_t{16384});
+
+    int pid_pipe[2];
+    if (pipe2(pid_pipe, O_CLOEXEC) != 0) {
+      close_all();
+      SendPacket(ctl, Json{{"error", std::string("pipe: ") + std::strerror(errno)}});
+      continue;
+    }
+    PyOS_BeforeFork();
+    const pid_t intermediate = fork();
+    if (intermediate == 0) {
+      // A short-lived intermediate, so that the worker is adopted by the host.
+      const pid_t self = getpid();
+      const pid_t child = fork();
+      if (child == 0) {
+        BecomeForkedWorker(host, self, fds[0], fds[1]);
+        worker.SetOutputCap(setup.output_cap);
+        return setup;
+      }
+      const ssize_t w = write(pid_pipe[1], &child, sizeof child);
+      _exit(child > 0 && w == sizeof child ? 0 : 1);
+    }
+    PyOS_AfterFork_Parent();
+    close_all();
+    close(pid_pipe[1]);
+    pid_t child = -1;
+    bool got = false;
+    if (intermediate > 0) {
+      ssize_t r;
+      while ((r = read(pid_pipe[0], &child, sizeof child)) < 0 && errno == EINTR) {
+      }
+      got = r == sizeof child && child > 0;
+      int status = 0;
+      while (waitpid(intermediate, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+    close(pid_pipe[0]);
+    // The intermediate has been reaped, so the worker is the host's child by now.
+    if (got) {
+      SendPacket(ctl, Json{{"pid", child}});
+    } else {
+      SendPacket(ctl, Json{{"error", std::string("fork: ") + std::strerror(errno)}});
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool zygote = HasFlag(argc, argv, "--zygote");
+  if (zygote) {
+    close_range(ifl::program::kWorkerResponseFd + 1, ~0u, 0);  // only the control socket
+  } else {
+    MapProgress();  // the progress page, then nothing but 0..3 stays open
+  }
   clearenv();
   setenv("OPENBLAS_NUM_THREADS", "1", 1);
   setenv("OMP_NUM_THREADS", "1", 1);
   setenv("MKL_NUM_THREADS", "1", 1);
 
-  ifl::program::LockdownOptions lock;
-  lock.address_space_bytes = static_cast<std::uint64_t>(ArgValue(argc, argv, "--as-mb", 1024))
-                             << 20;
-  lock.cpu_seconds = static_cast<int>(ArgValue(argc, argv, "--cpu-seconds", 120));
-  lock.open_files = static_cast<int>(ArgValue(argc, argv, "--open-files", 16));
-  lock.response_fd = ifl::program::kWorkerResponseFd;
-  const auto output_cap = static_cast<std::size_t>(ArgValue(argc, argv, "--output-bytes", 16384));
+  WorkerSetup setup;
+  setup.lock.address_space_bytes =
+      static_cast<std::uint64_t>(ArgValue(argc, argv, "--as-mb", 1024)) << 20;
+  setup.lock.cpu_seconds = static_cast<int>(ArgValue(argc, argv, "--cpu-seconds", 120));
+  setup.lock.open_files = static_cast<int>(ArgValue(argc, argv, "--open-files", 16));
+  setup.lock.response_fd = ifl::program::kWorkerResponseFd;
+  setup.output_cap = static_cast<std::size_t>(ArgValue(argc, argv, "--output-bytes", 16384));
 
   PySys_AddAuditHook(AuditHook, nullptr);
   PyConfig config;
@@ -729,7 +898,7 @@ int main(int argc, char** argv) {
       const std::string s = py::str(p);
       if (!s.empty() && s[0] == '/') g_read_prefixes.push_back(s);
     }
-    worker.emplace(output_cap);
+    worker.emplace(setup.output_cap);
     worker->Init();
     // Modules imported on the way (numpy imports ctypes) must not be reachable by name.
     py::dict modules = sys.attr("modules");
@@ -746,7 +915,26 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     failure = std::string("worker initialisation failed: ") + e.what();
   }
-  if (failure.empty()) failure = ifl::program::Lockdown(lock);
+
+  if (zygote) {
+    // fork() copies only the calling thread: a template with threads would give broken
+    // workers, so refuse to serve.
+    if (failure.empty() && ThreadCount() != 1) {
+      failure = "the zygote has " + std::to_string(ThreadCount()) + " threads; it must have one";
+    }
+    const int ctl = ifl::program::kWorkerResponseFd;
+    if (!failure.empty()) {
+      SendPacket(ctl, Json{{"ready", false}, {"error", failure}});
+      return 2;
+    }
+    SendPacket(ctl, Json{{"ready", true}, {"pid", getpid()}});
+    auto forked = ServeForks(*worker);
+    if (!forked) return 0;  // the zygote, at the host's end
+    setup = *forked;
+    MapProgress();
+  }
+
+  if (failure.empty()) failure = ifl::program::Lockdown(setup.lock);
   g_enforce = true;
   if (!failure.empty()) {
     Respond(Json{{"ready", false}, {"error", failure}});
