@@ -150,8 +150,7 @@ void BM_WorkerStart(benchmark::State& state) {
   double ready_ms = 0;
   for (auto _ : state) {
     WorkerProcess worker(*exe, limits, zygote);
-    if (!worker.Spawn() || !worker.WaitReady() ||
-        worker.from_zygote() != (zygote != nullptr)) {
+    if (!worker.Spawn() || !worker.WaitReady() || worker.from_zygote() != (zygote != nullptr)) {
       state.SkipWithError("worker did not start as asked");
       break;
     }

@@ -146,8 +146,7 @@ Status WorkerZygote::StartLocked() {
   const std::string line = ReceivePacket(control_, start_timeout_, &error);
   const Json j = Json::parse(line, nullptr, false);
   if (line.empty() || j.is_discarded() || !j.is_object() || !j.value("ready", false)) {
-    const std::string why =
-        line.empty() ? error : (j.is_object() ? j.value("error", line) : line);
+    const std::string why = line.empty() ? error : (j.is_object() ? j.value("error", line) : line);
     KillLocked();
     return MakeError(ErrorCode::kUnavailable, "the worker zygote did not start: " + why);
   }
@@ -168,11 +167,12 @@ Result<pid_t> WorkerZygote::Fork(int worker_socket, int progress_memfd,
 
 Result<pid_t> WorkerZygote::ForkLocked(int worker_socket, int progress_memfd,
                                        const SandboxLimits& limits) {
-  const std::string request = Json{{"as_mb", limits.address_space_bytes >> 20},
-                                   {"cpu_seconds", limits.cpu_seconds},
-                                   {"open_files", limits.open_files},
-                                   {"output_bytes", limits.output_bytes}}
-                                  .dump();
+  const std::string request = Json{
+      {"as_mb", limits.address_space_bytes >> 20},
+      {"cpu_seconds", limits.cpu_seconds},
+      {"open_files", limits.open_files},
+      {"output_bytes",
+       limits.output_bytes}}.dump();
   const int fds[2] = {worker_socket, progress_memfd};
   alignas(cmsghdr) char control[CMSG_SPACE(sizeof fds)] = {};
   iovec iov{const_cast<char*>(request.data()), request.size()};

@@ -138,7 +138,8 @@ TEST(Zygote, ForkedWorkersGiveTheSameResultsAsExecWorkers) {
   std::vector<ParameterVector> params;
   std::vector<std::uint64_t> seeds;
   for (std::uint64_t i = 0; i < 40; ++i) {
-    params.push_back({0.004 * static_cast<double>(i) - 0.08, std::string(i % 3 ? "push" : "place")});
+    params.push_back(
+        {0.004 * static_cast<double>(i) - 0.08, std::string(i % 3 ? "push" : "place")});
     seeds.push_back(500 + i % 7);
   }
   const auto a = (*forked)->GroundBatch(params, seeds);

@@ -9,10 +9,10 @@
 // and prepares the interpreter the same way but does not lock down; it waits on its control
 // socket (fd 3) for fork requests that carry a new worker's socket and progress page, and
 // each forked child installs them, locks itself down and serves as above.
+#include <dirent.h>
 #include <fcntl.h>
 #include <pybind11/embed.h>
 #include <pybind11/stl.h>
-#include <dirent.h>
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
@@ -865,8 +865,8 @@ int main(int argc, char** argv) {
   setenv("MKL_NUM_THREADS", "1", 1);
 
   WorkerSetup setup;
-  setup.lock.address_space_bytes =
-      static_cast<std::uint64_t>(ArgValue(argc, argv, "--as-mb", 1024)) << 20;
+  setup.lock.address_space_bytes = static_cast<std::uint64_t>(ArgValue(argc, argv, "--as-mb", 1024))
+                                   << 20;
   setup.lock.cpu_seconds = static_cast<int>(ArgValue(argc, argv, "--cpu-seconds", 120));
   setup.lock.open_files = static_cast<int>(ArgValue(argc, argv, "--open-files", 16));
   setup.lock.response_fd = ifl::program::kWorkerResponseFd;
