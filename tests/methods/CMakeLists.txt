@@ -8,3 +8,9 @@ add_test(NAME cli.run_record_demo_roundtrip
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/methods/cli_roundtrip.sh $<TARGET_FILE:instructflow>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run_record_demo_roundtrip PROPERTIES LABELS unit)
+
+# Every shipped model transcript replays to the outcome it had when recorded.
+add_test(NAME methods.shipped_transcripts_replay
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/methods/shipped_transcripts.sh $<TARGET_FILE:instructflow>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(methods.shipped_transcripts_replay PROPERTIES LABELS integration)
