@@ -1,0 +1,184 @@
+// CCSP against the real sandboxed Python runtime and the MuJoCo twin, on registry task
+// scenes. The programs are hand-written fixtures in tests/data/programs (not model output).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "ccsp/task_problem.h"
+#include "core/json.h"
+#include "domains/task_registry.h"
+
+namespace ifl::ccsp {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
+
+std::string Fixture(const std::string& name) {
+  const std::filesystem::path p =
+      std::filesystem::path(IFL_SOURCE_DIR) / "tests" / "data" / "programs" / name;
+  auto text = ReadFile(p.string());
+  IFL_CHECK(text.has_value(), "cannot read {}", p.string());
+  return *text;
+}
+
+program::RuntimeOptions LoadedMachineOptions() {
+  program::RuntimeOptions o;
+  o.limits.start_timeout = std::chrono::milliseconds(60'000);
+  o.limits.load_timeout = std::chrono::milliseconds(20'000);
+  o.limits.call_timeout = std::chrono::milliseconds(10'000);
+  return o;
+}
+
+std::unique_ptr<TaskProblem> Make(const std::string& task, std::uint64_t seed,
+                                  const std::string& program) {
+  auto t = domains::LookupTask(task);
+  IFL_CHECK(t.has_value(), "{}", t.error().ToString());
+  auto p = TaskProblem::Create(**t, seed, Fixture(program), LoadedMachineOptions());
+  IFL_CHECK(p.has_value(), "{}", p.error().ToString());
+  return std::move(*p);
+}
+
+Json WithoutTiming(const CcspResult& r) {
+  Json j = ToJson(r);
+  j.erase("timing");
+  return j;
+}
+
+// The names of the blocks stacked on the green block of a scene.
+std::set<std::string> BlocksAboveGreen(const sim::Scene& scene) {
+  const sim::SceneObject* green = nullptr;
+  for (const auto& o : scene.objects) {
+    if (o.kind == sim::ObjectKind::kBlock && o.color == "green") green = &o;
+  }
+  IFL_CHECK(green != nullptr, "no green block");
+  std::set<std::string> out;
+  for (const auto& o : scene.objects) {
+    if (&o == green || o.kind != sim::ObjectKind::kBlock) continue;
+    const Vec3 d = o.pose.position - green->pose.position;
+    if (std::abs(d.x()) < 0.02 && std::abs(d.y()) < 0.02 && d.z() > 0) out.insert(o.name);
+  }
+  return out;
+}
+
+TEST(CcspIntegrationTest, Figure5UnstackProgramFindsAPlanThatAchievesTheGoal) {
+  auto p = Make("unstack", 0, "unstack_clear_then_place.py");
+  ASSERT_FALSE(BlocksAboveGreen(p->scene()).empty());
+  CcspOptions options;
+  options.budget = 200;
+  auto r = SolveCcsp(p->Problem(), options);
+  ASSERT_TRUE(r.has_value()) << r.error().ToString();
+  ASSERT_TRUE(r->feasible) << r->Feedback();
+  EXPECT_EQ(r->samples_used, *r->solution_index + 1);
+  EXPECT_EQ(r->plan.size(), 2 * BlocksAboveGreen(p->scene()).size() + 2);
+  EXPECT_EQ(r->Feedback(), "");
+  const TaskProblem::Execution e = p->Execute(r->plan);
+  EXPECT_EQ(e.violations, 0);
+  EXPECT_TRUE(e.goal.met) << e.goal.reason;
+}
+
+TEST(CcspIntegrationTest, PickingTheBuriedBlockFailsWithFeedbackNamingTheBlocksAbove) {
+  auto p = Make("unstack", 0, "unstack_pick_buried.py");
+  const std::set<std::string> above = BlocksAboveGreen(p->scene());
+  ASSERT_FALSE(above.empty());
+  CcspOptions options;
+  options.budget = 20;
+  auto r = SolveCcsp(p->Problem(), options);
+  ASSERT_TRUE(r.has_value()) << r.error().ToString();
+  EXPECT_FALSE(r->feasible);
+  EXPECT_EQ(r->samples_used, 20);
+  ASSERT_FALSE(r->modes.empty());
+  const std::string feedback = r->Feedback();
+  std::istringstream lines(feedback);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    ++n;
+    EXPECT_THAT(line, MatchesRegex("20 occurrences: Step 0, Action pick, Violation: \\[Twin\\] "
+                                   "Collision detected between object_[0-9]+ object gripper "
+                                   "finger"));
+    const std::string name = line.substr(line.find("object_"));
+    EXPECT_TRUE(above.contains(name.substr(0, name.find(' ')))) << line;
+  }
+  EXPECT_EQ(n, std::min<int>(2, int(r->modes.size())));
+  EXPECT_GE(n, 1);
+}
+
+TEST(CcspIntegrationTest, PyramidNarrowOffsetSucceedsWhereTheWideOneIsUnstable) {
+  const domains::Task* pyramid = domains::FindTask("pyramid");
+  ASSERT_NE(pyramid, nullptr);
+  ASSERT_TRUE(pyramid->twin_options.stability_check);
+  CcspOptions options;
+  options.budget = 40;
+  auto wide = Make("pyramid", 1, "pyramid_wide_offset.py");
+  auto rw = SolveCcsp(wide->Problem(), options);
+  ASSERT_TRUE(rw.has_value()) << rw.error().ToString();
+  EXPECT_FALSE(rw->feasible);
+  EXPECT_THAT(rw->Feedback(), HasSubstr("Step 5, Action place, Violation: [Twin] Unstable"));
+
+  auto narrow = Make("pyramid", 1, "pyramid_narrow_offset.py");
+  auto rn = SolveCcsp(narrow->Problem(), options);
+  ASSERT_TRUE(rn.has_value()) << rn.error().ToString();
+  ASSERT_TRUE(rn->feasible) << rn->Feedback();
+  const TaskProblem::Execution e = narrow->Execute(rn->plan);
+  EXPECT_TRUE(e.goal.met) << e.goal.reason;
+}
+
+TEST(CcspIntegrationTest, OneAndTwoThreadsGiveIdenticalResults) {
+  for (bool stop : {true, false}) {
+    auto p = Make("unstack", 0, "unstack_clear_then_place.py");
+    CcspOptions options;
+    options.budget = 24;
+    options.stop_at_first_feasible = stop;
+    options.episode_seed = 7;
+    options.threads = 1;
+    auto one = SolveCcsp(p->Problem(), options);
+    ASSERT_TRUE(one.has_value()) << one.error().ToString();
+    auto q = Make("unstack", 0, "unstack_clear_then_place.py");
+    options.threads = 2;
+    auto two = SolveCcsp(q->Problem(), options);
+    ASSERT_TRUE(two.has_value()) << two.error().ToString();
+    EXPECT_EQ(two->timing.threads, 2);
+    EXPECT_EQ(WithoutTiming(*one), WithoutTiming(*two)) << "stop_at_first_feasible=" << stop;
+  }
+}
+
+TEST(CcspIntegrationTest, ProgramErrorsForSomeValuesAreAModeAndSamplingGoesOn) {
+  auto p = Make("unstack", 0, "unstack_raises_sometimes.py");
+  CcspOptions options;
+  options.budget = 30;
+  options.stop_at_first_feasible = false;
+  auto r = SolveCcsp(p->Problem(), options);
+  ASSERT_TRUE(r.has_value()) << r.error().ToString();
+  EXPECT_EQ(r->samples_used, 30);
+  const CcspStatistics& s = r->statistics;
+  EXPECT_GT(s.program_errors, 0);
+  EXPECT_LT(s.program_errors, 30);
+  bool found = false;
+  for (const ViolationMode& m : r->modes) {
+    if (m.Text().starts_with("Program error: ValueError: x_offset")) {
+      found = true;
+      EXPECT_EQ(m.count, s.program_errors);
+    }
+  }
+  EXPECT_TRUE(found);
+  // The samples that did not raise were simulated and some passed.
+  EXPECT_TRUE(r->feasible);
+  EXPECT_GT(s.feasible, 0);
+}
+
+TEST(CcspIntegrationTest, BadProgramIsALoadErrorNotACrash) {
+  auto t = domains::LookupTask("unstack");
+  ASSERT_TRUE(t.has_value());
+  auto p = TaskProblem::Create(**t, 0, "```python\ndef gen_plan(initial, x):\n  return [\n```\n",
+                               LoadedMachineOptions());
+  ASSERT_FALSE(p.has_value());
+  EXPECT_THAT(p.error().ToString(), HasSubstr("line"));
+}
+
+}  // namespace
+}  // namespace ifl::ccsp
