@@ -6,6 +6,7 @@ add_executable(instructflow
   command_scene.cc
   command_check.cc
   command_llm.cc
+  command_solve.cc
 )
 target_include_directories(instructflow PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(instructflow PRIVATE ifl_build_flags CLI11::CLI11 spdlog::spdlog)

@@ -10,12 +10,14 @@ namespace ifl::cli {
 Command SceneCommand();  // command_scene.cc
 Command CheckCommand();  // command_check.cc
 Command LlmCommand();    // command_llm.cc
+Command SolveCommand();  // command_solve.cc
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       SceneCommand(),
       CheckCommand(),
       LlmCommand(),
+      SolveCommand(),
   };
   return commands;
 }

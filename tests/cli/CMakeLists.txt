@@ -3,3 +3,9 @@ ifl_add_test(NAME cli_scene_check_test
   SRCS cli_scene_check_test.cc
   DEPS ifl::domains)
 add_dependencies(cli_scene_check_test instructflow)
+# `instructflow solve` end to end (the binary starts instructflow-worker processes).
+ifl_add_test(NAME cli_solve_test
+  SRCS cli_solve_test.cc
+  DEPS ifl::core)
+target_compile_definitions(cli_solve_test PRIVATE IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_solve_test instructflow instructflow-worker)

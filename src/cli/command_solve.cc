@@ -1,0 +1,191 @@
+// `instructflow solve`: runs CCSP for a plan program (a model reply or a .py file) on a
+// task's scene, with a progress bar on stderr, prints the feasible plan or the feedback and
+// ranked modes, then executes the plan with full physics and prints the goal check.
+//   instructflow solve --task unstack --seed 0 --program prog.py [--threads N] [--budget B]
+//                      [--top-k K] [--json]
+// Exit code: 0 when a plan is found and execution meets the goal, 1 when CCSP finds no plan
+// or the goal is not met, 2 on bad input (unknown task, unreadable or invalid program).
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+
+#include "ccsp/task_problem.h"
+#include "cli/commands.h"
+#include "core/json.h"
+#include "domains/task_registry.h"
+
+namespace ifl::cli {
+
+namespace {
+
+struct SolveArgs {
+  std::string task;
+  std::uint64_t seed = 0;
+  std::string program;
+  int threads = 1;
+  std::int64_t budget = 0;  // 0: the paper's budget of the task
+  int top_k = 2;
+  int batch = 1;
+  bool json = false;
+  bool quiet = false;
+};
+
+SolveArgs& Args() {
+  static SolveArgs args;
+  return args;
+}
+
+// A one-line progress bar redrawn on stderr. It only observes counts: the result does not
+// depend on it.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled), tty_(::isatty(2) != 0) {}
+  void Update(const ccsp::CcspProgress& p) {
+    if (!enabled_) return;
+    const double s = std::chrono::duration<double>(Clock::now() - start_).count();
+    const int width = 30;
+    const int filled = p.budget > 0 ? int(width * p.completed / p.budget) : width;
+    fmt::print(stderr, "{}[{}{}] {}/{} samples, {:.0f}/s{}{}", tty_ ? "\r" : "",
+               std::string(std::size_t(filled), '#'), std::string(std::size_t(width - filled), '.'),
+               p.completed, p.budget, s > 0 ? double(p.completed) / s : 0.0,
+               p.feasible_found ? ", feasible found" : "", tty_ && !p.finished ? "" : "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool enabled_;
+  bool tty_;
+  Clock::time_point start_ = Clock::now();
+};
+
+std::string ParamText(const ActionParam& v) {
+  if (const double* d = std::get_if<double>(&v)) return fmt::format("{:.4f}", *d);
+  if (const std::string* s = std::get_if<std::string>(&v)) return fmt::format("\"{}\"", *s);
+  if (const Pose* p = std::get_if<Pose>(&v)) return p->ToString(4);
+  return "?";
+}
+
+int Run() {
+  const SolveArgs& args = Args();
+  auto task = domains::LookupTask(args.task);
+  if (!task) return Fail(task.error().ToString());
+  auto text = ReadFile(args.program);
+  if (!text) return Fail(text.error().ToString());
+  if (args.threads < 1) return Fail(fmt::format("--threads must be >= 1, got {}", args.threads));
+  auto problem = ccsp::TaskProblem::Create(**task, args.seed, *text);
+  if (!problem) {
+    std::string msg = problem.error().ToString();
+    for (char& c : msg) {
+      if (c == '\n') c = ' ';
+    }
+    return Fail(fmt::format("{}: {}", args.program, msg));
+  }
+  ccsp::TaskProblem& p = **problem;
+
+  ccsp::CcspOptions options;
+  options.budget = args.budget > 0 ? args.budget : (*task)->budget.paper_samples;
+  options.threads = args.threads;
+  options.episode_seed = args.seed;
+  options.top_k = args.top_k;
+  options.ground_batch = args.batch;
+  ProgressBar bar(!args.quiet);
+  std::mutex mu;
+  options.on_progress = [&](const ccsp::CcspProgress& progress) {
+    std::lock_guard lock(mu);
+    bar.Update(progress);
+  };
+  auto result = ccsp::SolveCcsp(p.Problem(), options);
+  if (!result) {
+    const std::string extra = p.load_error().empty() ? "" : " (" + p.load_error() + ")";
+    return Fail(result.error().ToString() + extra);
+  }
+  const ccsp::CcspResult& r = *result;
+  ccsp::FeedbackOptions feedback;
+  feedback.top_k = args.top_k;
+
+  std::optional<ccsp::TaskProblem::Execution> exec;
+  if (r.feasible) exec = p.Execute(r.plan);
+
+  if (args.json) {
+    Json j;
+    j["task"] = (*task)->name;
+    j["seed"] = args.seed;
+    j["ccsp"] = ccsp::ToJson(r);
+    j["feedback"] = r.Feedback(feedback);
+    if (exec) {
+      j["execution"] = {{"violations", exec->violations},
+                        {"goal_met", exec->goal.met},
+                        {"goal_reason", exec->goal.reason}};
+    }
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    const ccsp::CcspTiming& t = r.timing;
+    fmt::print("Task {} seed {}: {} parameter{}, budget {}, {} thread{}\n", (*task)->name,
+               args.seed, r.parameters.size(), r.parameters.size() == 1 ? "" : "s", r.budget,
+               t.threads, t.threads == 1 ? "" : "s");
+    if (r.feasible) {
+      fmt::print("CCSP: feasible plan at sample {} ({} samples used)\n", *r.solution_index,
+                 r.samples_used);
+      for (std::size_t i = 0; i < r.parameters.size() && i < r.values.size(); ++i) {
+        fmt::print("  {} = {}\n", r.parameters[i].name, ParamText(r.values[i]));
+      }
+      fmt::print("Plan:\n");
+      for (std::size_t i = 0; i < r.plan.size(); ++i) {
+        fmt::print("  {}. {}\n", i, r.plan[i].ToString());
+      }
+    } else {
+      fmt::print("CCSP: no feasible plan in {} samples\nFeedback:\n{}\n", r.samples_used,
+                 r.Feedback(feedback));
+      fmt::print("Modes:\n");
+      for (std::size_t i = 0; i < r.modes.size(); ++i) {
+        fmt::print("  {:>3}. {} x {}\n", i + 1, r.modes[i].count, r.modes[i].Text());
+      }
+    }
+    fmt::print(
+        "Time: {:.3f} s wall, grounding {:.3f} s, simulation {:.3f} s (summed over threads)\n",
+        t.total_seconds, t.ground_seconds, t.simulate_seconds);
+    if (exec) {
+      for (std::size_t i = 0; i < exec->run.step_violations.size(); ++i) {
+        for (const Violation& v : exec->run.step_violations[i]) {
+          fmt::print("Execution step {}, Action {}, Violation: {}\n", i, r.plan[i].name, v.message);
+        }
+      }
+      fmt::print("Goal ({}): {}: {}\n", (*task)->name, exec->goal.met ? "met" : "not met",
+                 exec->goal.reason);
+    }
+  }
+  return exec && exec->goal.met ? 0 : 1;
+}
+
+}  // namespace
+
+Command SolveCommand() {
+  return {
+      "solve",
+      [](CLI::App& app) {
+        CLI::App* c = app.add_subcommand(
+            "solve", "run CCSP for a plan program on a task scene, execute the plan found");
+        c->add_option("--task", Args().task, "task name (see `instructflow scene --help`)")
+            ->required();
+        c->add_option("--seed", Args().seed, "episode seed (scene and sampling)")
+            ->capture_default_str();
+        c->add_option("--program", Args().program,
+                      "a model reply with a ```python block, or a .py file")
+            ->required();
+        c->add_option("--threads", Args().threads, "worker threads")->capture_default_str();
+        c->add_option("--budget", Args().budget,
+                      "sample budget (default: the paper's budget of the task)");
+        c->add_option("--top-k", Args().top_k, "modes in the feedback text")->capture_default_str();
+        c->add_option("--batch", Args().batch, "samples grounded per worker round trip")
+            ->capture_default_str();
+        c->add_flag("--json", Args().json, "print the result as JSON");
+        c->add_flag("--quiet", Args().quiet, "no progress bar");
+      },
+      Run};
+}
+
+}  // namespace ifl::cli
