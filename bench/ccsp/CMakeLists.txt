@@ -1,6 +1,9 @@
 # The fake grounder/simulator pair is shared with tests/ccsp (compiled in here, so the
-# benchmark builds with IFL_BUILD_TESTS=OFF as in the release preset).
+# benchmark builds with IFL_BUILD_TESTS=OFF as in the release preset). The real families
+# read their programs from tests/data/programs and start instructflow-worker processes.
 ifl_add_bench(NAME bench_ccsp
   SRCS ccsp_throughput_bench.cc ${PROJECT_SOURCE_DIR}/tests/ccsp/fake_world.cc
-  DEPS ifl::ccsp)
+  DEPS ifl::ccsp ifl::program ifl::domains ifl::sim)
 target_include_directories(bench_ccsp PRIVATE ${PROJECT_SOURCE_DIR}/tests/ccsp)
+target_compile_definitions(bench_ccsp PRIVATE IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench_ccsp instructflow-worker)

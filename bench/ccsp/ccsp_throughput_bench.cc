@@ -1,8 +1,8 @@
 // CCSP throughput: samples per second at 1 and 2 worker threads for each registered plan
-// family. Today the only family is the fake pick-place pair of tests/ccsp (a C++ program and a
-// geometric table); the pyramid and unstack families plug into Families() once the MuJoCo twin
-// (sim) and the program runtime are merged. Every run is a failing CSP so the whole budget is
-// sampled. Compare items_per_second between the threads:1 and threads:2 rows for the ratio.
+// family: the fake pick-place pair of tests/ccsp (a C++ program and a geometric table), and
+// the real unstack and pyramid families (hand-written fixture programs of tests/data/programs
+// in the sandboxed Python runtime, the MuJoCo twin on the registry scene). Every run samples
+// the whole budget. Compare samples_per_s between the threads:1 and threads:2 rows.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -11,6 +11,9 @@
 #include <vector>
 
 #include "ccsp/ccsp_solver.h"
+#include "ccsp/task_problem.h"
+#include "core/json.h"
+#include "domains/task_registry.h"
 #include "fake_world.h"
 
 namespace ifl::ccsp {
@@ -18,11 +21,74 @@ namespace {
 
 namespace fake = ::ifl::ccsp::testing;
 
+struct Prepared {
+  CcspProblem problem;
+  std::shared_ptr<void> owner;  // keeps what the factories refer to alive
+};
+
 struct BenchFamily {
   std::string name;
-  std::function<CcspProblem()> make;  // factories for one problem of the family
+  std::function<Prepared()> make;  // factories for one problem of the family
   std::int64_t budget = 0;
+  bool stop_at_first_feasible = true;
 };
+
+// A grounder that forwards to a PythonProgram owned elsewhere, so that the benchmark loop
+// reuses warm workers instead of starting new ones on every SolveCcsp call.
+class BorrowedGrounder final : public program::Grounder {
+ public:
+  explicit BorrowedGrounder(program::Grounder& g) : g_(g) {}
+  const program::ParameterDomain& domain() const override { return g_.domain(); }
+  Result<Plan> Ground(const program::ParameterVector& p, std::uint64_t seed) override {
+    return g_.Ground(p, seed);
+  }
+  std::vector<Result<Plan>> GroundBatch(const std::vector<program::ParameterVector>& p,
+                                        const std::vector<std::uint64_t>& s) override {
+    return g_.GroundBatch(p, s);
+  }
+
+ private:
+  program::Grounder& g_;
+};
+
+// A real family: `program` (tests/data/programs) on the registry scene of `task` for seed
+// `seed`, with two warm PythonPrograms handed out in turn.
+BenchFamily RealFamily(std::string task, std::uint64_t seed, std::string program,
+                       std::int64_t budget) {
+  BenchFamily f;
+  f.name = fmt::format("{}/{}", task, program.substr(0, program.find('.')));
+  f.budget = budget;
+  f.stop_at_first_feasible = false;  // the whole budget, feasible or not
+  f.make = [task, seed, program] {
+    struct Owner {
+      std::unique_ptr<TaskProblem> problem;
+      std::vector<std::unique_ptr<program::Grounder>> grounders;
+      std::size_t next = 0;
+    };
+    auto owner = std::make_shared<Owner>();
+    const domains::Task* t = domains::FindTask(task);
+    IFL_CHECK(t != nullptr, "no task {}", task);
+    auto text = ReadFile(std::string(IFL_SOURCE_DIR) + "/tests/data/programs/" + program);
+    IFL_CHECK(text.has_value(), "{}", text.error().ToString());
+    auto p = TaskProblem::Create(*t, seed, *text);
+    IFL_CHECK(p.has_value(), "{}", p.error().ToString());
+    owner->problem = std::move(*p);
+    CcspProblem base = owner->problem->Problem();
+    for (int i = 0; i < 2; ++i) {
+      owner->grounders.push_back(base.make_grounder());
+      IFL_CHECK(owner->grounders.back() != nullptr, "{}", owner->problem->load_error());
+    }
+    Prepared out;
+    out.problem.make_simulator = base.make_simulator;
+    Owner* o = owner.get();
+    out.problem.make_grounder = [o]() -> std::unique_ptr<program::Grounder> {
+      return std::make_unique<BorrowedGrounder>(*o->grounders[o->next++ % o->grounders.size()]);
+    };
+    out.owner = owner;
+    return out;
+  };
+  return f;
+}
 
 // The fake pair: domain (x, y) over the table, pick at a block then place at (x, y); no
 // stable region, so every sample fails at step 1. `busy_work` adds per-step arithmetic so a
@@ -39,7 +105,8 @@ BenchFamily FakePickPlace(int busy_work) {
     t.busy_work = busy_work;
     const program::ParameterDomain domain{{"x", program::ContinuousSampler{-0.3, 0.3}},
                                           {"y", program::ContinuousSampler{-0.8, -0.2}}};
-    CcspProblem p;
+    Prepared prepared;
+    CcspProblem& p = prepared.problem;
     p.make_simulator = [t] { return std::make_unique<fake::FakeTableSimulator>(t); };
     p.make_grounder = [domain] {
       return std::make_unique<fake::FakeProgramGrounder>(
@@ -48,19 +115,27 @@ BenchFamily FakePickPlace(int busy_work) {
                 fake::PickPlace(0.0, -0.5, std::get<double>(v[0]), std::get<double>(v[1])));
           });
     };
-    return p;
+    return prepared;
   };
   return f;
 }
 
-// Real families (pyramid, unstack, drawing) are added here when their twin and runtime exist.
-std::vector<BenchFamily> Families() { return {FakePickPlace(0), FakePickPlace(400)}; }
+// The drawing family is added here once its program API exists.
+std::vector<BenchFamily> Families() {
+  return {FakePickPlace(0), FakePickPlace(400),
+          RealFamily("unstack", 0, "unstack_clear_then_place.py", 300),
+          RealFamily("unstack", 0, "unstack_pick_buried.py", 1000),
+          RealFamily("pyramid", 1, "pyramid_narrow_offset.py", 100)};
+}
 
 void RunFamily(benchmark::State& state, const BenchFamily& family) {
   CcspOptions o;
   o.budget = family.budget;
   o.threads = static_cast<int>(state.range(0));
-  const CcspProblem problem = family.make();
+  o.ground_batch = static_cast<int>(state.range(1));
+  o.stop_at_first_feasible = family.stop_at_first_feasible;
+  const Prepared prepared = family.make();
+  const CcspProblem& problem = prepared.problem;
   std::int64_t samples = 0;
   std::uint64_t seed = 0;
   for (auto _ : state) {
@@ -82,9 +157,11 @@ const bool kRegistered = [] {
   for (const BenchFamily& f : Families()) {
     benchmark::RegisterBenchmark(("BM_Ccsp/" + f.name).c_str(),
                                  [f](benchmark::State& s) { RunFamily(s, f); })
-        ->ArgName("threads")
-        ->Arg(1)
-        ->Arg(2)
+        ->ArgNames({"threads", "batch"})
+        ->Args({1, 1})
+        ->Args({2, 1})
+        ->Args({1, 16})
+        ->Args({2, 16})
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
   }
