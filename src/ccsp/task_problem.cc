@@ -7,13 +7,12 @@
 namespace ifl::ccsp {
 
 Result<std::unique_ptr<TaskProblem>> TaskProblem::Create(const domains::Task& task,
-                                                         std::uint64_t seed,
-                                                         std::string_view reply,
+                                                         std::uint64_t seed, std::string_view reply,
                                                          program::RuntimeOptions runtime) {
   if (task.domain != "blocks") {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     fmt::format("task {}: domain {} has no program API for CCSP yet", task.name,
-                                 task.domain));
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        fmt::format("task {}: domain {} has no program API for CCSP yet", task.name, task.domain));
   }
   std::unique_ptr<TaskProblem> p(new TaskProblem());
   p->task_ = &task;
@@ -22,7 +21,10 @@ Result<std::unique_ptr<TaskProblem>> TaskProblem::Create(const domains::Task& ta
   IFL_ASSIGN_OR_RETURN(p->model_, sim::TwinModel::Build(p->scene_, task.twin_options));
   p->api_ = blocks::MakeProgramApi(p->scene_);
   p->runtime_ = std::make_unique<program::ProgramRuntime>(std::move(runtime));
-  auto loaded = p->runtime_->Load(reply, p->api_);
+  // A model reply has fenced code; a .py file is bare Python.
+  auto loaded = reply.find("```") != std::string_view::npos
+                    ? p->runtime_->Load(reply, p->api_)
+                    : p->runtime_->LoadCode(std::string(reply), p->api_);
   if (!loaded) return std::unexpected(loaded.error().ToError());
   p->first_ = std::move(*loaded);
   p->domain_ = p->first_->domain();

@@ -21,7 +21,8 @@ namespace ifl::ccsp {
 class TaskProblem {
  public:
   // Generates the task's scene for `seed`, builds its twin model and loads `reply` (a model
-  // reply with fenced code, or bare Python). Errors: a domain without a program API, a scene
+  // reply with fenced code, extracted as the protocol does; text without a ``` fence is taken
+  // as bare Python, e.g. a .py file). Errors: a domain without a program API, a scene
   // or twin that cannot be built, and any load error of the program (syntax, a bad domain,
   // ...), whose message is the runtime's located diagnostic.
   static Result<std::unique_ptr<TaskProblem>> Create(const domains::Task& task, std::uint64_t seed,

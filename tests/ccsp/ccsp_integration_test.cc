@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ccsp/task_problem.h"
+#include "core/check.h"
 #include "core/json.h"
 #include "domains/task_registry.h"
 
@@ -118,7 +119,7 @@ TEST(CcspIntegrationTest, PyramidNarrowOffsetSucceedsWhereTheWideOneIsUnstable) 
   auto rw = SolveCcsp(wide->Problem(), options);
   ASSERT_TRUE(rw.has_value()) << rw.error().ToString();
   EXPECT_FALSE(rw->feasible);
-  EXPECT_THAT(rw->Feedback(), HasSubstr("Step 5, Action place, Violation: [Twin] Unstable"));
+  EXPECT_THAT(rw->Feedback(), HasSubstr("Step 5, Action place, Violation: Unstable placement"));
 
   auto narrow = Make("pyramid", 1, "pyramid_narrow_offset.py");
   auto rn = SolveCcsp(narrow->Problem(), options);
@@ -160,7 +161,7 @@ TEST(CcspIntegrationTest, ProgramErrorsForSomeValuesAreAModeAndSamplingGoesOn) {
   EXPECT_LT(s.program_errors, 30);
   bool found = false;
   for (const ViolationMode& m : r->modes) {
-    if (m.Text().starts_with("Program error: ValueError: x_offset")) {
+    if (m.Text() == "Program error: ValueError: x_offset is too far from the bowl centre") {
       found = true;
       EXPECT_EQ(m.count, s.program_errors);
     }

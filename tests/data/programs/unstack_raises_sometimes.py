@@ -6,7 +6,7 @@
 def gen_plan(initial: RavenBelief, x_clear1: float, y_clear1: float,
              x_offset: float, y_offset: float):
     if x_offset > 0.01:
-        raise ValueError(f"x_offset {x_offset:.3f} is too far from the bowl centre")
+        raise ValueError("x_offset is too far from the bowl centre")
     green = next(o for o in initial.objects.values()
                  if o.category == "block" and o.color == "green")
     gx, gy, gz = green.pose.point
