@@ -12,6 +12,7 @@
 
 #include "ccsp/ccsp_solver.h"
 #include "ccsp/task_problem.h"
+#include "core/check.h"
 #include "core/json.h"
 #include "domains/task_registry.h"
 #include "fake_world.h"
