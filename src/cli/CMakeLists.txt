@@ -9,6 +9,7 @@ add_executable(instructflow
   episode_runner.cc
   command_run.cc
   command_demo.cc
+  command_solve.cc
 )
 target_include_directories(instructflow PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(instructflow PRIVATE ifl_build_flags CLI11::CLI11 spdlog::spdlog)

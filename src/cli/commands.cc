@@ -12,10 +12,16 @@ Command CheckCommand();  // command_check.cc
 Command LlmCommand();    // command_llm.cc
 Command RunCommand();    // command_run.cc
 Command DemoCommand();   // command_demo.cc
+Command SolveCommand();  // command_solve.cc
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
-      SceneCommand(), CheckCommand(), LlmCommand(), RunCommand(), DemoCommand(),
+      SceneCommand(),
+      CheckCommand(),
+      SolveCommand(),
+      RunCommand(),
+      DemoCommand(),
+      LlmCommand(),
   };
   return commands;
 }
