@@ -14,7 +14,9 @@ struct SandboxLimits {
   int cpu_seconds = 120;  // RLIMIT_CPU over the worker's life (cumulative; a backstop only)
   int open_files = 16;    // RLIMIT_NOFILE
   std::size_t output_bytes = 16 * 1024;             // print() kept per load or per failed call
-  std::chrono::milliseconds start_timeout{10'000};  // spawn until the worker is ready
+  // spawn until the worker is ready: generous, because a fork+exec start (the zygote itself)
+  // imports numpy and took over 10 s on this 2-core machine under a load of ~17
+  std::chrono::milliseconds start_timeout{60'000};
   std::chrono::milliseconds load_timeout{5'000};    // one load (exec + gen_domain)
   std::chrono::milliseconds call_timeout{2'000};    // one gen_plan call (also inside a batch)
 };
