@@ -1,0 +1,39 @@
+// The metrics of one finished episode, read from its episode record (the JSON document a
+// method writes per episode; fields in docs/bench.md). Required: task, method, seed, success.
+// Every metric is optional in the record and reads as "not reported" when absent.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/error.h"
+#include "core/json.h"
+#include "eval/episode_key.h"
+
+namespace ifl::eval {
+
+struct EpisodeSummary {
+  EpisodeKey key;
+  bool success = false;
+  // Feedback rounds used (0 = the first program passed or no feedback was allowed).
+  int feedback_rounds = 0;
+  // Wall-clock seconds of the whole episode, and the part spent waiting for the model.
+  std::optional<double> wall_seconds;
+  std::optional<double> model_seconds;
+  std::optional<int> model_calls;
+  std::optional<long long> prompt_tokens;
+  std::optional<long long> completion_tokens;
+  std::optional<long long> ccsp_samples;
+  std::optional<double> ccsp_seconds;
+
+  // Wall time minus model time, when both are known (clamped at 0).
+  std::optional<double> OtherSeconds() const;
+  // prompt + completion tokens, when at least one is known.
+  std::optional<long long> TotalTokens() const;
+};
+
+// Reads the summary of `record`. `where` names the record in messages ("ep.json"); errors
+// carry a JSON path such as "ep.json: /metrics/wall_seconds".
+Result<EpisodeSummary> SummaryFromRecord(const Json& record, std::string_view where = "record");
+
+}  // namespace ifl::eval

@@ -1,0 +1,408 @@
+#include "eval/results_store.h"
+
+#include <fmt/core.h>
+#include <sqlite3.h>
+
+#include <chrono>
+#include <ctime>
+#include <map>
+
+namespace ifl::eval {
+
+namespace {
+
+// Episodes take seconds to minutes each, so one fsync per commit costs nothing measurable.
+// WAL with synchronous=NORMAL already survives a SIGKILL of the writer (a commit is in the
+// WAL file before sqlite3_step returns); FULL additionally keeps the last commits across a
+// power cut or an OS crash, which matters when a benchmark runs for hours.
+constexpr const char* kPragmas =
+    "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;";
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS episodes (
+  task TEXT NOT NULL,
+  method TEXT NOT NULL,
+  seed INTEGER NOT NULL,
+  success INTEGER NOT NULL CHECK (success IN (0, 1)),
+  feedback_rounds INTEGER NOT NULL,
+  wall_seconds REAL,
+  model_seconds REAL,
+  model_calls INTEGER,
+  prompt_tokens INTEGER,
+  completion_tokens INTEGER,
+  ccsp_samples INTEGER,
+  ccsp_seconds REAL,
+  record TEXT NOT NULL,
+  finished_at TEXT NOT NULL,
+  PRIMARY KEY (task, method, seed)
+);
+)sql";
+
+std::string SqliteMessage(sqlite3* db) { return db ? sqlite3_errmsg(db) : "out of memory"; }
+
+// A prepared statement that finalises itself.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    rc_ = sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr);
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Status Prepared(std::string_view what) const {
+    if (rc_ == SQLITE_OK) return {};
+    return MakeError(ErrorCode::kIo, fmt::format("{}: {}", what, SqliteMessage(db_)));
+  }
+  void Bind(int i, std::string_view v) {
+    sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+  }
+  void Bind(int i, long long v) { sqlite3_bind_int64(stmt_, i, v); }
+  void Bind(int i, int v) { sqlite3_bind_int64(stmt_, i, v); }
+  void Bind(int i, double v) { sqlite3_bind_double(stmt_, i, v); }
+  template <typename T>
+  void Bind(int i, const std::optional<T>& v) {
+    if (v) {
+      Bind(i, *v);
+    } else {
+      sqlite3_bind_null(stmt_, i);
+    }
+  }
+  int Step() { return sqlite3_step(stmt_); }
+  std::string Text(int col) const {
+    const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, col));
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col)))
+             : std::string();
+  }
+  long long Int(int col) const { return sqlite3_column_int64(stmt_, col); }
+  bool IsNull(int col) const { return sqlite3_column_type(stmt_, col) == SQLITE_NULL; }
+  std::optional<double> OptDouble(int col) const {
+    if (IsNull(col)) return std::nullopt;
+    return sqlite3_column_double(stmt_, col);
+  }
+  std::optional<long long> OptInt(int col) const {
+    if (IsNull(col)) return std::nullopt;
+    return Int(col);
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+  int rc_ = SQLITE_OK;
+};
+
+std::string NowUtc() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+constexpr const char* kSelectColumns =
+    "SELECT task, method, seed, success, feedback_rounds, wall_seconds, model_seconds, "
+    "model_calls, prompt_tokens, completion_tokens, ccsp_samples, ccsp_seconds, record, "
+    "finished_at FROM episodes";
+
+StoredEpisode ReadRow(const Statement& st) {
+  StoredEpisode e;
+  EpisodeSummary& s = e.summary;
+  s.key.task = st.Text(0);
+  s.key.method = st.Text(1);
+  s.key.seed = static_cast<int>(st.Int(2));
+  s.success = st.Int(3) != 0;
+  s.feedback_rounds = static_cast<int>(st.Int(4));
+  s.wall_seconds = st.OptDouble(5);
+  s.model_seconds = st.OptDouble(6);
+  if (auto calls = st.OptInt(7)) s.model_calls = static_cast<int>(*calls);
+  s.prompt_tokens = st.OptInt(8);
+  s.completion_tokens = st.OptInt(9);
+  s.ccsp_samples = st.OptInt(10);
+  s.ccsp_seconds = st.OptDouble(11);
+  e.record = st.Text(12);
+  e.finished_at = st.Text(13);
+  return e;
+}
+
+// Writes one row (INSERT OR REPLACE when `replace`), inside the caller's transaction.
+Status WriteRow(sqlite3* db, const EpisodeSummary& s, std::string_view record,
+                std::string_view finished_at, bool replace) {
+  Statement st(db, replace ? "INSERT OR REPLACE INTO episodes VALUES "
+                             "(?1,?2,?3,?4,?5,?6,?7,?8,?9,?10,?11,?12,?13,?14)"
+                           : "INSERT INTO episodes VALUES "
+                             "(?1,?2,?3,?4,?5,?6,?7,?8,?9,?10,?11,?12,?13,?14)");
+  IFL_TRY(st.Prepared("preparing the episode insert"));
+  st.Bind(1, s.key.task);
+  st.Bind(2, s.key.method);
+  st.Bind(3, s.key.seed);
+  st.Bind(4, s.success ? 1 : 0);
+  st.Bind(5, s.feedback_rounds);
+  st.Bind(6, s.wall_seconds);
+  st.Bind(7, s.model_seconds);
+  st.Bind(8, s.model_calls);
+  st.Bind(9, s.prompt_tokens);
+  st.Bind(10, s.completion_tokens);
+  st.Bind(11, s.ccsp_samples);
+  st.Bind(12, s.ccsp_seconds);
+  st.Bind(13, record);
+  st.Bind(14, finished_at);
+  if (st.Step() != SQLITE_DONE) {
+    return MakeError(ErrorCode::kIo, fmt::format("storing episode {}: {}", s.key.ToString(),
+                                                 SqliteMessage(db)));
+  }
+  return {};
+}
+
+// The stored record of `key`, or nullopt.
+Result<std::optional<std::string>> StoredRecord(sqlite3* db, const EpisodeKey& key) {
+  Statement st(db, "SELECT record FROM episodes WHERE task=?1 AND method=?2 AND seed=?3");
+  IFL_TRY(st.Prepared("preparing the record lookup"));
+  st.Bind(1, key.task);
+  st.Bind(2, key.method);
+  st.Bind(3, key.seed);
+  const int rc = st.Step();
+  if (rc == SQLITE_ROW) return std::optional<std::string>(st.Text(0));
+  if (rc == SQLITE_DONE) return std::optional<std::string>();
+  return MakeError(ErrorCode::kIo, fmt::format("reading {}: {}", key.ToString(),
+                                               SqliteMessage(db)));
+}
+
+}  // namespace
+
+Result<ResultsStore> ResultsStore::Open(const std::filesystem::path& path, bool read_only) {
+  ResultsStore store;
+  store.path_ = path;
+  const int flags = read_only ? SQLITE_OPEN_READONLY
+                              : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  const int rc = sqlite3_open_v2(path.c_str(), &store.db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr);
+  if (rc != SQLITE_OK) {
+    return MakeError(ErrorCode::kIo, fmt::format("cannot open the results store: {}",
+                                                 SqliteMessage(store.db_)),
+                     path.string());
+  }
+  sqlite3_busy_timeout(store.db_, 10000);
+  if (auto st = store.Init(read_only); !st) {
+    return std::unexpected(st.error().WithContext(path.string()));
+  }
+  return store;
+}
+
+Status ResultsStore::Exec(const char* sql) {
+  char* message = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
+    std::string text = message ? message : SqliteMessage(db_);
+    sqlite3_free(message);
+    return MakeError(ErrorCode::kIo, text);
+  }
+  return {};
+}
+
+Status ResultsStore::Init(bool read_only) {
+  if (!read_only) {
+    IFL_TRY(Exec(kPragmas));
+    IFL_TRY(Exec("BEGIN IMMEDIATE"));
+    auto created = [&]() -> Status {
+      IFL_TRY(Exec(kSchema));
+      Statement count(db_, "SELECT COUNT(*) FROM schema_version");
+      IFL_TRY(count.Prepared("reading the schema version"));
+      if (count.Step() == SQLITE_ROW && count.Int(0) == 0) {
+        IFL_TRY(Exec(fmt::format("INSERT INTO schema_version VALUES ({})", kStoreSchemaVersion)
+                         .c_str()));
+      }
+      return {};
+    }();
+    if (!created) {
+      (void)Exec("ROLLBACK");
+      return created;
+    }
+    IFL_TRY(Exec("COMMIT"));
+  }
+  Statement version(db_, "SELECT MAX(version) FROM schema_version");
+  if (!version.Prepared("")) {
+    return MakeError(ErrorCode::kParse, "not a results store (no schema_version table)");
+  }
+  if (version.Step() != SQLITE_ROW || version.IsNull(0)) {
+    return MakeError(ErrorCode::kParse, "not a results store (empty schema_version table)");
+  }
+  schema_version_ = static_cast<int>(version.Int(0));
+  if (schema_version_ > kStoreSchemaVersion) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("store schema version {} is newer than this build's {}",
+                                 schema_version_, kStoreSchemaVersion));
+  }
+  return {};
+}
+
+ResultsStore::ResultsStore(ResultsStore&& other) noexcept
+    : path_(std::move(other.path_)),
+      db_(std::exchange(other.db_, nullptr)),
+      schema_version_(other.schema_version_),
+      mutex_(std::move(other.mutex_)) {}
+
+ResultsStore& ResultsStore::operator=(ResultsStore&& other) noexcept {
+  if (this != &other) {
+    if (db_) sqlite3_close_v2(db_);
+    path_ = std::move(other.path_);
+    db_ = std::exchange(other.db_, nullptr);
+    schema_version_ = other.schema_version_;
+    mutex_ = std::move(other.mutex_);
+  }
+  return *this;
+}
+
+ResultsStore::~ResultsStore() {
+  if (db_) sqlite3_close_v2(db_);
+}
+
+Result<InsertOutcome> ResultsStore::Insert(const EpisodeSummary& summary, const Json& record) {
+  const std::string text = record.dump();
+  std::lock_guard lock(*mutex_);
+  IFL_TRY(Exec("BEGIN IMMEDIATE"));
+  auto outcome = [&]() -> Result<InsertOutcome> {
+    IFL_ASSIGN_OR_RETURN(auto stored, StoredRecord(db_, summary.key));
+    if (stored) return *stored == text ? InsertOutcome::kIdentical : InsertOutcome::kConflict;
+    IFL_TRY(WriteRow(db_, summary, text, NowUtc(), /*replace=*/false));
+    return InsertOutcome::kInserted;
+  }();
+  if (!outcome) {
+    (void)Exec("ROLLBACK");
+    return outcome;
+  }
+  IFL_TRY(Exec("COMMIT"));
+  return outcome;
+}
+
+Result<InsertOutcome> ResultsStore::InsertRecord(const Json& record) {
+  IFL_ASSIGN_OR_RETURN(auto summary, SummaryFromRecord(record));
+  return Insert(summary, record);
+}
+
+Result<bool> ResultsStore::IsDone(const EpisodeKey& key) {
+  std::lock_guard lock(*mutex_);
+  IFL_ASSIGN_OR_RETURN(auto stored, StoredRecord(db_, key));
+  return stored.has_value();
+}
+
+Result<std::set<EpisodeKey>> ResultsStore::DoneKeys() {
+  std::lock_guard lock(*mutex_);
+  Statement st(db_, "SELECT task, method, seed FROM episodes");
+  IFL_TRY(st.Prepared("listing episodes"));
+  std::set<EpisodeKey> keys;
+  int rc;
+  while ((rc = st.Step()) == SQLITE_ROW) {
+    keys.insert(EpisodeKey{st.Text(0), st.Text(1), static_cast<int>(st.Int(2))});
+  }
+  if (rc != SQLITE_DONE) return MakeError(ErrorCode::kIo, SqliteMessage(db_), path_.string());
+  return keys;
+}
+
+Result<long long> ResultsStore::Count() {
+  std::lock_guard lock(*mutex_);
+  Statement st(db_, "SELECT COUNT(*) FROM episodes");
+  IFL_TRY(st.Prepared("counting episodes"));
+  if (st.Step() != SQLITE_ROW) return MakeError(ErrorCode::kIo, SqliteMessage(db_));
+  return st.Int(0);
+}
+
+Result<std::vector<StoredEpisode>> ResultsStore::All() {
+  std::lock_guard lock(*mutex_);
+  const std::string sql = std::string(kSelectColumns) + " ORDER BY task, method, seed";
+  Statement st(db_, sql.c_str());
+  IFL_TRY(st.Prepared("listing episodes"));
+  std::vector<StoredEpisode> rows;
+  int rc;
+  while ((rc = st.Step()) == SQLITE_ROW) rows.push_back(ReadRow(st));
+  if (rc != SQLITE_DONE) return MakeError(ErrorCode::kIo, SqliteMessage(db_), path_.string());
+  return rows;
+}
+
+Result<std::vector<EpisodeSummary>> ResultsStore::Summaries() {
+  IFL_ASSIGN_OR_RETURN(auto rows, All());
+  std::vector<EpisodeSummary> out;
+  out.reserve(rows.size());
+  for (auto& r : rows) out.push_back(std::move(r.summary));
+  return out;
+}
+
+Result<std::string> ResultsStore::RecordText(const EpisodeKey& key) {
+  IFL_ASSIGN_OR_RETURN(auto stored, FindRecord(key));
+  if (!stored) return MakeError(ErrorCode::kNotFound, "no episode " + key.ToString());
+  return *stored;
+}
+
+Result<std::string> ResultsStore::IntegrityCheck() {
+  std::lock_guard lock(*mutex_);
+  Statement st(db_, "PRAGMA integrity_check");
+  IFL_TRY(st.Prepared("integrity check"));
+  std::string out;
+  int rc;
+  while ((rc = st.Step()) == SQLITE_ROW) {
+    if (!out.empty()) out += "\n";
+    out += st.Text(0);
+  }
+  if (rc != SQLITE_DONE) return MakeError(ErrorCode::kIo, SqliteMessage(db_), path_.string());
+  return out;
+}
+
+Result<std::optional<std::string>> ResultsStore::FindRecord(const EpisodeKey& key) {
+  std::lock_guard lock(*mutex_);
+  return StoredRecord(db_, key);
+}
+
+Status ResultsStore::Upsert(const StoredEpisode& row) {
+  std::lock_guard lock(*mutex_);
+  IFL_TRY(Exec("BEGIN IMMEDIATE"));
+  if (auto st = WriteRow(db_, row.summary, row.record, row.finished_at, /*replace=*/true); !st) {
+    (void)Exec("ROLLBACK");
+    return st;
+  }
+  return Exec("COMMIT");
+}
+
+Result<MergeReport> MergeStores(const std::filesystem::path& out,
+                                const std::vector<std::filesystem::path>& inputs) {
+  for (const auto& input : inputs) {
+    if (!std::filesystem::exists(input)) {
+      return MakeError(ErrorCode::kNotFound, "no such store", input.string());
+    }
+    std::error_code ec;
+    if (std::filesystem::equivalent(out, input, ec)) {
+      return MakeError(ErrorCode::kInvalidArgument, "an input is the output store",
+                       input.string());
+    }
+  }
+  IFL_ASSIGN_OR_RETURN(auto target, ResultsStore::Open(out));
+  MergeReport report;
+  std::map<EpisodeKey, std::string> source_of;  // where the kept row came from
+  for (const auto& input : inputs) {
+    IFL_ASSIGN_OR_RETURN(auto source, ResultsStore::Open(input, /*read_only=*/true));
+    IFL_ASSIGN_OR_RETURN(auto rows, source.All());
+    for (const auto& row : rows) {
+      const EpisodeKey& key = row.summary.key;
+      IFL_ASSIGN_OR_RETURN(auto stored, target.FindRecord(key));
+      if (stored && *stored == row.record) {
+        ++report.identical;
+        continue;
+      }
+      if (stored) {
+        auto [it, fresh] = source_of.try_emplace(key, out.string() + " (already there)");
+        const bool replace = row.record < *stored;
+        report.conflicts.push_back(fmt::format("{}: {} and {} hold different records; kept {}",
+                                               key.ToString(), it->second, input.string(),
+                                               replace ? input.string() : it->second));
+        if (!replace) continue;
+        it->second = input.string();
+      } else {
+        ++report.inserted;
+        source_of[key] = input.string();
+      }
+      IFL_TRY(target.Upsert(row));
+    }
+  }
+  return report;
+}
+
+}  // namespace ifl::eval
