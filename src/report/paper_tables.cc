@@ -1,0 +1,180 @@
+#include "report/paper_tables.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <functional>
+
+#include "eval/metrics.h"
+#include "report/labels.h"
+
+namespace ifl::report {
+
+namespace {
+
+using eval::CellMetrics;
+using eval::EpisodeSummary;
+using eval::MeanStd;
+
+struct CostSpec {
+  std::string_view id;
+  std::string_view title;
+  std::string_view unit;
+  int decimals;
+  MeanStd CellMetrics::*field;
+};
+
+constexpr CostSpec kCosts[] = {
+    {"model-time", "Model time per episode (seconds waiting for the model, mean ± std)", "s", 2,
+     &CellMetrics::model_seconds},
+    {"other-time",
+     "Everything but the model per episode (wall − model seconds: sandbox, CCSP, twin; mean ± "
+     "std)",
+     "s", 2, &CellMetrics::other_seconds},
+    {"model-calls", "Model calls per episode (mean ± std)", "calls", 2, &CellMetrics::model_calls},
+    {"tokens", "Tokens per episode (prompt + completion, mean ± std)", "tokens", 0,
+     &CellMetrics::tokens},
+    {"ccsp-samples", "CCSP samples per episode (mean ± std)", "samples", 1,
+     &CellMetrics::ccsp_samples},
+    {"ccsp-time", "CCSP seconds per episode (mean ± std)", "s", 2, &CellMetrics::ccsp_seconds},
+};
+
+std::vector<std::string> TasksOf(std::span<const EpisodeSummary> episodes) {
+  std::vector<std::string> tasks;
+  for (const auto& e : episodes) tasks.push_back(e.key.task);
+  return OrderTasks(std::move(tasks));
+}
+
+std::vector<std::string> MethodsOf(std::span<const EpisodeSummary> episodes,
+                                   const std::function<bool(const std::string&)>& keep) {
+  std::vector<std::string> methods;
+  for (const auto& e : episodes) {
+    if (keep(e.key.method)) methods.push_back(e.key.method);
+  }
+  return OrderMethods(std::move(methods));
+}
+
+// Fills a table's rows: one per method, one cell per task, from `cell_of`.
+PaperTable Build(std::string id, std::string title, CellKind kind, int decimals,
+                 std::string unit, std::span<const EpisodeSummary> episodes,
+                 const std::function<bool(const std::string&)>& keep_method,
+                 const std::function<TableCell(const CellMetrics&)>& cell_of) {
+  PaperTable table;
+  table.id = std::move(id);
+  table.title = std::move(title);
+  table.kind = kind;
+  table.decimals = decimals;
+  table.unit = std::move(unit);
+  table.tasks = TasksOf(episodes);
+  for (const auto& t : table.tasks) table.task_labels.push_back(TaskLabel(t));
+  const auto cells = eval::Aggregate(episodes);
+  for (const auto& method : MethodsOf(episodes, keep_method)) {
+    TableRow row;
+    row.method = method;
+    row.label = MethodLabel(method);
+    double sum = 0.0;
+    int present = 0;
+    for (const auto& task : table.tasks) {
+      TableCell cell;
+      if (auto it = cells.find({task, method}); it != cells.end()) cell = cell_of(it->second);
+      if (cell.present) {
+        sum += cell.value;
+        ++present;
+        row.average.n += cell.n;
+        row.average.successes += cell.successes;
+      }
+      row.cells.push_back(cell);
+    }
+    if (present > 0) {
+      row.average.present = true;
+      row.average.value = sum / present;
+    }
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+TableCell SuccessCell(const CellMetrics& c) {
+  return TableCell{c.episodes > 0, c.episodes, c.successes, c.SuccessRate(), 0.0};
+}
+
+TableCell MeanStdCell(const MeanStd& m) { return TableCell{m.n > 0, m.n, 0, m.mean, m.std}; }
+
+bool AnyMethod(const std::string&) { return true; }
+
+}  // namespace
+
+PaperTable Table1Success(std::span<const EpisodeSummary> episodes) {
+  return Build("table1", "Table 1: Task success rate (%) by task and method",
+               CellKind::kSuccessRate, 0, "%", episodes,
+               [](const std::string& m) { return !IsAblation(m); }, SuccessCell);
+}
+
+PaperTable Table2Ablations(std::span<const EpisodeSummary> episodes) {
+  return Build("table2", "Table 2: Ablations of InstructFlow (% task success)",
+               CellKind::kSuccessRate, 0, "%", episodes,
+               [](const std::string& m) { return m == "instructflow" || IsAblation(m); },
+               SuccessCell);
+}
+
+PaperTable Table6FeedbackRounds(std::span<const EpisodeSummary> episodes) {
+  return Build("table6", "Table 6: Feedback rounds per episode (mean ± std)", CellKind::kMeanStd,
+               2, "rounds", episodes, AnyMethod,
+               [](const CellMetrics& c) { return MeanStdCell(c.feedback_rounds); });
+}
+
+PaperTable Table7Latency(std::span<const EpisodeSummary> episodes) {
+  return Build("table7", "Table 7: Wall-clock latency per episode (seconds, mean ± std)",
+               CellKind::kMeanStd, 2, "s", episodes, AnyMethod,
+               [](const CellMetrics& c) { return MeanStdCell(c.wall_seconds); });
+}
+
+Result<PaperTable> CostTable(std::span<const EpisodeSummary> episodes, std::string_view id) {
+  for (const auto& spec : kCosts) {
+    if (spec.id != id) continue;
+    auto field = spec.field;
+    return Build(std::string(spec.id), std::string(spec.title), CellKind::kMeanStd,
+                 spec.decimals, std::string(spec.unit), episodes, AnyMethod,
+                 [field](const CellMetrics& c) { return MeanStdCell(c.*field); });
+  }
+  return MakeError(ErrorCode::kNotFound, fmt::format("unknown cost table '{}'", id));
+}
+
+Result<std::vector<PaperTable>> BuildTables(std::span<const EpisodeSummary> episodes,
+                                            const std::vector<std::string>& ids) {
+  std::vector<std::string> expanded;
+  for (const auto& id : ids) {
+    if (id == "paper" || id == "all") {
+      for (const char* t : {"1", "2", "6", "7"}) expanded.emplace_back(t);
+    }
+    if (id == "costs" || id == "all") {
+      for (const auto& spec : kCosts) expanded.emplace_back(spec.id);
+    }
+    if (id != "paper" && id != "all" && id != "costs") expanded.push_back(id);
+  }
+  std::vector<PaperTable> tables;
+  for (const auto& id : expanded) {
+    if (id == "1") {
+      tables.push_back(Table1Success(episodes));
+    } else if (id == "2") {
+      tables.push_back(Table2Ablations(episodes));
+    } else if (id == "6") {
+      tables.push_back(Table6FeedbackRounds(episodes));
+    } else if (id == "7") {
+      tables.push_back(Table7Latency(episodes));
+    } else {
+      auto cost = CostTable(episodes, id);
+      if (!cost) {
+        std::string valid = "1, 2, 6, 7";
+        for (const auto& spec : kCosts) valid += fmt::format(", {}", spec.id);
+        return MakeError(ErrorCode::kNotFound,
+                         fmt::format("unknown table '{}' (tables: {}; or paper, costs, all)", id,
+                                     valid));
+      }
+      tables.push_back(std::move(*cost));
+    }
+  }
+  return tables;
+}
+
+}  // namespace ifl::report

@@ -1,0 +1,34 @@
+// The paper's tables from a set of episode summaries: Table 1 (success by task × method),
+// Table 2 (InstructFlow and its ablations), Table 6 (feedback rounds, mean ± std), Table 7
+// (wall-clock latency, mean ± std), and a cost table separating model time from the rest.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "eval/episode_summary.h"
+#include "report/paper_table.h"
+
+namespace ifl::report {
+
+// Success rate per task × method for every method that is not an ablation.
+PaperTable Table1Success(std::span<const eval::EpisodeSummary> episodes);
+// Success rate of "instructflow" and every "instructflow-no-*" ablation.
+PaperTable Table2Ablations(std::span<const eval::EpisodeSummary> episodes);
+// Feedback rounds per episode (mean ± std) per task × method, every method.
+PaperTable Table6FeedbackRounds(std::span<const eval::EpisodeSummary> episodes);
+// Wall-clock seconds per episode (mean ± std) per task × method, every method.
+PaperTable Table7Latency(std::span<const eval::EpisodeSummary> episodes);
+// Cost tables (mean ± std per episode, task × method): "model-time" (seconds waiting for
+// the model), "other-time" (wall − model: sandbox, CCSP, twin, bookkeeping), "model-calls",
+// "tokens" (prompt + completion), "ccsp-samples", "ccsp-time".
+Result<PaperTable> CostTable(std::span<const eval::EpisodeSummary> episodes, std::string_view id);
+
+// The tables named by `ids`: "1", "2", "6", "7", a cost table id, "paper" (1, 2, 6, 7),
+// "costs" (every cost table) or "all". An unknown id is an error listing the valid ones.
+Result<std::vector<PaperTable>> BuildTables(std::span<const eval::EpisodeSummary> episodes,
+                                            const std::vector<std::string>& ids);
+
+}  // namespace ifl::report
