@@ -1,0 +1,116 @@
+// Resume after a killed run: a child process writes episodes into a store and is SIGKILLed
+// mid-run; the store must open, pass integrity_check, hold only complete rows, and a resumed
+// run must complete exactly the missing episodes.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
+
+#include "eval/grid.h"
+#include "eval/runner.h"
+#include "test_records.h"
+
+namespace ifl::eval {
+namespace {
+
+using testing::SyntheticRecord;
+using testing::TempDir;
+
+constexpr int kTasks = 20;
+constexpr int kSeeds = 10;  // 20 × 2 × 10 = 400 episodes
+
+Grid WriterGrid() {
+  Grid grid;
+  for (int t = 0; t < kTasks; ++t) grid.tasks.push_back("t" + std::to_string(t));
+  grid.methods = {"m0", "m1"};
+  for (int s = 1; s <= kSeeds; ++s) grid.seeds.push_back(s);
+  return grid;
+}
+
+pid_t StartWriter(const std::filesystem::path& store, int jobs) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string path = store.string(), tasks = std::to_string(kTasks),
+                      seeds = std::to_string(kSeeds), j = std::to_string(jobs);
+    execl(IFL_STORE_WRITER, IFL_STORE_WRITER, path.c_str(), tasks.c_str(), seeds.c_str(),
+          j.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Count of rows, read through a separate connection (as another process would).
+long long RowsNow(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return 0;
+  auto store = ResultsStore::Open(path, /*read_only=*/true);
+  if (!store) return 0;  // schema not written yet
+  auto n = store->Count();
+  return n ? *n : 0;
+}
+
+void KillAndCheck(int kill_after_rows, int jobs) {
+  TempDir dir;
+  const auto path = dir.path() / "results.sqlite";
+  const pid_t child = StartWriter(path, jobs);
+  ASSERT_GT(child, 0);
+  // Wait (without a time bound on correctness) until the child has stored some episodes.
+  for (int i = 0; i < 30000 && RowsNow(path) < kill_after_rows; ++i) {
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, WNOHANG), 0) << "the writer exited early: " << status;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_EQ(kill(child, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+      << "the writer was not killed mid-run (status " << status << ")";
+
+  auto store = ResultsStore::Open(path);
+  ASSERT_TRUE(store) << store.error().ToString();
+  EXPECT_EQ(*store->IntegrityCheck(), "ok");
+  auto rows = store->All();
+  ASSERT_TRUE(rows);
+  const Grid grid = WriterGrid();
+  const auto keys = grid.Keys();
+  EXPECT_GE(rows->size(), static_cast<std::size_t>(kill_after_rows));
+  EXPECT_LT(rows->size(), keys.size());
+  // Every stored row is a complete, correct episode.
+  std::set<EpisodeKey> before;
+  for (const auto& row : *rows) {
+    EXPECT_EQ(row.record, SyntheticRecord(row.summary.key).dump()) << row.summary.key.ToString();
+    EXPECT_EQ(row.summary.success, SyntheticRecord(row.summary.key)["success"].get<bool>());
+    before.insert(row.summary.key);
+  }
+
+  std::mutex mutex;
+  std::multiset<EpisodeKey> ran;
+  auto run = [&](const EpisodeKey& key, const EpisodeEnv&) -> Result<Json> {
+    std::lock_guard lock(mutex);
+    ran.insert(key);
+    return SyntheticRecord(key);
+  };
+  auto report = RunGrid(keys, *store, run, RunnerOptions{.jobs = 2, .progress = nullptr});
+  ASSERT_TRUE(report) << report.error().ToString();
+  EXPECT_EQ(report->skipped, static_cast<int>(before.size()));
+  EXPECT_EQ(report->conflicts, 0);
+  for (const auto& key : keys) {
+    EXPECT_EQ(ran.count(key), before.contains(key) ? 0u : 1u) << key.ToString();
+  }
+  EXPECT_EQ(*store->Count(), static_cast<long long>(keys.size()));
+  EXPECT_EQ(*store->IntegrityCheck(), "ok");
+}
+
+TEST(KillResume, SigkillLosesOnlyEpisodesInFlightSingleJob) { KillAndCheck(15, 1); }
+
+TEST(KillResume, SigkillLosesOnlyEpisodesInFlightParallel) { KillAndCheck(40, 4); }
+
+TEST(KillResume, SigkillRightAfterStartLeavesAnOpenableStore) { KillAndCheck(1, 2); }
+
+}  // namespace
+}  // namespace ifl::eval
