@@ -1,0 +1,148 @@
+// The report tables against a tiny store built from the fixture episode records in
+// tests/data/fixtures/episodes (hand-made records, not model output; values chosen so every
+// cell can be checked by hand).
+#include "report/paper_tables.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "eval/results_store.h"
+#include "report/labels.h"
+#include "report/table_format.h"
+
+namespace ifl::report {
+namespace {
+
+class FixtureStore : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "ifl_report_test_XXXXXX").string();
+    dir_ = mkdtemp(pattern.data());
+    auto store = eval::ResultsStore::Open(dir_ / "fixtures.sqlite");
+    ASSERT_TRUE(store) << store.error().ToString();
+    int files = 0;
+    for (const auto& entry :
+         std::filesystem::directory_iterator("tests/data/fixtures/episodes")) {
+      auto record = ReadJsonFile(entry.path());
+      ASSERT_TRUE(record) << record.error().ToString();
+      auto inserted = store->InsertRecord(*record);
+      ASSERT_TRUE(inserted) << inserted.error().ToString();
+      ++files;
+    }
+    ASSERT_EQ(files, 8);
+    auto summaries = store->Summaries();
+    ASSERT_TRUE(summaries);
+    episodes_ = std::move(*summaries);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::filesystem::path dir_;
+  std::vector<eval::EpisodeSummary> episodes_;
+};
+
+TEST_F(FixtureStore, Table1MarkdownIsThePaperLayout) {
+  const PaperTable t1 = Table1Success(episodes_);
+  EXPECT_EQ(ToMarkdown(t1),
+            "**Table 1: Task success rate (%) by task and method**\n\n"
+            "| Method | Star | Pyramid | Avg |\n"
+            "|---|---|---|---|\n"
+            "| PRoC3S | 100% (1/1) | 50% (1/2) | 75% |\n"
+            "| InstructFlow | 100% (1/1) | 100% (2/2) | 100% |\n");
+}
+
+TEST_F(FixtureStore, Table2HoldsInstructFlowAndItsAblations) {
+  const PaperTable t2 = Table2Ablations(episodes_);
+  ASSERT_EQ(t2.rows.size(), 2u);
+  EXPECT_EQ(t2.rows[0].method, "instructflow");
+  EXPECT_EQ(t2.rows[1].label, "InstructFlow w/o Planner Agent");
+  EXPECT_FALSE(t2.rows[1].cells[0].present);  // no star episode for the ablation
+  EXPECT_EQ(FormatCell(t2, t2.rows[1].cells[0]), "–");
+  EXPECT_EQ(FormatCell(t2, t2.rows[1].cells[1]), "50% (1/2)");
+}
+
+TEST_F(FixtureStore, Table6And7AreMeanPlusMinusPopulationStd) {
+  const PaperTable t6 = Table6FeedbackRounds(episodes_);
+  ASSERT_EQ(t6.rows.size(), 3u);  // every method, ablations included
+  EXPECT_EQ(t6.rows[0].method, "proc3s");
+  EXPECT_EQ(FormatCell(t6, t6.rows[0].cells[1]), "3.00 ± 2.00");  // rounds 5, 1
+  EXPECT_EQ(FormatCell(t6, t6.rows[1].cells[1]), "2.00 ± 1.00");  // rounds 1, 3
+  EXPECT_EQ(FormatCell(t6, t6.rows[0].cells[0]), "0.00 ± 0.00");  // no metrics: 0 rounds
+
+  const PaperTable t7 = Table7Latency(episodes_);
+  EXPECT_EQ(FormatCell(t7, t7.rows[0].cells[1]), "100.00 ± 50.00");  // 150 s, 50 s
+  EXPECT_EQ(FormatCell(t7, t7.rows[0].cells[0]), "–");  // star/proc3s reports no wall time
+  EXPECT_EQ(FormatCell(t7, t7.rows[1].cells[0]), "20.50 ± 0.00");
+}
+
+TEST_F(FixtureStore, ModelTimeIsSeparatedFromEverythingElse) {
+  auto model = CostTable(episodes_, "model-time");
+  auto other = CostTable(episodes_, "other-time");
+  ASSERT_TRUE(model && other);
+  // pyramid/instructflow: wall 60, 100; model 45, 70; other 15, 30.
+  EXPECT_EQ(FormatCell(*model, model->rows[1].cells[1]), "57.50 ± 12.50");
+  EXPECT_EQ(FormatCell(*other, other->rows[1].cells[1]), "22.50 ± 7.50");
+  auto tokens = CostTable(episodes_, "tokens");
+  ASSERT_TRUE(tokens);
+  EXPECT_EQ(FormatCell(*tokens, tokens->rows[1].cells[1]), "8200 ± 2300");  // 5900, 10500
+  EXPECT_FALSE(CostTable(episodes_, "latency"));
+}
+
+TEST_F(FixtureStore, CsvAndJsonCarryTheNumbers) {
+  auto tables = BuildTables(episodes_, {"1", "6"});
+  ASSERT_TRUE(tables);
+  const std::string csv = ToCsv(*tables);
+  EXPECT_TRUE(csv.starts_with("table,method,task,n,successes,value,std\n"));
+  EXPECT_NE(csv.find("\ntable1,proc3s,pyramid,2,1,0.5,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ntable1,proc3s,avg,3,2,0.75,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ntable6,proc3s,pyramid,2,,3,2\n"), std::string::npos) << csv;
+
+  const Json json = ToJson((*tables)[0]);
+  EXPECT_EQ(json["id"], "table1");
+  EXPECT_EQ(json["tasks"], (Json{"star", "pyramid"}));
+  const Json& cell = json["rows"][0]["cells"]["pyramid"];
+  EXPECT_EQ(cell["n"], 2);
+  EXPECT_EQ(cell["successes"], 1);
+  EXPECT_DOUBLE_EQ(cell["success_rate"].get<double>(), 0.5);
+  auto rendered = ParseJson(RenderTables(*tables, TableFormat::kJson), "render");
+  ASSERT_TRUE(rendered);
+  EXPECT_EQ(rendered->size(), 2u);
+  EXPECT_EQ((*rendered)[1]["rows"][0]["cells"]["pyramid"]["std"], 2.0);
+}
+
+TEST_F(FixtureStore, TableSelection) {
+  auto paper = BuildTables(episodes_, {"paper"});
+  ASSERT_TRUE(paper);
+  ASSERT_EQ(paper->size(), 4u);
+  EXPECT_EQ((*paper)[3].id, "table7");
+  auto all = BuildTables(episodes_, {"all"});
+  ASSERT_TRUE(all);
+  EXPECT_EQ(all->size(), 10u);
+  auto bad = BuildTables(episodes_, {"5"});
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("1, 2, 6, 7"), std::string::npos);
+}
+
+TEST(Labels, PaperOrderFirstThenAlphabetical) {
+  EXPECT_EQ(OrderTasks({"zeta", "ycb-stacking", "star", "alpha", "pyramid", "star"}),
+            (std::vector<std::string>{"star", "pyramid", "ycb-stacking", "alpha", "zeta"}));
+  EXPECT_EQ(OrderMethods({"mine", "instructflow", "llm3", "cap", "proc3s"}),
+            (std::vector<std::string>{"llm3", "cap", "proc3s", "instructflow", "mine"}));
+  EXPECT_EQ(TaskLabel("ycb-packing"), "YCB-Packing");
+  EXPECT_EQ(TaskLabel("tower-4"), "Tower-4");
+  EXPECT_EQ(MethodLabel("llm3"), "LLM³");
+  EXPECT_TRUE(IsAblation("instructflow-no-constraint"));
+  EXPECT_FALSE(IsAblation("instructflow"));
+}
+
+TEST(Tables, EmptyStoreGivesEmptyTables) {
+  const PaperTable t = Table1Success({});
+  EXPECT_TRUE(t.rows.empty());
+  EXPECT_NE(ToMarkdown(t).find("(no episodes)"), std::string::npos);
+  EXPECT_EQ(ToCsv({t}), "table,method,task,n,successes,value,std\n");
+}
+
+}  // namespace
+}  // namespace ifl::report
