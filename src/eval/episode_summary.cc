@@ -43,6 +43,70 @@ Result<std::optional<T>> OptionalNumber(const Json& object, std::string_view key
   return std::optional<T>(it->get<T>());
 }
 
+Result<bool> RequiredBool(const Json& object, std::string_view key, std::string_view where,
+                          std::string_view prefix) {
+  const std::string path = fmt::format("{}/{}", prefix, key);
+  auto it = object.find(key);
+  if (it == object.end()) return FieldError(where, path, "missing field");
+  if (!it->is_boolean()) {
+    return FieldError(where, path, fmt::format("expected true or false, got {}", it->type_name()));
+  }
+  return it->get<bool>();
+}
+
+// The object at object[key], or an empty object when absent or null.
+Result<const Json*> OptionalObject(const Json& object, std::string_view key,
+                                   std::string_view where, std::string_view path) {
+  static const Json kEmpty = Json::object();
+  auto it = object.find(key);
+  if (it == object.end() || it->is_null()) return &kEmpty;
+  if (!it->is_object()) return FieldError(where, path, "expected an object");
+  return &*it;
+}
+
+// The methods' record (docs/episode-record.md, schema "instructflow.episode/1"): success and
+// feedback rounds under "result", wall time under "timings", model calls, tokens and model
+// latency under "tokens.total", CCSP samples and time summed over rounds[].check.ccsp.
+Status ReadEpisodeSchema(const Json& record, std::string_view where, EpisodeSummary& s) {
+  IFL_ASSIGN_OR_RETURN(const Json* result, OptionalObject(record, "result", where, "/result"));
+  IFL_ASSIGN_OR_RETURN(s.success, RequiredBool(*result, "success", where, "/result"));
+  IFL_ASSIGN_OR_RETURN(auto rounds,
+                       OptionalNumber<int>(*result, "feedback_rounds", where, "/result"));
+  s.feedback_rounds = rounds.value_or(0);
+  IFL_ASSIGN_OR_RETURN(const Json* timings, OptionalObject(record, "timings", where, "/timings"));
+  IFL_ASSIGN_OR_RETURN(s.wall_seconds,
+                       OptionalNumber<double>(*timings, "total_seconds", where, "/timings"));
+  IFL_ASSIGN_OR_RETURN(const Json* tokens, OptionalObject(record, "tokens", where, "/tokens"));
+  IFL_ASSIGN_OR_RETURN(const Json* total, OptionalObject(*tokens, "total", where, "/tokens/total"));
+  const std::string_view t = "/tokens/total";
+  IFL_ASSIGN_OR_RETURN(s.model_calls, OptionalNumber<int>(*total, "calls", where, t));
+  IFL_ASSIGN_OR_RETURN(s.prompt_tokens, OptionalNumber<long long>(*total, "prompt_tokens", where, t));
+  IFL_ASSIGN_OR_RETURN(s.completion_tokens,
+                       OptionalNumber<long long>(*total, "completion_tokens", where, t));
+  IFL_ASSIGN_OR_RETURN(auto latency_ms, OptionalNumber<double>(*total, "latency_ms", where, t));
+  if (latency_ms) s.model_seconds = *latency_ms / 1000.0;
+  auto rounds_it = record.find("rounds");
+  if (rounds_it == record.end() || rounds_it->is_null()) return {};
+  if (!rounds_it->is_array()) return FieldError(where, "/rounds", "expected an array");
+  for (std::size_t i = 0; i < rounds_it->size(); ++i) {
+    const Json& round = (*rounds_it)[i];
+    const std::string rp = fmt::format("/rounds/{}", i);
+    if (!round.is_object()) return FieldError(where, rp, "expected an object");
+    IFL_ASSIGN_OR_RETURN(const Json* check, OptionalObject(round, "check", where, rp + "/check"));
+    IFL_ASSIGN_OR_RETURN(const Json* ccsp,
+                         OptionalObject(*check, "ccsp", where, rp + "/check/ccsp"));
+    IFL_ASSIGN_OR_RETURN(auto samples, OptionalNumber<long long>(*ccsp, "samples_used", where,
+                                                                 rp + "/check/ccsp"));
+    if (samples) s.ccsp_samples = s.ccsp_samples.value_or(0) + *samples;
+    IFL_ASSIGN_OR_RETURN(const Json* timing,
+                         OptionalObject(*ccsp, "timing", where, rp + "/check/ccsp/timing"));
+    IFL_ASSIGN_OR_RETURN(auto seconds, OptionalNumber<double>(*timing, "total_seconds", where,
+                                                              rp + "/check/ccsp/timing"));
+    if (seconds) s.ccsp_seconds = s.ccsp_seconds.value_or(0.0) + *seconds;
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<EpisodeSummary> SummaryFromRecord(const Json& record, std::string_view where) {
@@ -65,13 +129,15 @@ Result<EpisodeSummary> SummaryFromRecord(const Json& record, std::string_view wh
   if (seed == record.end()) return FieldError(where, "/seed", "missing field");
   if (!seed->is_number_integer()) return FieldError(where, "/seed", "expected an integer");
   s.key.seed = seed->get<int>();
-  auto success = record.find("success");
-  if (success == record.end()) return FieldError(where, "/success", "missing field");
-  if (!success->is_boolean()) {
-    return FieldError(where, "/success",
-                      fmt::format("expected true or false, got {}", success->type_name()));
+
+  if (auto schema = record.find("schema");
+      schema != record.end() && schema->is_string() &&
+      schema->get<std::string>().starts_with("instructflow.episode/")) {
+    IFL_TRY(ReadEpisodeSchema(record, where, s));
+    return s;
   }
-  s.success = success->get<bool>();
+
+  IFL_ASSIGN_OR_RETURN(s.success, RequiredBool(record, "success", where, ""));
 
   // Metrics live in "metrics"; a record without that object reports none of them.
   static const Json kEmpty = Json::object();

@@ -1,6 +1,7 @@
-// The metrics of one finished episode, read from its episode record (the JSON document a
-// method writes per episode; fields in docs/bench.md). Required: task, method, seed, success.
-// Every metric is optional in the record and reads as "not reported" when absent.
+// The metrics of one finished episode, read from its episode record: either the methods'
+// record (schema "instructflow.episode/1", docs/episode-record.md) or the flat bench form
+// (docs/bench.md: task, method, seed, success, optional "metrics"). Required: task, method,
+// seed and success; every metric is optional and reads as "not reported" when absent.
 #pragma once
 
 #include <optional>

@@ -83,5 +83,49 @@ TEST(EpisodeSummary, BadFieldsGiveLocatedErrors) {
   EXPECT_FALSE(SummaryFromRecord(empty_task));
 }
 
+// The methods' record (docs/episode-record.md on branch agents-loop), trimmed to the fields
+// the summary reads plus some it ignores.
+TEST(EpisodeSummary, ReadsTheMethodsEpisodeSchema) {
+  auto record = ParseJson(R"({
+    "schema": "instructflow.episode/1", "method": "instructflow", "task": "unstack",
+    "domain": "blocks", "seed": 3, "goal": "Put the green block in the green bowl",
+    "result": {"success": true, "status": "success", "feedback_rounds": 2, "reason": "ok"},
+    "timings": {"total_seconds": 41.5},
+    "tokens": {"total": {"calls": 7, "cached": 1, "prompt_tokens": 9000,
+                         "completion_tokens": 1500, "latency_ms": 30250.0}},
+    "rounds": [
+      {"round": 0, "check": {"outcome": "infeasible",
+                             "ccsp": {"samples_used": 250, "timing": {"total_seconds": 2.5}}}},
+      {"round": 1, "check": {"outcome": "program_error", "ccsp": null}},
+      {"round": 2, "check": {"outcome": "success",
+                             "ccsp": {"samples_used": 17, "timing": {"total_seconds": 0.25}}}}
+    ]})",
+                          "record");
+  ASSERT_TRUE(record);
+  auto s = SummaryFromRecord(*record);
+  ASSERT_TRUE(s) << s.error().ToString();
+  EXPECT_EQ(s->key, (EpisodeKey{"unstack", "instructflow", 3}));
+  EXPECT_TRUE(s->success);
+  EXPECT_EQ(s->feedback_rounds, 2);
+  EXPECT_DOUBLE_EQ(*s->wall_seconds, 41.5);
+  EXPECT_DOUBLE_EQ(*s->model_seconds, 30.25);
+  EXPECT_DOUBLE_EQ(*s->OtherSeconds(), 11.25);
+  EXPECT_EQ(*s->model_calls, 7);
+  EXPECT_EQ(*s->TotalTokens(), 10500);
+  EXPECT_EQ(*s->ccsp_samples, 267);
+  EXPECT_DOUBLE_EQ(*s->ccsp_seconds, 2.75);
+
+  Json bad = *record;
+  bad["rounds"][2]["check"]["ccsp"]["samples_used"] = "many";
+  auto e = SummaryFromRecord(bad, "ep.json");
+  ASSERT_FALSE(e);
+  EXPECT_EQ(e.error().where, "ep.json: /rounds/2/check/ccsp/samples_used");
+  Json no_result = *record;
+  no_result.erase("result");
+  auto e2 = SummaryFromRecord(no_result, "ep.json");
+  ASSERT_FALSE(e2);
+  EXPECT_EQ(e2.error().where, "ep.json: /result/success");
+}
+
 }  // namespace
 }  // namespace ifl::eval
