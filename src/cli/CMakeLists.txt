@@ -1,6 +1,8 @@
 add_executable(instructflow main.cc commands.cc scene_source.cc
   command_scene.cc
-  command_check.cc)
+  command_check.cc
+  command_bench.cc
+  command_report.cc)
 target_include_directories(instructflow PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(instructflow PRIVATE ifl_build_flags CLI11::CLI11 spdlog::spdlog)
 # The CLI sits on top: it may use every module that exists.

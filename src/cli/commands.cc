@@ -9,9 +9,12 @@ namespace ifl::cli {
 // Command factories, one per file (command_<name>.cc).
 Command SceneCommand();
 Command CheckCommand();
+Command BenchCommand();
+Command ReportCommand();
 
 const std::vector<Command>& Commands() {
-  static const std::vector<Command> commands = {SceneCommand(), CheckCommand()};
+  static const std::vector<Command> commands = {SceneCommand(), CheckCommand(), BenchCommand(),
+                                                ReportCommand()};
   return commands;
 }
 

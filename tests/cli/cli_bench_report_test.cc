@@ -1,0 +1,152 @@
+// End-to-end tests of `instructflow bench import|merge` and `instructflow report tables`: the
+// built binary stores the fixture episode records (tests/data/fixtures/episodes), merges two
+// stores and prints the tables; exit codes, stdout and stderr are checked.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/json.h"
+#include "eval/results_store.h"
+
+namespace ifl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+struct RunResult {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path Dir() {
+  const fs::path dir = fs::temp_directory_path() / ("ifl_cli_bench_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+RunResult RunCli(const std::string& args) {
+  const char* build = std::getenv("IFL_BUILD_DIR");
+  EXPECT_NE(build, nullptr) << "IFL_BUILD_DIR is not set";
+  const fs::path binary = fs::path(build ? build : "build") / "src" / "cli" / "instructflow";
+  const fs::path out = Dir() / "stdout.txt", err = Dir() / "stderr.txt";
+  const int status = std::system(
+      (binary.string() + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
+  RunResult r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = Slurp(out);
+  r.err = Slurp(err);
+  return r;
+}
+
+const std::string kFixtures = "tests/data/fixtures/episodes/";
+
+class CliBenchTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::remove_all(Dir());
+    fs::create_directories(Dir());
+  }
+  void TearDown() override { fs::remove_all(Dir()); }
+  std::string Store(const std::string& name) { return (Dir() / name).string(); }
+};
+
+TEST_F(CliBenchTest, ImportMergeAndPrintTables) {
+  RunResult a = RunCli("bench import " + Store("a.sqlite") + " " + kFixtures + "pyramid-*.json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_EQ(a.out, "imported 6 records into " + Store("a.sqlite") +
+                       ": 6 new, 0 identical, 0 conflicts\n");
+  RunResult b = RunCli("bench import " + Store("b.sqlite") + " " + kFixtures + "star-*.json " +
+                       kFixtures + "pyramid-proc3s-1.json");
+  ASSERT_EQ(b.code, 0) << b.err;
+  RunResult m = RunCli("bench merge " + Store("all.sqlite") + " " + Store("a.sqlite") + " " +
+                       Store("b.sqlite"));
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_EQ(m.out, "merged 2 stores into " + Store("all.sqlite") +
+                       ": 8 new, 1 identical, 0 conflicts\n");
+  EXPECT_EQ(m.err, "");
+
+  RunResult md = RunCli("report tables --store " + Store("all.sqlite") + " --tables 1");
+  ASSERT_EQ(md.code, 0) << md.err;
+  EXPECT_EQ(md.out,
+            "**Table 1: Task success rate (%) by task and method**\n\n"
+            "| Method | Star | Pyramid | Avg |\n"
+            "|---|---|---|---|\n"
+            "| PRoC3S | 100% (1/1) | 50% (1/2) | 75% |\n"
+            "| InstructFlow | 100% (1/1) | 100% (2/2) | 100% |\n");
+  RunResult csv = RunCli("report tables --store " + Store("all.sqlite") + " --format csv");
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  EXPECT_THAT(csv.out, HasSubstr("\ntable7,proc3s,pyramid,2,,100,50\n"));
+  RunResult json = RunCli("report tables --store " + Store("all.sqlite") + " --format json");
+  ASSERT_EQ(json.code, 0) << json.err;
+  auto parsed = ParseJson(json.out, "stdout");
+  ASSERT_TRUE(parsed) << parsed.error().ToString();
+  ASSERT_EQ(parsed->size(), 4u);
+  EXPECT_EQ((*parsed)[2]["id"], "table6");
+}
+
+TEST_F(CliBenchTest, MergeReportsConflicts) {
+  // The same episode with two different records in two stores.
+  const std::string other = (Dir() / "other.json").string();
+  auto record = ReadJsonFile(kFixtures + "pyramid-proc3s-2.json");
+  ASSERT_TRUE(record);
+  (*record)["metrics"]["wall_seconds"] = 51.0;
+  std::ofstream(other) << record->dump();
+  ASSERT_EQ(RunCli("bench import " + Store("a.sqlite") + " " + kFixtures + "pyramid-proc3s-2.json")
+                .code,
+            0);
+  ASSERT_EQ(RunCli("bench import " + Store("b.sqlite") + " " + other).code, 0);
+  RunResult m = RunCli("bench merge " + Store("m.sqlite") + " " + Store("a.sqlite") + " " +
+                       Store("b.sqlite"));
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_THAT(m.err, StartsWith("conflict: pyramid/proc3s/2: "));
+  EXPECT_THAT(m.out, HasSubstr("1 new, 0 identical, 1 conflict\n"));
+  // Importing the other record into a store holding the first keeps the stored one.
+  RunResult i = RunCli("bench import " + Store("a.sqlite") + " " + other);
+  ASSERT_EQ(i.code, 0);
+  EXPECT_THAT(i.err, HasSubstr("kept the stored one"));
+}
+
+TEST_F(CliBenchTest, BadInputIsAOneLineErrorAndStoresNothing) {
+  const std::string bad = (Dir() / "bad.json").string();
+  std::ofstream(bad) << R"({"task": "star", "method": "cap", "seed": 1})";
+  RunResult r = RunCli("bench import " + Store("s.sqlite") + " " + kFixtures +
+                       "star-proc3s-1.json " + bad);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, StartsWith("instructflow: error: "));
+  EXPECT_THAT(r.err, HasSubstr("bad.json: /success"));
+  EXPECT_FALSE(fs::exists(Store("s.sqlite")));  // checked before anything is written
+
+  ASSERT_EQ(RunCli("bench import " + Store("s.sqlite") + " " + kFixtures + "star-proc3s-1.json")
+                .code,
+            0);
+  RunResult t = RunCli("report tables --store " + Store("s.sqlite") + " --tables 3");
+  EXPECT_EQ(t.code, 2);
+  EXPECT_THAT(t.err, HasSubstr("unknown table '3'"));
+  RunResult f = RunCli("report tables --store " + Store("s.sqlite") + " --format xml");
+  EXPECT_EQ(f.code, 2);
+  EXPECT_THAT(f.err, HasSubstr("unknown format 'xml'"));
+  std::ofstream(Dir() / "junk.sqlite") << "not a database";
+  RunResult j = RunCli("report tables --store " + Store("junk.sqlite"));
+  EXPECT_EQ(j.code, 2);
+  EXPECT_THAT(j.err, StartsWith("instructflow: error: "));
+}
+
+}  // namespace
+}  // namespace ifl
