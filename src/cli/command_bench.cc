@@ -64,8 +64,12 @@ int RunImport() {
     auto outcome = store->Insert(summary, record);
     if (!outcome) return Fail(outcome.error().ToString());
     switch (*outcome) {
-      case eval::InsertOutcome::kInserted: ++inserted; break;
-      case eval::InsertOutcome::kIdentical: ++identical; break;
+      case eval::InsertOutcome::kInserted:
+        ++inserted;
+        break;
+      case eval::InsertOutcome::kIdentical:
+        ++identical;
+        break;
       case eval::InsertOutcome::kConflict:
         ++conflicts;
         fmt::print(stderr, "conflict: {} is stored with another record; kept the stored one\n",
@@ -73,9 +77,9 @@ int RunImport() {
         break;
     }
   }
-  fmt::print("imported {} record{} into {}: {} new, {} identical, {} conflict{}\n",
-             episodes.size(), episodes.size() == 1 ? "" : "s", args.store, inserted, identical,
-             conflicts, conflicts == 1 ? "" : "s");
+  fmt::print("imported {} record{} into {}: {} new, {} identical, {} conflict{}\n", episodes.size(),
+             episodes.size() == 1 ? "" : "s", args.store, inserted, identical, conflicts,
+             conflicts == 1 ? "" : "s");
   return 0;
 }
 

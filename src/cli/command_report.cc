@@ -54,13 +54,13 @@ Command ReportCommand() {
         CLI::App* report = app.add_subcommand("report", "Reports from a benchmark results store");
         report->require_subcommand(1);
         args.tables = report->add_subcommand(
-            "tables", "Print Table 1 (success), 2 (ablations), 6 (feedback rounds), 7 (latency) "
-                      "and the cost tables");
+            "tables",
+            "Print Table 1 (success), 2 (ablations), 6 (feedback rounds), 7 (latency) "
+            "and the cost tables");
         args.tables->add_option("--store", args.store, "Results store (SQLite)")
             ->required()
             ->check(CLI::ExistingFile);
-        args.tables->add_option("--format", args.format, "md, csv or json")
-            ->capture_default_str();
+        args.tables->add_option("--format", args.format, "md, csv or json")->capture_default_str();
         args.tables
             ->add_option("--tables", args.which,
                          "paper (1,2,6,7), costs, all, or a list of 1, 2, 6, 7, model-time, "

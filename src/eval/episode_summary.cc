@@ -55,8 +55,8 @@ Result<bool> RequiredBool(const Json& object, std::string_view key, std::string_
 }
 
 // The object at object[key], or an empty object when absent or null.
-Result<const Json*> OptionalObject(const Json& object, std::string_view key,
-                                   std::string_view where, std::string_view path) {
+Result<const Json*> OptionalObject(const Json& object, std::string_view key, std::string_view where,
+                                   std::string_view path) {
   static const Json kEmpty = Json::object();
   auto it = object.find(key);
   if (it == object.end() || it->is_null()) return &kEmpty;
@@ -80,7 +80,8 @@ Status ReadEpisodeSchema(const Json& record, std::string_view where, EpisodeSumm
   IFL_ASSIGN_OR_RETURN(const Json* total, OptionalObject(*tokens, "total", where, "/tokens/total"));
   const std::string_view t = "/tokens/total";
   IFL_ASSIGN_OR_RETURN(s.model_calls, OptionalNumber<int>(*total, "calls", where, t));
-  IFL_ASSIGN_OR_RETURN(s.prompt_tokens, OptionalNumber<long long>(*total, "prompt_tokens", where, t));
+  IFL_ASSIGN_OR_RETURN(s.prompt_tokens,
+                       OptionalNumber<long long>(*total, "prompt_tokens", where, t));
   IFL_ASSIGN_OR_RETURN(s.completion_tokens,
                        OptionalNumber<long long>(*total, "completion_tokens", where, t));
   IFL_ASSIGN_OR_RETURN(auto latency_ms, OptionalNumber<double>(*total, "latency_ms", where, t));
@@ -95,8 +96,8 @@ Status ReadEpisodeSchema(const Json& record, std::string_view where, EpisodeSumm
     IFL_ASSIGN_OR_RETURN(const Json* check, OptionalObject(round, "check", where, rp + "/check"));
     IFL_ASSIGN_OR_RETURN(const Json* ccsp,
                          OptionalObject(*check, "ccsp", where, rp + "/check/ccsp"));
-    IFL_ASSIGN_OR_RETURN(auto samples, OptionalNumber<long long>(*ccsp, "samples_used", where,
-                                                                 rp + "/check/ccsp"));
+    IFL_ASSIGN_OR_RETURN(
+        auto samples, OptionalNumber<long long>(*ccsp, "samples_used", where, rp + "/check/ccsp"));
     if (samples) s.ccsp_samples = s.ccsp_samples.value_or(0) + *samples;
     IFL_ASSIGN_OR_RETURN(const Json* timing,
                          OptionalObject(*ccsp, "timing", where, rp + "/check/ccsp/timing"));
@@ -111,8 +112,8 @@ Status ReadEpisodeSchema(const Json& record, std::string_view where, EpisodeSumm
 
 Result<EpisodeSummary> SummaryFromRecord(const Json& record, std::string_view where) {
   if (!record.is_object()) {
-    return FieldError(where, "/", fmt::format("an episode record is an object, got {}",
-                                              record.type_name()));
+    return FieldError(where, "/",
+                      fmt::format("an episode record is an object, got {}", record.type_name()));
   }
   EpisodeSummary s;
   auto text = [&](std::string_view key) -> Result<std::string> {

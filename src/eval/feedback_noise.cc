@@ -24,8 +24,8 @@ const std::regex& IdPattern() {
 std::vector<std::string> IdsIn(std::string_view text) {
   std::vector<std::string> ids;
   const std::string s(text);
-  for (auto it = std::sregex_iterator(s.begin(), s.end(), IdPattern()); it != std::sregex_iterator();
-       ++it) {
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), IdPattern());
+       it != std::sregex_iterator(); ++it) {
     std::string id = it->str();
     if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(std::move(id));
   }
@@ -72,8 +72,8 @@ std::string Incorrect(std::string_view feedback, double rate,
   for (const auto& id : mentioned) {
     const double u = rng.Uniform();
     // Uniform over the pool without `id`: draw an index among size-1 and skip id's slot.
-    const auto self = static_cast<std::size_t>(
-        std::find(pool.begin(), pool.end(), id) - pool.begin());
+    const auto self =
+        static_cast<std::size_t>(std::find(pool.begin(), pool.end(), id) - pool.begin());
     std::size_t k = static_cast<std::size_t>(rng.UniformInt(pool.size() - 1));
     if (k >= self) ++k;
     if (u < rate) mapping[id] = pool[k];
@@ -135,9 +135,12 @@ Result<FeedbackNoise> ParseFeedbackNoise(std::string_view text) {
 
 std::string_view ToString(FeedbackNoise noise) {
   switch (noise) {
-    case FeedbackNoise::kNone: return "none";
-    case FeedbackNoise::kIncorrect: return "incorrect";
-    case FeedbackNoise::kIncomplete: return "incomplete";
+    case FeedbackNoise::kNone:
+      return "none";
+    case FeedbackNoise::kIncorrect:
+      return "incorrect";
+    case FeedbackNoise::kIncomplete:
+      return "incomplete";
   }
   return "?";
 }
@@ -147,9 +150,12 @@ std::string ApplyFeedbackNoise(std::string_view feedback, const FeedbackNoiseOpt
   IFL_CHECK(options.rate >= 0.0 && options.rate <= 1.0, "rate must be in [0, 1], got {}",
             options.rate);
   switch (options.mode) {
-    case FeedbackNoise::kNone: return std::string(feedback);
-    case FeedbackNoise::kIncorrect: return Incorrect(feedback, options.rate, scene_ids, rng);
-    case FeedbackNoise::kIncomplete: return Incomplete(feedback, options.rate, rng);
+    case FeedbackNoise::kNone:
+      return std::string(feedback);
+    case FeedbackNoise::kIncorrect:
+      return Incorrect(feedback, options.rate, scene_ids, rng);
+    case FeedbackNoise::kIncomplete:
+      return Incomplete(feedback, options.rate, rng);
   }
   return std::string(feedback);
 }

@@ -18,7 +18,8 @@ std::vector<std::string_view> SplitComma(std::string_view s) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = s.find(',', start);
-    std::string_view part = s.substr(start, comma == std::string_view::npos ? s.npos : comma - start);
+    std::string_view part =
+        s.substr(start, comma == std::string_view::npos ? s.npos : comma - start);
     while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
     while (!part.empty() && part.back() == ' ') part.remove_suffix(1);
     parts.push_back(part);
@@ -41,11 +42,11 @@ Result<int> ParseInt(std::string_view text, std::string_view where) {
 }  // namespace
 
 const std::vector<TaskInfo>& PaperTasks() {
-  static const std::vector<TaskInfo> tasks = {
-      {"star", "paper"},     {"arrow", "paper"},   {"letters", "paper"},
-      {"enclosed", "paper"}, {"pyramid", "paper"}, {"line", "paper"},
-      {"packing", "paper"},  {"unstack", "paper"}, {"ycb-packing", "paper"},
-      {"ycb-stacking", "paper"}};
+  static const std::vector<TaskInfo> tasks = {{"star", "paper"},        {"arrow", "paper"},
+                                              {"letters", "paper"},     {"enclosed", "paper"},
+                                              {"pyramid", "paper"},     {"line", "paper"},
+                                              {"packing", "paper"},     {"unstack", "paper"},
+                                              {"ycb-packing", "paper"}, {"ycb-stacking", "paper"}};
   return tasks;
 }
 

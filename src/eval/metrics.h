@@ -37,7 +37,7 @@ struct CellMetrics {
   MeanStd other_seconds;    // wall minus model: sandbox, CCSP, twin, bookkeeping
   MeanStd ccsp_seconds;
   MeanStd model_calls;
-  MeanStd tokens;           // prompt + completion
+  MeanStd tokens;  // prompt + completion
   MeanStd ccsp_samples;
   long long total_model_calls = 0;
   long long total_tokens = 0;

@@ -9,9 +9,9 @@
 namespace ifl::eval {
 
 struct PoseNoiseOptions {
-  double sigma = 0.0;        // metres, per coordinate (the paper uses 0.005, 0.01, 0.02)
-  bool perturb_z = false;    // objects rest on the table: by default only x and y move
-  double yaw_sigma = 0.0;    // radians about world z; 0 keeps orientations exact
+  double sigma = 0.0;      // metres, per coordinate (the paper uses 0.005, 0.01, 0.02)
+  bool perturb_z = false;  // objects rest on the table: by default only x and y move
+  double yaw_sigma = 0.0;  // radians about world z; 0 keeps orientations exact
 };
 
 // The noisy copy: every object's position gets N(0, sigma²) per perturbed coordinate, drawn

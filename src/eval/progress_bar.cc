@@ -11,8 +11,7 @@ namespace ifl::eval {
 namespace {
 
 double NowSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace
@@ -30,8 +29,7 @@ std::string RenderProgress(const ProgressCounts& c, double elapsed_seconds, int 
   std::string line = "[" + std::string(filled, '#') + std::string(width - filled, '-') + "]";
   line += fmt::format(" {}/{}", finished, c.total);
   if (c.done > 0) {
-    line += fmt::format("  success {}/{} ({:.0f}%)", c.success, c.done,
-                        100.0 * c.success / c.done);
+    line += fmt::format("  success {}/{} ({:.0f}%)", c.success, c.done, 100.0 * c.success / c.done);
   } else {
     line += "  success 0/0";
   }

@@ -150,8 +150,8 @@ Status WriteRow(sqlite3* db, const EpisodeSummary& s, std::string_view record,
   st.Bind(13, record);
   st.Bind(14, finished_at);
   if (st.Step() != SQLITE_DONE) {
-    return MakeError(ErrorCode::kIo, fmt::format("storing episode {}: {}", s.key.ToString(),
-                                                 SqliteMessage(db)));
+    return MakeError(ErrorCode::kIo,
+                     fmt::format("storing episode {}: {}", s.key.ToString(), SqliteMessage(db)));
   }
   return {};
 }
@@ -166,8 +166,8 @@ Result<std::optional<std::string>> StoredRecord(sqlite3* db, const EpisodeKey& k
   const int rc = st.Step();
   if (rc == SQLITE_ROW) return std::optional<std::string>(st.Text(0));
   if (rc == SQLITE_DONE) return std::optional<std::string>();
-  return MakeError(ErrorCode::kIo, fmt::format("reading {}: {}", key.ToString(),
-                                               SqliteMessage(db)));
+  return MakeError(ErrorCode::kIo,
+                   fmt::format("reading {}: {}", key.ToString(), SqliteMessage(db)));
 }
 
 }  // namespace
@@ -175,12 +175,11 @@ Result<std::optional<std::string>> StoredRecord(sqlite3* db, const EpisodeKey& k
 Result<ResultsStore> ResultsStore::Open(const std::filesystem::path& path, bool read_only) {
   ResultsStore store;
   store.path_ = path;
-  const int flags = read_only ? SQLITE_OPEN_READONLY
-                              : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  const int flags = read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   const int rc = sqlite3_open_v2(path.c_str(), &store.db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr);
   if (rc != SQLITE_OK) {
-    return MakeError(ErrorCode::kIo, fmt::format("cannot open the results store: {}",
-                                                 SqliteMessage(store.db_)),
+    return MakeError(ErrorCode::kIo,
+                     fmt::format("cannot open the results store: {}", SqliteMessage(store.db_)),
                      path.string());
   }
   sqlite3_busy_timeout(store.db_, 10000);
@@ -209,8 +208,8 @@ Status ResultsStore::Init(bool read_only) {
       Statement count(db_, "SELECT COUNT(*) FROM schema_version");
       IFL_TRY(count.Prepared("reading the schema version"));
       if (count.Step() == SQLITE_ROW && count.Int(0) == 0) {
-        IFL_TRY(Exec(fmt::format("INSERT INTO schema_version VALUES ({})", kStoreSchemaVersion)
-                         .c_str()));
+        IFL_TRY(Exec(
+            fmt::format("INSERT INTO schema_version VALUES ({})", kStoreSchemaVersion).c_str()));
       }
       return {};
     }();
@@ -370,8 +369,7 @@ Result<MergeReport> MergeStores(const std::filesystem::path& out,
     }
     std::error_code ec;
     if (std::filesystem::equivalent(out, input, ec)) {
-      return MakeError(ErrorCode::kInvalidArgument, "an input is the output store",
-                       input.string());
+      return MakeError(ErrorCode::kInvalidArgument, "an input is the output store", input.string());
     }
   }
   IFL_ASSIGN_OR_RETURN(auto target, ResultsStore::Open(out));

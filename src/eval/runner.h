@@ -27,8 +27,8 @@ struct EpisodeEnv {
 using RunEpisodeFn = std::function<Result<Json>(const EpisodeKey& key, const EpisodeEnv& env)>;
 
 struct RunnerOptions {
-  int jobs = 1;             // worker threads (>= 1)
-  int llm_concurrency = 0;  // model requests in flight across all workers; 0 = unlimited
+  int jobs = 1;                  // worker threads (>= 1)
+  int llm_concurrency = 0;       // model requests in flight across all workers; 0 = unlimited
   std::FILE* progress = stderr;  // null: no progress line
   // Stop scheduling new episodes after this many run errors (0 = never stop).
   int max_errors = 0;
@@ -40,9 +40,9 @@ struct EpisodeFailure {
 };
 
 struct RunReport {
-  int skipped = 0;    // already in the store
-  int stored = 0;     // run now and stored
-  int successes = 0;  // of stored
+  int skipped = 0;                       // already in the store
+  int stored = 0;                        // run now and stored
+  int successes = 0;                     // of stored
   std::vector<EpisodeFailure> failures;  // not stored, in key order
   int conflicts = 0;  // stored concurrently by another process with a different record
 };

@@ -27,8 +27,8 @@ const std::vector<std::pair<std::string, std::string>>& KnownMethods() {
 }
 
 const std::map<std::string, std::string>& KnownTaskLabels() {
-  static const std::map<std::string, std::string> labels = {
-      {"ycb-packing", "YCB-Packing"}, {"ycb-stacking", "YCB-Stacking"}};
+  static const std::map<std::string, std::string> labels = {{"ycb-packing", "YCB-Packing"},
+                                                            {"ycb-stacking", "YCB-Stacking"}};
   return labels;
 }
 

@@ -19,20 +19,20 @@ struct TableCell {
 };
 
 struct TableRow {
-  std::string method;  // "proc3s"
-  std::string label;   // "PRoC3S"
+  std::string method;            // "proc3s"
+  std::string label;             // "PRoC3S"
   std::vector<TableCell> cells;  // one per column
-  TableCell average;   // over the tasks present in this row (mean of the cell values)
+  TableCell average;             // over the tasks present in this row (mean of the cell values)
 };
 
 struct PaperTable {
-  std::string id;       // "table1"
-  std::string title;    // "Table 1: Task success rate (%) by task and method"
+  std::string id;     // "table1"
+  std::string title;  // "Table 1: Task success rate (%) by task and method"
   CellKind kind = CellKind::kSuccessRate;
-  int decimals = 2;     // for kMeanStd
-  std::string unit;     // "s", "rounds", ...
-  std::vector<std::string> tasks;         // column keys
-  std::vector<std::string> task_labels;   // column headers
+  int decimals = 2;                      // for kMeanStd
+  std::string unit;                      // "s", "rounds", ...
+  std::vector<std::string> tasks;        // column keys
+  std::vector<std::string> task_labels;  // column headers
   std::vector<TableRow> rows;
 };
 

@@ -55,8 +55,8 @@ std::vector<std::string> MethodsOf(std::span<const EpisodeSummary> episodes,
 }
 
 // Fills a table's rows: one per method, one cell per task, from `cell_of`.
-PaperTable Build(std::string id, std::string title, CellKind kind, int decimals,
-                 std::string unit, std::span<const EpisodeSummary> episodes,
+PaperTable Build(std::string id, std::string title, CellKind kind, int decimals, std::string unit,
+                 std::span<const EpisodeSummary> episodes,
                  const std::function<bool(const std::string&)>& keep_method,
                  const std::function<TableCell(const CellMetrics&)>& cell_of) {
   PaperTable table;
@@ -105,21 +105,21 @@ bool AnyMethod(const std::string&) { return true; }
 }  // namespace
 
 PaperTable Table1Success(std::span<const EpisodeSummary> episodes) {
-  return Build("table1", "Table 1: Task success rate (%) by task and method",
-               CellKind::kSuccessRate, 0, "%", episodes,
-               [](const std::string& m) { return !IsAblation(m); }, SuccessCell);
+  return Build(
+      "table1", "Table 1: Task success rate (%) by task and method", CellKind::kSuccessRate, 0, "%",
+      episodes, [](const std::string& m) { return !IsAblation(m); }, SuccessCell);
 }
 
 PaperTable Table2Ablations(std::span<const EpisodeSummary> episodes) {
-  return Build("table2", "Table 2: Ablations of InstructFlow (% task success)",
-               CellKind::kSuccessRate, 0, "%", episodes,
-               [](const std::string& m) { return m == "instructflow" || IsAblation(m); },
-               SuccessCell);
+  return Build(
+      "table2", "Table 2: Ablations of InstructFlow (% task success)", CellKind::kSuccessRate, 0,
+      "%", episodes, [](const std::string& m) { return m == "instructflow" || IsAblation(m); },
+      SuccessCell);
 }
 
 PaperTable Table6FeedbackRounds(std::span<const EpisodeSummary> episodes) {
-  return Build("table6", "Table 6: Feedback rounds per episode (mean ± std)", CellKind::kMeanStd,
-               2, "rounds", episodes, AnyMethod,
+  return Build("table6", "Table 6: Feedback rounds per episode (mean ± std)", CellKind::kMeanStd, 2,
+               "rounds", episodes, AnyMethod,
                [](const CellMetrics& c) { return MeanStdCell(c.feedback_rounds); });
 }
 
@@ -133,8 +133,8 @@ Result<PaperTable> CostTable(std::span<const EpisodeSummary> episodes, std::stri
   for (const auto& spec : kCosts) {
     if (spec.id != id) continue;
     auto field = spec.field;
-    return Build(std::string(spec.id), std::string(spec.title), CellKind::kMeanStd,
-                 spec.decimals, std::string(spec.unit), episodes, AnyMethod,
+    return Build(std::string(spec.id), std::string(spec.title), CellKind::kMeanStd, spec.decimals,
+                 std::string(spec.unit), episodes, AnyMethod,
                  [field](const CellMetrics& c) { return MeanStdCell(c.*field); });
   }
   return MakeError(ErrorCode::kNotFound, fmt::format("unknown cost table '{}'", id));
@@ -167,9 +167,9 @@ Result<std::vector<PaperTable>> BuildTables(std::span<const EpisodeSummary> epis
       if (!cost) {
         std::string valid = "1, 2, 6, 7";
         for (const auto& spec : kCosts) valid += fmt::format(", {}", spec.id);
-        return MakeError(ErrorCode::kNotFound,
-                         fmt::format("unknown table '{}' (tables: {}; or paper, costs, all)", id,
-                                     valid));
+        return MakeError(
+            ErrorCode::kNotFound,
+            fmt::format("unknown table '{}' (tables: {}; or paper, costs, all)", id, valid));
       }
       tables.push_back(std::move(*cost));
     }

@@ -64,9 +64,8 @@ std::string ToMarkdown(const PaperTable& table) {
     for (const auto& cell : row.cells) out += fmt::format(" {} |", FormatCell(table, cell));
     std::string avg = "–";
     if (row.average.present) {
-      avg = table.kind == CellKind::kSuccessRate
-                ? fmt::format("{:.0f}%", 100.0 * row.average.value)
-                : Number(row.average.value, table.decimals);
+      avg = table.kind == CellKind::kSuccessRate ? fmt::format("{:.0f}%", 100.0 * row.average.value)
+                                                 : Number(row.average.value, table.decimals);
     }
     out += fmt::format(" {} |\n", avg);
   }
@@ -81,12 +80,13 @@ std::string ToCsv(const std::vector<PaperTable>& tables) {
     for (const auto& row : table.rows) {
       auto line = [&](const std::string& task, const TableCell& cell, bool is_avg) {
         if (!cell.present) return;
-        out += fmt::format("{},{},{},{},{},{},{}\n", table.id, CsvField(row.method),
-                           CsvField(task), cell.n, rate ? std::to_string(cell.successes) : "",
+        out += fmt::format("{},{},{},{},{},{},{}\n", table.id, CsvField(row.method), CsvField(task),
+                           cell.n, rate ? std::to_string(cell.successes) : "",
                            fmt::format("{:.6g}", cell.value),
                            rate || is_avg ? "" : fmt::format("{:.6g}", cell.std));
       };
-      for (std::size_t i = 0; i < table.tasks.size(); ++i) line(table.tasks[i], row.cells[i], false);
+      for (std::size_t i = 0; i < table.tasks.size(); ++i)
+        line(table.tasks[i], row.cells[i], false);
       line("avg", row.average, true);
     }
   }
@@ -124,7 +124,8 @@ std::string RenderTables(const std::vector<PaperTable>& tables, TableFormat form
       }
       return out;
     }
-    case TableFormat::kCsv: return ToCsv(tables);
+    case TableFormat::kCsv:
+      return ToCsv(tables);
     case TableFormat::kJson: {
       Json all = Json::array();
       for (const auto& t : tables) all.push_back(ToJson(t));

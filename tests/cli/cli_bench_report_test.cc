@@ -70,16 +70,16 @@ class CliBenchTest : public ::testing::Test {
 TEST_F(CliBenchTest, ImportMergeAndPrintTables) {
   RunResult a = RunCli("bench import " + Store("a.sqlite") + " " + kFixtures + "pyramid-*.json");
   ASSERT_EQ(a.code, 0) << a.err;
-  EXPECT_EQ(a.out, "imported 6 records into " + Store("a.sqlite") +
-                       ": 6 new, 0 identical, 0 conflicts\n");
+  EXPECT_EQ(a.out,
+            "imported 6 records into " + Store("a.sqlite") + ": 6 new, 0 identical, 0 conflicts\n");
   RunResult b = RunCli("bench import " + Store("b.sqlite") + " " + kFixtures + "star-*.json " +
                        kFixtures + "pyramid-proc3s-1.json");
   ASSERT_EQ(b.code, 0) << b.err;
   RunResult m = RunCli("bench merge " + Store("all.sqlite") + " " + Store("a.sqlite") + " " +
                        Store("b.sqlite"));
   ASSERT_EQ(m.code, 0) << m.err;
-  EXPECT_EQ(m.out, "merged 2 stores into " + Store("all.sqlite") +
-                       ": 8 new, 1 identical, 0 conflicts\n");
+  EXPECT_EQ(m.out,
+            "merged 2 stores into " + Store("all.sqlite") + ": 8 new, 1 identical, 0 conflicts\n");
   EXPECT_EQ(m.err, "");
 
   RunResult md = RunCli("report tables --store " + Store("all.sqlite") + " --tables 1");
@@ -108,9 +108,9 @@ TEST_F(CliBenchTest, MergeReportsConflicts) {
   ASSERT_TRUE(record);
   (*record)["metrics"]["wall_seconds"] = 51.0;
   std::ofstream(other) << record->dump();
-  ASSERT_EQ(RunCli("bench import " + Store("a.sqlite") + " " + kFixtures + "pyramid-proc3s-2.json")
-                .code,
-            0);
+  ASSERT_EQ(
+      RunCli("bench import " + Store("a.sqlite") + " " + kFixtures + "pyramid-proc3s-2.json").code,
+      0);
   ASSERT_EQ(RunCli("bench import " + Store("b.sqlite") + " " + other).code, 0);
   RunResult m = RunCli("bench merge " + Store("m.sqlite") + " " + Store("a.sqlite") + " " +
                        Store("b.sqlite"));
@@ -126,16 +126,15 @@ TEST_F(CliBenchTest, MergeReportsConflicts) {
 TEST_F(CliBenchTest, BadInputIsAOneLineErrorAndStoresNothing) {
   const std::string bad = (Dir() / "bad.json").string();
   std::ofstream(bad) << R"({"task": "star", "method": "cap", "seed": 1})";
-  RunResult r = RunCli("bench import " + Store("s.sqlite") + " " + kFixtures +
-                       "star-proc3s-1.json " + bad);
+  RunResult r =
+      RunCli("bench import " + Store("s.sqlite") + " " + kFixtures + "star-proc3s-1.json " + bad);
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, StartsWith("instructflow: error: "));
   EXPECT_THAT(r.err, HasSubstr("bad.json: /success"));
   EXPECT_FALSE(fs::exists(Store("s.sqlite")));  // checked before anything is written
 
-  ASSERT_EQ(RunCli("bench import " + Store("s.sqlite") + " " + kFixtures + "star-proc3s-1.json")
-                .code,
-            0);
+  ASSERT_EQ(
+      RunCli("bench import " + Store("s.sqlite") + " " + kFixtures + "star-proc3s-1.json").code, 0);
   RunResult t = RunCli("report tables --store " + Store("s.sqlite") + " --tables 3");
   EXPECT_EQ(t.code, 2);
   EXPECT_THAT(t.err, HasSubstr("unknown table '3'"));

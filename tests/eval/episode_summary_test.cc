@@ -33,19 +33,20 @@ TEST(EpisodeSummary, ReadsEveryMetric) {
 }
 
 TEST(EpisodeSummary, MissingOptionalMetricsAreNotReported) {
-  auto s = SummaryFromRecord(
-      Json{{"task", "star"}, {"method", "cap"}, {"seed", 1}, {"success", false}});
+  auto s =
+      SummaryFromRecord(Json{{"task", "star"}, {"method", "cap"}, {"seed", 1}, {"success", false}});
   ASSERT_TRUE(s) << s.error().ToString();
   EXPECT_EQ(s->feedback_rounds, 0);
   EXPECT_FALSE(s->wall_seconds.has_value());
   EXPECT_FALSE(s->OtherSeconds().has_value());
   EXPECT_FALSE(s->TotalTokens().has_value());
   // A partial metrics object: only what is there.
-  auto p = SummaryFromRecord(Json{{"task", "star"},
-                                  {"method", "cap"},
-                                  {"seed", 1},
-                                  {"success", false},
-                                  {"metrics", {{"wall_seconds", 3.0}, {"prompt_tokens", nullptr}}}});
+  auto p =
+      SummaryFromRecord(Json{{"task", "star"},
+                             {"method", "cap"},
+                             {"seed", 1},
+                             {"success", false},
+                             {"metrics", {{"wall_seconds", 3.0}, {"prompt_tokens", nullptr}}}});
   ASSERT_TRUE(p);
   EXPECT_DOUBLE_EQ(*p->wall_seconds, 3.0);
   EXPECT_FALSE(p->model_seconds.has_value());

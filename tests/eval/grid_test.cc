@@ -60,8 +60,13 @@ TEST(Grid, KeysAreTaskMajor) {
 Grid PaperGrid() {
   Grid grid;
   for (const auto& t : PaperTasks()) grid.tasks.push_back(t.name);
-  grid.methods = {"instructflow", "proc3s", "cap", "llm3", "instructflow-no-planner",
-                  "instructflow-no-constraint", "cap-gaussian"};
+  grid.methods = {"instructflow",
+                  "proc3s",
+                  "cap",
+                  "llm3",
+                  "instructflow-no-planner",
+                  "instructflow-no-constraint",
+                  "cap-gaussian"};
   grid.seeds = PaperSeeds();
   return grid;
 }
@@ -99,9 +104,9 @@ TEST(Grid, ShardOfAKeyDoesNotDependOnTheRestOfTheGrid) {
       EXPECT_EQ(Shard({i, 4}).Contains(key), in_big);
     }
   }
-  // A fixed value: the partition must not change between builds or platforms.
-  EXPECT_EQ((EpisodeKey{"pyramid", "instructflow", 3}).StableHash(),
-            (EpisodeKey{"pyramid", "instructflow", 3}).StableHash());
+  // A fixed value (FNV-1a computed independently): the partition must not change between
+  // builds or platforms, or shards run on different machines would overlap.
+  EXPECT_EQ((EpisodeKey{"pyramid", "instructflow", 3}).StableHash(), 1860022448782236742ull);
   EXPECT_NE((EpisodeKey{"pyramid", "instructflow", 3}).StableHash(),
             (EpisodeKey{"pyramid", "instructflow", 4}).StableHash());
   EXPECT_NE((EpisodeKey{"ab", "c", 1}).StableHash(), (EpisodeKey{"a", "bc", 1}).StableHash());

@@ -38,8 +38,8 @@ pid_t StartWriter(const std::filesystem::path& store, int jobs) {
   if (pid == 0) {
     const std::string path = store.string(), tasks = std::to_string(kTasks),
                       seeds = std::to_string(kSeeds), j = std::to_string(jobs);
-    execl(IFL_STORE_WRITER, IFL_STORE_WRITER, path.c_str(), tasks.c_str(), seeds.c_str(),
-          j.c_str(), static_cast<char*>(nullptr));
+    execl(IFL_STORE_WRITER, IFL_STORE_WRITER, path.c_str(), tasks.c_str(), seeds.c_str(), j.c_str(),
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   return pid;

@@ -32,8 +32,8 @@ TEST(PoseNoise, DeterministicPerSeedAndMovesOnlyObjectPositions) {
   const sim::Scene nc = AddPoseNoise(truth, options, c);
   ASSERT_EQ(na.objects.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(na.objects[i].pose, nb.objects[i].pose);     // same seed, same noise
-    EXPECT_NE(na.objects[i].pose, nc.objects[i].pose);     // another seed, other noise
+    EXPECT_EQ(na.objects[i].pose, nb.objects[i].pose);  // same seed, same noise
+    EXPECT_NE(na.objects[i].pose, nc.objects[i].pose);  // another seed, other noise
     EXPECT_NE(na.objects[i].pose.position.x(), truth.objects[i].pose.position.x());
     EXPECT_NE(na.objects[i].pose.position.y(), truth.objects[i].pose.position.y());
     EXPECT_EQ(na.objects[i].pose.position.z(), truth.objects[i].pose.position.z());
@@ -67,7 +67,8 @@ TEST(PoseNoise, ZeroSigmaIsIdentityAndSpreadMatchesSigma) {
   EXPECT_NEAR(std::sqrt(sq / n), 0.01, 0.001);
   // z and yaw move only when asked.
   Rng r(3);
-  const sim::Scene all = AddPoseNoise(truth, {.sigma = 0.01, .perturb_z = true, .yaw_sigma = 0.1}, r);
+  const sim::Scene all =
+      AddPoseNoise(truth, {.sigma = 0.01, .perturb_z = true, .yaw_sigma = 0.1}, r);
   EXPECT_NE(all.objects[0].pose.position.z(), truth.objects[0].pose.position.z());
   EXPECT_GT(AngleBetween(all.objects[0].pose.orientation, truth.objects[0].pose.orientation), 0.0);
 }
@@ -77,8 +78,8 @@ constexpr std::string_view kFeedback =
     "object_5 object gripper finger\n"
     "3 occurrences: Step 2, Action place, Violation: [Twin] object_5 collides with object_2";
 
-const std::vector<std::string> kIds = {"object_0", "object_1", "object_2", "object_3",
-                                       "object_4", "object_5"};
+const std::vector<std::string> kIds = {"object_0", "object_1", "object_2",
+                                       "object_3", "object_4", "object_5"};
 
 TEST(FeedbackNoise, IncorrectSwapsIdsConsistentlyAndDeterministically) {
   const FeedbackNoiseOptions options{FeedbackNoise::kIncorrect, 1.0};
@@ -108,8 +109,8 @@ TEST(FeedbackNoise, IncorrectSwapsIdsConsistentlyAndDeterministically) {
 
 TEST(FeedbackNoise, IncorrectWithASingleKnownIdInventsAnother) {
   Rng rng(1);
-  const std::string out = ApplyFeedbackNoise(
-      "Violation: [Twin] object_3 fell", {FeedbackNoise::kIncorrect, 1.0}, {}, rng);
+  const std::string out = ApplyFeedbackNoise("Violation: [Twin] object_3 fell",
+                                             {FeedbackNoise::kIncorrect, 1.0}, {}, rng);
   EXPECT_EQ(out, "Violation: [Twin] object_4 fell");
 }
 
@@ -124,12 +125,15 @@ TEST(FeedbackNoise, IncompleteDropsIdsOrCauses) {
     ASSERT_NE(nl, std::string::npos);
     const std::string line = out.substr(0, nl);
     // The header survives every corruption.
-    EXPECT_TRUE(line.starts_with("250 occurrences: Step 0, Action pick, Violation: [Twin]")) << line;
-    if (line == "250 occurrences: Step 0, Action pick, Violation: [Twin] Collision detected "
-                "between [unknown] object gripper finger") {
+    EXPECT_TRUE(line.starts_with("250 occurrences: Step 0, Action pick, Violation: [Twin]"))
+        << line;
+    if (line ==
+        "250 occurrences: Step 0, Action pick, Violation: [Twin] Collision detected "
+        "between [unknown] object gripper finger") {
       ++ids_dropped;
-    } else if (line == "250 occurrences: Step 0, Action pick, Violation: [Twin] (cause not "
-                       "reported)") {
+    } else if (line ==
+               "250 occurrences: Step 0, Action pick, Violation: [Twin] (cause not "
+               "reported)") {
       ++causes_dropped;
     } else {
       ADD_FAILURE() << "unexpected line: " << line;

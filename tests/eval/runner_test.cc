@@ -45,11 +45,12 @@ TEST(Runner, RunsEveryEpisodeOnceAndResumeSkipsFinishedOnes) {
   }
   int successes = 0;
   for (const auto& key : keys) successes += SyntheticRecord(key)["success"].get<bool>();
-  EXPECT_EQ(report->successes + 0, successes - [&] {
-    int pre = 0;
-    for (int i : {0, 5, 17}) pre += SyntheticRecord(keys[i])["success"].get<bool>();
-    return pre;
-  }());
+  EXPECT_EQ(
+      report->successes + 0, successes - [&] {
+        int pre = 0;
+        for (int i : {0, 5, 17}) pre += SyntheticRecord(keys[i])["success"].get<bool>();
+        return pre;
+      }());
   EXPECT_EQ(*store->Count(), 24);
 
   // A second run does nothing.
@@ -102,12 +103,14 @@ TEST(Runner, LlmLimitBoundsConcurrentModelCalls) {
   auto run = [&](const EpisodeKey& key, const EpisodeEnv& env) -> Result<Json> {
     const int e = ++episodes;
     int seen = peak_episodes.load();
-    while (e > seen && !peak_episodes.compare_exchange_weak(seen, e)) {}
+    while (e > seen && !peak_episodes.compare_exchange_weak(seen, e)) {
+    }
     for (int call = 0; call < 3; ++call) {
       auto permit = env.llm_limit->Acquire();
       const int now = ++in_flight;
       int p = peak.load();
-      while (now > p && !peak.compare_exchange_weak(p, now)) {}
+      while (now > p && !peak.compare_exchange_weak(p, now)) {
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       --in_flight;
     }

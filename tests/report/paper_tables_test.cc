@@ -24,8 +24,7 @@ class FixtureStore : public ::testing::Test {
     auto store = eval::ResultsStore::Open(dir_ / "fixtures.sqlite");
     ASSERT_TRUE(store) << store.error().ToString();
     int files = 0;
-    for (const auto& entry :
-         std::filesystem::directory_iterator("tests/data/fixtures/episodes")) {
+    for (const auto& entry : std::filesystem::directory_iterator("tests/data/fixtures/episodes")) {
       auto record = ReadJsonFile(entry.path());
       ASSERT_TRUE(record) << record.error().ToString();
       auto inserted = store->InsertRecord(*record);
