@@ -7,14 +7,16 @@
 namespace ifl::cli {
 
 // Command factories, one per file (command_<name>.cc).
-Command SceneCommand();
-Command CheckCommand();
-Command BenchCommand();
-Command ReportCommand();
+Command SceneCommand();   // command_scene.cc
+Command CheckCommand();   // command_check.cc
+Command LlmCommand();     // command_llm.cc
+Command BenchCommand();   // command_bench.cc
+Command ReportCommand();  // command_report.cc
 
 const std::vector<Command>& Commands() {
-  static const std::vector<Command> commands = {SceneCommand(), CheckCommand(), BenchCommand(),
-                                                ReportCommand()};
+  static const std::vector<Command> commands = {
+      SceneCommand(), CheckCommand(), LlmCommand(), BenchCommand(), ReportCommand(),
+  };
   return commands;
 }
 
