@@ -10,6 +10,8 @@ add_executable(instructflow
   command_run.cc
   command_demo.cc
   command_solve.cc
+  command_bench.cc
+  command_report.cc
 )
 target_include_directories(instructflow PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(instructflow PRIVATE ifl_build_flags CLI11::CLI11 spdlog::spdlog)

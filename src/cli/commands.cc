@@ -7,21 +7,19 @@
 namespace ifl::cli {
 
 // Command factories, one per file (command_<name>.cc).
-Command SceneCommand();  // command_scene.cc
-Command CheckCommand();  // command_check.cc
-Command LlmCommand();    // command_llm.cc
-Command RunCommand();    // command_run.cc
-Command DemoCommand();   // command_demo.cc
-Command SolveCommand();  // command_solve.cc
+Command SceneCommand();   // command_scene.cc
+Command CheckCommand();   // command_check.cc
+Command SolveCommand();   // command_solve.cc
+Command RunCommand();     // command_run.cc
+Command DemoCommand();    // command_demo.cc
+Command BenchCommand();   // command_bench.cc
+Command ReportCommand();  // command_report.cc
+Command LlmCommand();     // command_llm.cc
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
-      SceneCommand(),
-      CheckCommand(),
-      SolveCommand(),
-      RunCommand(),
-      DemoCommand(),
-      LlmCommand(),
+      SceneCommand(), CheckCommand(), SolveCommand(), RunCommand(),
+      DemoCommand(),  BenchCommand(), ReportCommand(), LlmCommand(),
   };
   return commands;
 }

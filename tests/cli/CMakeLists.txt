@@ -9,3 +9,8 @@ ifl_add_test(NAME cli_solve_test
   DEPS ifl::core)
 target_compile_definitions(cli_solve_test PRIVATE IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_solve_test instructflow instructflow-worker)
+
+ifl_add_test(NAME cli_bench_report_test
+  SRCS cli_bench_report_test.cc
+  DEPS ifl::eval)
+add_dependencies(cli_bench_report_test instructflow)
