@@ -14,3 +14,6 @@ ifl_add_test(NAME cli_bench_report_test
   SRCS cli_bench_report_test.cc
   DEPS ifl::eval)
 add_dependencies(cli_bench_report_test instructflow)
+foreach(t cli_scene_check_test cli_solve_test cli_bench_report_test)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+endforeach()

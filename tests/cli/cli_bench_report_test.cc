@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_runner.h"
 #include "core/json.h"
 #include "eval/results_store.h"
 
@@ -22,38 +23,11 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-struct RunResult {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using testing_support::RunResult;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+fs::path Dir() { return testing_support::ScratchDir("cli_bench"); }
 
-fs::path Dir() {
-  const fs::path dir = fs::temp_directory_path() / ("ifl_cli_bench_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-RunResult RunCli(const std::string& args) {
-  const char* build = std::getenv("IFL_BUILD_DIR");
-  EXPECT_NE(build, nullptr) << "IFL_BUILD_DIR is not set";
-  const fs::path binary = fs::path(build ? build : "build") / "src" / "cli" / "instructflow";
-  const fs::path out = Dir() / "stdout.txt", err = Dir() / "stderr.txt";
-  const int status = std::system(
-      (binary.string() + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
-  RunResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
-}
+RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
 
 const std::string kFixtures = "tests/data/fixtures/episodes/";
 

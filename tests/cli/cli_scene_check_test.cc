@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_runner.h"
 #include "core/json.h"
 #include "domains/blocks/belief_text.h"
 #include "domains/task_catalog.h"
@@ -25,24 +26,10 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-struct RunResult {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using testing_support::ExpectOneLineError;
+using testing_support::RunResult;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path TempDir() {
-  const fs::path dir = fs::temp_directory_path() / ("ifl_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir() { return testing_support::ScratchDir("cli_test"); }
 
 fs::path WriteTemp(const std::string& name, const std::string& text) {
   const fs::path p = TempDir() / name;
@@ -50,30 +37,7 @@ fs::path WriteTemp(const std::string& name, const std::string& text) {
   return p;
 }
 
-RunResult RunCli(const std::string& args) {
-  const char* build = std::getenv("IFL_BUILD_DIR");
-  EXPECT_NE(build, nullptr) << "IFL_BUILD_DIR is not set";
-  const fs::path binary = fs::path(build ? build : "build") / "src" / "cli" / "instructflow";
-  const fs::path out = TempDir() / "stdout.txt";
-  const fs::path err = TempDir() / "stderr.txt";
-  const std::string command =
-      binary.string() + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
-}
-
-// One line on stderr, starting with the error prefix, and a non-zero exit.
-void ExpectOneLineError(const RunResult& r, const std::string& fragment) {
-  EXPECT_NE(r.code, 0);
-  EXPECT_THAT(r.err, StartsWith("instructflow: error: "));
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_THAT(r.err, HasSubstr(fragment));
-  EXPECT_EQ(r.out, "");
-}
+RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, TempDir()); }
 
 TEST(CliSceneTest, PrintsTheBeliefTextOfTheGeneratedScene) {
   const RunResult r = RunCli("scene --task unstack --seed 3");

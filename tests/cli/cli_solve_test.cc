@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_runner.h"
 #include "core/json.h"
 
 namespace ifl {
@@ -21,52 +22,16 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-struct RunResult {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using testing_support::ExpectOneLineError;
+using testing_support::RunResult;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path TempDir() {
-  const fs::path dir = fs::temp_directory_path() / ("ifl_cli_solve_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir() { return testing_support::ScratchDir("cli_solve"); }
 
 std::string Program(const std::string& name) {
   return (fs::path(IFL_SOURCE_DIR) / "tests" / "data" / "programs" / name).string();
 }
 
-RunResult RunCli(const std::string& args) {
-  const char* build = std::getenv("IFL_BUILD_DIR");
-  EXPECT_NE(build, nullptr) << "IFL_BUILD_DIR is not set";
-  const fs::path binary = fs::path(build ? build : "build") / "src" / "cli" / "instructflow";
-  const fs::path out = TempDir() / "stdout.txt";
-  const fs::path err = TempDir() / "stderr.txt";
-  const std::string command =
-      binary.string() + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
-}
-
-void ExpectOneLineError(const RunResult& r, const std::string& fragment) {
-  EXPECT_EQ(r.code, 2);
-  EXPECT_THAT(r.err, StartsWith("instructflow: error: "));
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_THAT(r.err, HasSubstr(fragment));
-  EXPECT_EQ(r.out, "");
-}
+RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, TempDir()); }
 
 TEST(CliSolveTest, FindsExecutesAndChecksTheFigure5Plan) {
   const RunResult r = RunCli("solve --task unstack --seed 0 --budget 200 --program " +
