@@ -37,7 +37,7 @@ struct InstanceOptions {
   bool embodied = false;
   // Tabletop YCB: build YCB objects from the real meshes under this dataset folder
   // (<id>_<name>/google_16k/nontextured.ply) instead of primitive compounds. Empty: primitives.
-  std::string ycb_mesh_dir;
+  std::string ycb_mesh_dir = {};
 };
 
 // Execution of a found plan (the paper's "real" run after CCSP).
