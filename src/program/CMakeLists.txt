@@ -3,7 +3,7 @@
 include(IflEmbedText)
 
 ifl_add_module(NAME program
-  SRCS code_extraction.cc program_error.cc python_program.cc worker_process.cc
+  SRCS code_extraction.cc process_memory.cc program_error.cc python_program.cc worker_process.cc
     worker_zygote.cc
   MODULES core domains
   LIBS fmt::fmt)

@@ -1,4 +1,5 @@
 #include "program/worker_process.h"
+#include "program/process_memory.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -295,20 +296,6 @@ void WorkerProcess::Kill() {
   buffer_.clear();
 }
 
-std::uint64_t WorkerProcess::ResidentBytes() const {
-  if (pid_ <= 0) return 0;
-  std::ifstream status(fmt::format("/proc/{}/status", pid_));
-  std::string key;
-  while (status >> key) {
-    if (key == "VmRSS:") {
-      std::uint64_t kb = 0;
-      status >> kb;
-      return kb * 1024;
-    }
-    std::string rest;
-    std::getline(status, rest);
-  }
-  return 0;
-}
+std::uint64_t WorkerProcess::ResidentBytes() const { return ResidentBytesOf(pid_); }
 
 }  // namespace ifl::program

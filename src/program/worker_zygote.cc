@@ -15,6 +15,7 @@
 #include <string>
 
 #include "core/json.h"
+#include "program/process_memory.h"
 #include "program/worker/progress.h"
 
 namespace ifl::program {
@@ -206,21 +207,6 @@ Result<pid_t> WorkerZygote::ForkLocked(int worker_socket, int progress_memfd,
   return static_cast<pid_t>(j["pid"].get<long long>());
 }
 
-std::uint64_t WorkerZygote::ResidentBytes() const {
-  const pid_t p = pid();
-  if (p <= 0) return 0;
-  std::ifstream status(fmt::format("/proc/{}/status", p));
-  std::string key;
-  while (status >> key) {
-    if (key == "VmRSS:") {
-      std::uint64_t kb = 0;
-      status >> kb;
-      return kb * 1024;
-    }
-    std::string rest;
-    std::getline(status, rest);
-  }
-  return 0;
-}
+std::uint64_t WorkerZygote::ResidentBytes() const { return ResidentBytesOf(pid()); }
 
 }  // namespace ifl::program
