@@ -130,6 +130,10 @@ Result<EpisodeSummary> SummaryFromRecord(const Json& record, std::string_view wh
   if (seed == record.end()) return FieldError(where, "/seed", "missing field");
   if (!seed->is_number_integer()) return FieldError(where, "/seed", "expected an integer");
   s.key.seed = seed->get<int>();
+  auto noise = record.find("noise");
+  IFL_ASSIGN_OR_RETURN(s.key.noise,
+                       NoiseConditionFromJson(noise == record.end() ? nullptr : &*noise,
+                                              fmt::format("{}: /noise", where)));
 
   if (auto schema = record.find("schema");
       schema != record.end() && schema->is_string() &&

@@ -1,7 +1,8 @@
 // The metrics of one finished episode, read from its episode record: either the methods'
 // record (schema "instructflow.episode/1", docs/episode-record.md) or the flat bench form
 // (docs/bench.md: task, method, seed, success, optional "metrics"). Required: task, method,
-// seed and success; every metric is optional and reads as "not reported" when absent.
+// seed and success; every metric is optional and reads as "not reported" when absent. The
+// noise condition of a robustness run is the record's "noise" object (absent = clean).
 #pragma once
 
 #include <optional>

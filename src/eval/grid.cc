@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <set>
 
 #include "core/rng.h"
@@ -127,6 +128,49 @@ Result<std::vector<int>> ParseSeeds(std::string_view spec) {
   return seeds;
 }
 
+Result<std::vector<double>> ParsePoseNoise(std::string_view spec) {
+  std::vector<double> sigmas;
+  const std::string where = fmt::format("--pose-noise '{}'", spec);
+  for (std::string_view part : SplitComma(spec)) {
+    double sigma = 0.0;
+    auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), sigma);
+    if (part.empty() || ec != std::errc() || ptr != part.data() + part.size() ||
+        !std::isfinite(sigma) || sigma < 0) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("'{}' is not a noise sigma (a number >= 0, in metres)", part),
+                       where);
+    }
+    if (std::find(sigmas.begin(), sigmas.end(), sigma) != sigmas.end()) {
+      return MakeError(ErrorCode::kInvalidArgument, fmt::format("sigma {} is listed twice", sigma),
+                       where);
+    }
+    sigmas.push_back(sigma);
+  }
+  return sigmas;
+}
+
+Result<std::vector<FeedbackNoise>> ParseFeedbackNoiseList(std::string_view spec) {
+  std::vector<FeedbackNoise> kinds;
+  IFL_ASSIGN_OR_RETURN(auto names, ParseNameList(spec, "feedback noise"));
+  for (const auto& name : names) {
+    auto kind = ParseFeedbackNoise(name);
+    if (!kind) {
+      return std::unexpected(kind.error().WithContext(fmt::format("--feedback-noise '{}'", spec)));
+    }
+    kinds.push_back(*kind);
+  }
+  return kinds;
+}
+
+std::vector<NoiseCondition> NoiseConditions(const std::vector<double>& sigmas,
+                                            const std::vector<FeedbackNoise>& kinds) {
+  std::vector<NoiseCondition> conditions;
+  for (double sigma : sigmas) {
+    for (FeedbackNoise kind : kinds) conditions.push_back(NoiseCondition{sigma, kind});
+  }
+  return conditions;
+}
+
 bool Shard::Contains(const EpisodeKey& key) const {
   const std::uint64_t h = MixSeed(key.StableHash(), 0x5eed5eedull);
   return static_cast<int>(h % static_cast<std::uint64_t>(count)) == index - 1;
@@ -152,7 +196,9 @@ std::vector<EpisodeKey> Grid::Keys() const {
   keys.reserve(size());
   for (const auto& t : tasks) {
     for (const auto& m : methods) {
-      for (int s : seeds) keys.push_back(EpisodeKey{t, m, s});
+      for (const auto& c : conditions) {
+        for (int s : seeds) keys.push_back(EpisodeKey{t, m, s, c});
+      }
     }
   }
   return keys;

@@ -1,6 +1,7 @@
-// The benchmark grid: tasks × methods × seeds, parsed from the `bench` options
-// (--tasks all|paper|hard|LIST, --methods LIST, --seeds 1-10 or 1,3,5), and the deterministic
-// `--shard i/N` partition that lets N machines split a grid and covers it exactly once.
+// The benchmark grid: tasks × methods × noise conditions × seeds, parsed from the `bench`
+// options (--tasks all|paper|hard|LIST, --methods LIST, --seeds 1-10 or 1,3,5, --pose-noise
+// 0,0.01, --feedback-noise incorrect), and the deterministic `--shard i/N` partition that
+// lets N machines split a grid and covers it exactly once.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +46,14 @@ struct Shard {
   bool Contains(const EpisodeKey& key) const;
 };
 
+// "0.01" or "0,0.005,0.01,0.02": distinct finite sigmas >= 0 (metres), in the given order.
+Result<std::vector<double>> ParsePoseNoise(std::string_view spec);
+// "incorrect", "none,incorrect,incomplete": distinct feedback-noise kinds.
+Result<std::vector<FeedbackNoise>> ParseFeedbackNoiseList(std::string_view spec);
+// Every (sigma, kind) pair, sigma-major: one condition per pair.
+std::vector<NoiseCondition> NoiseConditions(const std::vector<double>& sigmas,
+                                            const std::vector<FeedbackNoise>& kinds);
+
 // "i/N" with 1 <= i <= N.
 Result<Shard> ParseShard(std::string_view spec);
 
@@ -52,11 +61,15 @@ struct Grid {
   std::vector<std::string> tasks;
   std::vector<std::string> methods;
   std::vector<int> seeds;
+  std::vector<NoiseCondition> conditions = {NoiseCondition{}};  // the clean condition
 
-  // Every key, task-major then method then seed (the order episodes are scheduled in).
+  // Every key, task-major, then method, then condition, then seed (the order episodes are
+  // scheduled in).
   std::vector<EpisodeKey> Keys() const;
   std::vector<EpisodeKey> Keys(const Shard& shard) const;
-  std::size_t size() const { return tasks.size() * methods.size() * seeds.size(); }
+  std::size_t size() const {
+    return tasks.size() * methods.size() * conditions.size() * seeds.size();
+  }
 };
 
 }  // namespace ifl::eval

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <map>
@@ -18,12 +19,16 @@ namespace {
 constexpr const char* kPragmas =
     "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;";
 
-constexpr const char* kSchema = R"sql(
-CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL);
-CREATE TABLE IF NOT EXISTS episodes (
+// The episodes table of schema version 2: the key is (task, method, seed, pose_noise,
+// feedback_noise). `{}` is the table name (the migration builds the new table beside the old).
+constexpr const char* kEpisodesTable = R"sql(
+CREATE TABLE IF NOT EXISTS {} (
   task TEXT NOT NULL,
   method TEXT NOT NULL,
   seed INTEGER NOT NULL,
+  pose_noise REAL NOT NULL DEFAULT 0 CHECK (pose_noise >= 0),
+  feedback_noise TEXT NOT NULL DEFAULT 'none'
+    CHECK (feedback_noise IN ('none', 'incorrect', 'incomplete')),
   success INTEGER NOT NULL CHECK (success IN (0, 1)),
   feedback_rounds INTEGER NOT NULL,
   wall_seconds REAL,
@@ -35,8 +40,32 @@ CREATE TABLE IF NOT EXISTS episodes (
   ccsp_seconds REAL,
   record TEXT NOT NULL,
   finished_at TEXT NOT NULL,
-  PRIMARY KEY (task, method, seed)
+  PRIMARY KEY (task, method, seed, pose_noise, feedback_noise)
 );
+)sql";
+
+// Version 1 -> 2: the noise columns join the key. SQLite cannot change a primary key in
+// place, so the rows are copied into a new table (every version-1 episode is clean), inside
+// the caller's transaction: an interrupted migration leaves the version-1 store as it was.
+constexpr const char* kMigrateV1 = R"sql(
+INSERT INTO episodes_v2
+  SELECT task, method, seed, 0.0, 'none', success, feedback_rounds, wall_seconds,
+         model_seconds, model_calls, prompt_tokens, completion_tokens, ccsp_samples,
+         ccsp_seconds, record, finished_at
+  FROM episodes;
+DROP TABLE episodes;
+ALTER TABLE episodes_v2 RENAME TO episodes;
+UPDATE schema_version SET version = 2;
+)sql";
+
+// A read-only connection cannot migrate: a temporary view with the version-2 columns shadows
+// the version-1 table (unqualified names resolve in `temp` first), so every query works.
+constexpr const char* kV1View = R"sql(
+CREATE TEMP VIEW episodes AS
+  SELECT task, method, seed, 0.0 AS pose_noise, 'none' AS feedback_noise, success,
+         feedback_rounds, wall_seconds, model_seconds, model_calls, prompt_tokens,
+         completion_tokens, ccsp_samples, ccsp_seconds, record, finished_at
+  FROM main.episodes;
 )sql";
 
 std::string SqliteMessage(sqlite3* db) { return db ? sqlite3_errmsg(db) : "out of memory"; }
@@ -103,52 +132,70 @@ std::string NowUtc() {
 }
 
 constexpr const char* kSelectColumns =
-    "SELECT task, method, seed, success, feedback_rounds, wall_seconds, model_seconds, "
-    "model_calls, prompt_tokens, completion_tokens, ccsp_samples, ccsp_seconds, record, "
-    "finished_at FROM episodes";
+    "SELECT task, method, seed, pose_noise, feedback_noise, success, feedback_rounds, "
+    "wall_seconds, model_seconds, model_calls, prompt_tokens, completion_tokens, ccsp_samples, "
+    "ccsp_seconds, record, finished_at FROM episodes";
+constexpr const char* kKeyOrder = " ORDER BY task, method, seed, pose_noise, feedback_noise";
 
-StoredEpisode ReadRow(const Statement& st) {
+// The key in columns 0..4 of `st`.
+Result<EpisodeKey> ReadKey(const Statement& st) {
+  EpisodeKey key{st.Text(0), st.Text(1), static_cast<int>(st.Int(2))};
+  key.noise.pose_sigma = st.OptDouble(3).value_or(0.0);
+  auto feedback = ParseFeedbackNoise(st.Text(4));
+  if (!feedback) {
+    return MakeError(ErrorCode::kParse,
+                     fmt::format("episode {}: {}", key.ToString(), feedback.error().message));
+  }
+  key.noise.feedback = *feedback;
+  return key;
+}
+
+Result<StoredEpisode> ReadRow(const Statement& st) {
   StoredEpisode e;
   EpisodeSummary& s = e.summary;
-  s.key.task = st.Text(0);
-  s.key.method = st.Text(1);
-  s.key.seed = static_cast<int>(st.Int(2));
-  s.success = st.Int(3) != 0;
-  s.feedback_rounds = static_cast<int>(st.Int(4));
-  s.wall_seconds = st.OptDouble(5);
-  s.model_seconds = st.OptDouble(6);
-  if (auto calls = st.OptInt(7)) s.model_calls = static_cast<int>(*calls);
-  s.prompt_tokens = st.OptInt(8);
-  s.completion_tokens = st.OptInt(9);
-  s.ccsp_samples = st.OptInt(10);
-  s.ccsp_seconds = st.OptDouble(11);
-  e.record = st.Text(12);
-  e.finished_at = st.Text(13);
+  IFL_ASSIGN_OR_RETURN(s.key, ReadKey(st));
+  s.success = st.Int(5) != 0;
+  s.feedback_rounds = static_cast<int>(st.Int(6));
+  s.wall_seconds = st.OptDouble(7);
+  s.model_seconds = st.OptDouble(8);
+  if (auto calls = st.OptInt(9)) s.model_calls = static_cast<int>(*calls);
+  s.prompt_tokens = st.OptInt(10);
+  s.completion_tokens = st.OptInt(11);
+  s.ccsp_samples = st.OptInt(12);
+  s.ccsp_seconds = st.OptDouble(13);
+  e.record = st.Text(14);
+  e.finished_at = st.Text(15);
   return e;
+}
+
+void BindKey(Statement& st, const EpisodeKey& key) {
+  st.Bind(1, key.task);
+  st.Bind(2, key.method);
+  st.Bind(3, key.seed);
+  st.Bind(4, key.noise.pose_sigma);
+  st.Bind(5, ToString(key.noise.feedback));
 }
 
 // Writes one row (INSERT OR REPLACE when `replace`), inside the caller's transaction.
 Status WriteRow(sqlite3* db, const EpisodeSummary& s, std::string_view record,
                 std::string_view finished_at, bool replace) {
   Statement st(db, replace ? "INSERT OR REPLACE INTO episodes VALUES "
-                             "(?1,?2,?3,?4,?5,?6,?7,?8,?9,?10,?11,?12,?13,?14)"
+                             "(?1,?2,?3,?4,?5,?6,?7,?8,?9,?10,?11,?12,?13,?14,?15,?16)"
                            : "INSERT INTO episodes VALUES "
-                             "(?1,?2,?3,?4,?5,?6,?7,?8,?9,?10,?11,?12,?13,?14)");
+                             "(?1,?2,?3,?4,?5,?6,?7,?8,?9,?10,?11,?12,?13,?14,?15,?16)");
   IFL_TRY(st.Prepared("preparing the episode insert"));
-  st.Bind(1, s.key.task);
-  st.Bind(2, s.key.method);
-  st.Bind(3, s.key.seed);
-  st.Bind(4, s.success ? 1 : 0);
-  st.Bind(5, s.feedback_rounds);
-  st.Bind(6, s.wall_seconds);
-  st.Bind(7, s.model_seconds);
-  st.Bind(8, s.model_calls);
-  st.Bind(9, s.prompt_tokens);
-  st.Bind(10, s.completion_tokens);
-  st.Bind(11, s.ccsp_samples);
-  st.Bind(12, s.ccsp_seconds);
-  st.Bind(13, record);
-  st.Bind(14, finished_at);
+  BindKey(st, s.key);
+  st.Bind(6, s.success ? 1 : 0);
+  st.Bind(7, s.feedback_rounds);
+  st.Bind(8, s.wall_seconds);
+  st.Bind(9, s.model_seconds);
+  st.Bind(10, s.model_calls);
+  st.Bind(11, s.prompt_tokens);
+  st.Bind(12, s.completion_tokens);
+  st.Bind(13, s.ccsp_samples);
+  st.Bind(14, s.ccsp_seconds);
+  st.Bind(15, record);
+  st.Bind(16, finished_at);
   if (st.Step() != SQLITE_DONE) {
     return MakeError(ErrorCode::kIo,
                      fmt::format("storing episode {}: {}", s.key.ToString(), SqliteMessage(db)));
@@ -158,11 +205,11 @@ Status WriteRow(sqlite3* db, const EpisodeSummary& s, std::string_view record,
 
 // The stored record of `key`, or nullopt.
 Result<std::optional<std::string>> StoredRecord(sqlite3* db, const EpisodeKey& key) {
-  Statement st(db, "SELECT record FROM episodes WHERE task=?1 AND method=?2 AND seed=?3");
+  Statement st(db,
+               "SELECT record FROM episodes WHERE task=?1 AND method=?2 AND seed=?3 AND "
+               "pose_noise=?4 AND feedback_noise=?5");
   IFL_TRY(st.Prepared("preparing the record lookup"));
-  st.Bind(1, key.task);
-  st.Bind(2, key.method);
-  st.Bind(3, key.seed);
+  BindKey(st, key);
   const int rc = st.Step();
   if (rc == SQLITE_ROW) return std::optional<std::string>(st.Text(0));
   if (rc == SQLITE_DONE) return std::optional<std::string>();
@@ -204,12 +251,25 @@ Status ResultsStore::Init(bool read_only) {
     IFL_TRY(Exec(kPragmas));
     IFL_TRY(Exec("BEGIN IMMEDIATE"));
     auto created = [&]() -> Status {
-      IFL_TRY(Exec(kSchema));
-      Statement count(db_, "SELECT COUNT(*) FROM schema_version");
-      IFL_TRY(count.Prepared("reading the schema version"));
-      if (count.Step() == SQLITE_ROW && count.Int(0) == 0) {
-        IFL_TRY(Exec(
-            fmt::format("INSERT INTO schema_version VALUES ({})", kStoreSchemaVersion).c_str()));
+      IFL_TRY(Exec("CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)"));
+      long long rows = 0, stored = 0;
+      {
+        // Finalised before any DDL below: an open statement would lock the tables.
+        Statement version(db_, "SELECT COUNT(*), MAX(version) FROM schema_version");
+        IFL_TRY(version.Prepared("reading the schema version"));
+        if (version.Step() != SQLITE_ROW) return MakeError(ErrorCode::kIo, SqliteMessage(db_));
+        rows = version.Int(0);
+        stored = version.Int(1);
+      }
+      if (rows == 0) {
+        // A new store (or an empty version table, which only a new store has).
+        IFL_TRY(Exec(fmt::format(kEpisodesTable, "episodes").c_str()));
+        return Exec(
+            fmt::format("INSERT INTO schema_version VALUES ({})", kStoreSchemaVersion).c_str());
+      }
+      if (stored == 1) {
+        IFL_TRY(Exec(fmt::format(kEpisodesTable, "episodes_v2").c_str()));
+        IFL_TRY(Exec(kMigrateV1));
       }
       return {};
     }();
@@ -229,8 +289,17 @@ Status ResultsStore::Init(bool read_only) {
   schema_version_ = static_cast<int>(version.Int(0));
   if (schema_version_ > kStoreSchemaVersion) {
     return MakeError(ErrorCode::kInvalidArgument,
-                     fmt::format("store schema version {} is newer than this build's {}",
+                     fmt::format("store schema version {} is newer than this build's {}: use a "
+                                 "newer instructflow to read it",
                                  schema_version_, kStoreSchemaVersion));
+  }
+  if (schema_version_ < 1) {
+    return MakeError(ErrorCode::kParse,
+                     fmt::format("unknown store schema version {}", schema_version_));
+  }
+  if (schema_version_ == 1) {
+    // Only a read-only connection gets here (a writable one migrated above).
+    IFL_TRY(Exec(kV1View));
   }
   return {};
 }
@@ -287,12 +356,13 @@ Result<bool> ResultsStore::IsDone(const EpisodeKey& key) {
 
 Result<std::set<EpisodeKey>> ResultsStore::DoneKeys() {
   std::lock_guard lock(*mutex_);
-  Statement st(db_, "SELECT task, method, seed FROM episodes");
+  Statement st(db_, "SELECT task, method, seed, pose_noise, feedback_noise FROM episodes");
   IFL_TRY(st.Prepared("listing episodes"));
   std::set<EpisodeKey> keys;
   int rc;
   while ((rc = st.Step()) == SQLITE_ROW) {
-    keys.insert(EpisodeKey{st.Text(0), st.Text(1), static_cast<int>(st.Int(2))});
+    IFL_ASSIGN_OR_RETURN(auto key, ReadKey(st));
+    keys.insert(std::move(key));
   }
   if (rc != SQLITE_DONE) return MakeError(ErrorCode::kIo, SqliteMessage(db_), path_.string());
   return keys;
@@ -308,13 +378,20 @@ Result<long long> ResultsStore::Count() {
 
 Result<std::vector<StoredEpisode>> ResultsStore::All() {
   std::lock_guard lock(*mutex_);
-  const std::string sql = std::string(kSelectColumns) + " ORDER BY task, method, seed";
+  const std::string sql = std::string(kSelectColumns) + kKeyOrder;
   Statement st(db_, sql.c_str());
   IFL_TRY(st.Prepared("listing episodes"));
   std::vector<StoredEpisode> rows;
   int rc;
-  while ((rc = st.Step()) == SQLITE_ROW) rows.push_back(ReadRow(st));
+  while ((rc = st.Step()) == SQLITE_ROW) {
+    IFL_ASSIGN_OR_RETURN(auto row, ReadRow(st));
+    rows.push_back(std::move(row));
+  }
   if (rc != SQLITE_DONE) return MakeError(ErrorCode::kIo, SqliteMessage(db_), path_.string());
+  // SQL sorts feedback_noise as text; key order has the clean condition first.
+  std::stable_sort(rows.begin(), rows.end(), [](const StoredEpisode& a, const StoredEpisode& b) {
+    return a.summary.key < b.summary.key;
+  });
   return rows;
 }
 

@@ -22,8 +22,11 @@ struct sqlite3;
 
 namespace ifl::eval {
 
-// The schema this build writes; a store with a newer version is refused.
-inline constexpr int kStoreSchemaVersion = 1;
+// The schema this build writes. Version 2 added the noise condition to the episode key
+// (columns pose_noise, feedback_noise). Opening a version-1 store read-write migrates it in
+// one transaction (its episodes are clean); read-only, it is read as clean episodes without
+// being changed. A store with a newer version is refused.
+inline constexpr int kStoreSchemaVersion = 2;
 
 struct StoredEpisode {
   EpisodeSummary summary;

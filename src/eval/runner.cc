@@ -35,6 +35,19 @@ Status ReconcileKey(Json& record, const EpisodeKey& key) {
   IFL_TRY(check("task", key.task));
   IFL_TRY(check("method", key.method));
   IFL_TRY(check("seed", key.seed));
+  // The noise condition: filled in when absent (a clean episode's record stays without it).
+  auto noise = record.find("noise");
+  if (noise == record.end() || noise->is_null()) {
+    if (!key.noise.IsClean()) record["noise"] = key.noise.ToJson();
+    return {};
+  }
+  IFL_ASSIGN_OR_RETURN(auto recorded, NoiseConditionFromJson(&*noise, key.ToString() + ": /noise"));
+  if (recorded != key.noise) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("record field 'noise' is {} but the episode is {}",
+                                 recorded.ToString(), key.ToString()),
+                     key.ToString());
+  }
   return {};
 }
 

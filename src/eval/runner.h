@@ -47,8 +47,9 @@ struct RunReport {
   int conflicts = 0;  // stored concurrently by another process with a different record
 };
 
-// Runs every key of `keys` that is not in `store`. The record's task/method/seed must match
-// the key (a mismatch is a failure); when the record omits them they are filled in.
+// Runs every key of `keys` that is not in `store`. The record's task/method/seed and noise
+// condition ("noise", docs/bench.md) must match the key (a mismatch is a failure); when the
+// record omits them they are filled in ("noise" only for a noisy condition).
 Result<RunReport> RunGrid(const std::vector<EpisodeKey>& keys, ResultsStore& store,
                           const RunEpisodeFn& run, const RunnerOptions& options);
 

@@ -130,3 +130,35 @@ TEST(EpisodeSummary, ReadsTheMethodsEpisodeSchema) {
 
 }  // namespace
 }  // namespace ifl::eval
+
+namespace ifl::eval {
+namespace {
+
+TEST(EpisodeSummary, NoiseConditionIsPartOfTheKey) {
+  Json record = {{"task", "line"}, {"method", "instructflow"}, {"seed", 4}, {"success", true}};
+  auto clean = SummaryFromRecord(record, "ep.json");
+  ASSERT_TRUE(clean);
+  EXPECT_TRUE(clean->key.noise.IsClean());
+  record["noise"] = {{"pose_sigma", 0.005}};
+  auto pose = SummaryFromRecord(record, "ep.json");
+  ASSERT_TRUE(pose) << pose.error().ToString();
+  EXPECT_EQ(pose->key, (EpisodeKey{"line", "instructflow", 4, {0.005, FeedbackNoise::kNone}}));
+  // The methods' record layout reads it from the same place.
+  Json full = {{"schema", "instructflow.episode/1"},
+               {"task", "line"},
+               {"method", "cap"},
+               {"seed", 1},
+               {"result", {{"success", false}}},
+               {"noise", {{"pose_sigma", 0}, {"feedback", "incorrect"}}}};
+  auto wrong = SummaryFromRecord(full, "ep.json");
+  ASSERT_TRUE(wrong) << wrong.error().ToString();
+  EXPECT_EQ(wrong->key.noise.feedback, FeedbackNoise::kIncorrect);
+  full["noise"]["feedback"] = "noisy";
+  auto bad = SummaryFromRecord(full, "ep.json");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().ToString().find("ep.json: /noise/feedback"), std::string::npos)
+      << bad.error().ToString();
+}
+
+}  // namespace
+}  // namespace ifl::eval

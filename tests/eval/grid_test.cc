@@ -46,6 +46,48 @@ TEST(Grid, ParsesShards) {
   }
 }
 
+TEST(Grid, ParsesNoiseConditions) {
+  EXPECT_EQ(*ParsePoseNoise("0.01"), (std::vector<double>{0.01}));
+  EXPECT_EQ(*ParsePoseNoise("0,0.005,0.01,0.02"), (std::vector<double>{0, 0.005, 0.01, 0.02}));
+  for (const char* bad : {"", "-0.01", "abc", "0.01,0.01", "0.01,", "nan", "inf", "1e400"}) {
+    EXPECT_FALSE(ParsePoseNoise(bad)) << bad;
+  }
+  EXPECT_EQ(*ParseFeedbackNoiseList("incorrect"),
+            (std::vector<FeedbackNoise>{FeedbackNoise::kIncorrect}));
+  EXPECT_EQ(*ParseFeedbackNoiseList("none,incomplete"),
+            (std::vector<FeedbackNoise>{FeedbackNoise::kNone, FeedbackNoise::kIncomplete}));
+  auto bad = ParseFeedbackNoiseList("incorrect,wrong");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().ToString().find("wrong"), std::string::npos);
+  EXPECT_FALSE(ParseFeedbackNoiseList("incorrect,incorrect"));
+
+  const auto conditions =
+      NoiseConditions({0, 0.01}, {FeedbackNoise::kNone, FeedbackNoise::kIncorrect});
+  ASSERT_EQ(conditions.size(), 4u);
+  EXPECT_TRUE(conditions[0].IsClean());
+  EXPECT_EQ(conditions[1].ToString(), "feedback=incorrect");
+  EXPECT_EQ(conditions[2].ToString(), "pose=0.01");
+  EXPECT_EQ(conditions[3].ToString(), "pose=0.01,feedback=incorrect");
+}
+
+TEST(Grid, NoiseConditionReadsFromTheRecordWithLocatedErrors) {
+  auto clean = NoiseConditionFromJson(nullptr, "ep.json: /noise");
+  ASSERT_TRUE(clean);
+  EXPECT_TRUE(clean->IsClean());
+  const Json both = {{"pose_sigma", 0.02}, {"feedback", "incomplete"}};
+  auto parsed = NoiseConditionFromJson(&both, "ep.json: /noise");
+  ASSERT_TRUE(parsed) << parsed.error().ToString();
+  EXPECT_EQ(*parsed, (NoiseCondition{0.02, FeedbackNoise::kIncomplete}));
+  EXPECT_EQ(NoiseConditionFromJson(&both, "x").value().ToJson(), both);
+  for (const Json& bad : {Json{{"pose_sigma", -1.0}}, Json{{"pose_sigma", "0.01"}},
+                          Json{{"feedback", "wrong"}}, Json{{"sigma", 0.01}}, Json(3)}) {
+    auto r = NoiseConditionFromJson(&bad, "ep.json: /noise");
+    ASSERT_FALSE(r) << bad.dump();
+    EXPECT_NE(r.error().ToString().find("ep.json: /noise"), std::string::npos)
+        << r.error().ToString();
+  }
+}
+
 TEST(Grid, KeysAreTaskMajor) {
   Grid grid{{"a", "b"}, {"m1", "m2"}, {1, 2}};
   const auto keys = grid.Keys();
@@ -54,6 +96,15 @@ TEST(Grid, KeysAreTaskMajor) {
   EXPECT_EQ(keys[1], (EpisodeKey{"a", "m1", 2}));
   EXPECT_EQ(keys[2], (EpisodeKey{"a", "m2", 1}));
   EXPECT_EQ(keys.back(), (EpisodeKey{"b", "m2", 2}));
+
+  // Conditions sit between method and seed.
+  grid.conditions = {NoiseCondition{}, NoiseCondition{0.01, FeedbackNoise::kNone}};
+  const auto noisy = grid.Keys();
+  ASSERT_EQ(noisy.size(), 16u);
+  ASSERT_EQ(grid.size(), 16u);
+  EXPECT_EQ(noisy[1], (EpisodeKey{"a", "m1", 2}));
+  EXPECT_EQ(noisy[2], (EpisodeKey{"a", "m1", 1, {0.01, FeedbackNoise::kNone}}));
+  EXPECT_EQ(noisy[4], (EpisodeKey{"a", "m2", 1}));
 }
 
 // The paper grid: 7 methods × 10 tasks × 10 seeds.
@@ -94,6 +145,27 @@ TEST(Grid, ShardsCoverTheGridExactlyOnce) {
   }
 }
 
+TEST(Grid, ShardsCoverANoisyGridExactlyOnce) {
+  // Tables 3 and 4 in one store: clean, three sigmas, two feedback kinds on the paper grid.
+  Grid grid = PaperGrid();
+  grid.conditions = NoiseConditions({0, 0.005, 0.01, 0.02}, {FeedbackNoise::kNone});
+  grid.conditions.push_back({0.0, FeedbackNoise::kIncorrect});
+  grid.conditions.push_back({0.0, FeedbackNoise::kIncomplete});
+  ASSERT_EQ(grid.size(), 4200u);
+  const auto all = grid.Keys();
+  for (int n : {1, 3, 8}) {
+    std::map<EpisodeKey, int> seen;
+    for (int i = 1; i <= n; ++i) {
+      const auto part = grid.Keys(Shard{i, n});
+      EXPECT_GT(part.size(), 0u);
+      EXPECT_LT(part.size(), 2 * all.size() / n) << "N=" << n;
+      for (const auto& k : part) ++seen[k];
+    }
+    ASSERT_EQ(seen.size(), all.size()) << "N=" << n;
+    for (const auto& k : all) EXPECT_EQ(seen[k], 1) << k.ToString() << " N=" << n;
+  }
+}
+
 TEST(Grid, ShardOfAKeyDoesNotDependOnTheRestOfTheGrid) {
   const Grid full = PaperGrid();
   Grid small{{"pyramid"}, {"instructflow"}, {3, 7}};
@@ -110,6 +182,14 @@ TEST(Grid, ShardOfAKeyDoesNotDependOnTheRestOfTheGrid) {
   EXPECT_NE((EpisodeKey{"pyramid", "instructflow", 3}).StableHash(),
             (EpisodeKey{"pyramid", "instructflow", 4}).StableHash());
   EXPECT_NE((EpisodeKey{"ab", "c", 1}).StableHash(), (EpisodeKey{"a", "bc", 1}).StableHash());
+  // A noisy condition changes the hash; the clean one keeps the version-1 value above, so
+  // shards of stores written before the noise key still line up.
+  const EpisodeKey pose{"pyramid", "instructflow", 3, {0.01, FeedbackNoise::kNone}};
+  const EpisodeKey wrong{"pyramid", "instructflow", 3, {0.0, FeedbackNoise::kIncorrect}};
+  EXPECT_NE(pose.StableHash(), 1860022448782236742ull);
+  EXPECT_NE(pose.StableHash(), wrong.StableHash());
+  EXPECT_NE(pose.StableHash(),
+            (EpisodeKey{"pyramid", "instructflow", 3, {0.02, FeedbackNoise::kNone}}).StableHash());
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
-// Resume after a killed run: a child process writes episodes into a store and is SIGKILLed
-// mid-run; the store must open, pass integrity_check, hold only complete rows, and a resumed
-// run must complete exactly the missing episodes.
+// Resume after a killed run: a child process writes episodes (clean and noisy conditions)
+// into a store and is SIGKILLed mid-run; the store must open, pass integrity_check, hold only
+// complete rows, and a resumed run must complete exactly the missing episodes.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 #include <set>
@@ -22,16 +23,10 @@ namespace {
 using testing::SyntheticRecord;
 using testing::TempDir;
 
-constexpr int kTasks = 20;
-constexpr int kSeeds = 10;  // 20 × 2 × 10 = 400 episodes
+constexpr int kTasks = 8;
+constexpr int kSeeds = 10;  // 8 tasks × 2 methods × 3 noise conditions × 10 seeds = 480
 
-Grid WriterGrid() {
-  Grid grid;
-  for (int t = 0; t < kTasks; ++t) grid.tasks.push_back("t" + std::to_string(t));
-  grid.methods = {"m0", "m1"};
-  for (int s = 1; s <= kSeeds; ++s) grid.seeds.push_back(s);
-  return grid;
-}
+Grid WriterGrid() { return testing::WriterGrid(kTasks, kSeeds); }
 
 pid_t StartWriter(const std::filesystem::path& store, int jobs) {
   const pid_t pid = fork();
@@ -101,6 +96,12 @@ void KillAndCheck(int kill_after_rows, int jobs) {
   EXPECT_EQ(report->conflicts, 0);
   for (const auto& key : keys) {
     EXPECT_EQ(ran.count(key), before.contains(key) ? 0u : 1u) << key.ToString();
+  }
+  // The killed run got into the noisy part of the grid too (keys are task-major, so every
+  // task's first episodes include noisy ones once a few dozen are stored).
+  if (kill_after_rows >= 15) {
+    EXPECT_TRUE(std::any_of(before.begin(), before.end(),
+                            [](const EpisodeKey& k) { return !k.noise.IsClean(); }));
   }
   EXPECT_EQ(*store->Count(), static_cast<long long>(keys.size()));
   EXPECT_EQ(*store->IntegrityCheck(), "ok");

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <set>
+
 #include "test_records.h"
 
 namespace ifl::eval {
@@ -81,6 +83,122 @@ TEST(ResultsStore, UsesWalAndRecordsTheSchemaVersion) {
   auto newer = ResultsStore::Open(path);
   ASSERT_FALSE(newer);
   EXPECT_NE(newer.error().message.find("newer"), std::string::npos);
+  EXPECT_FALSE(ResultsStore::Open(path, /*read_only=*/true));
+}
+
+TEST(ResultsStore, NoiseConditionsAreSeparateEpisodes) {
+  TempDir dir;
+  auto store = ResultsStore::Open(dir.path() / "r.sqlite");
+  ASSERT_TRUE(store) << store.error().ToString();
+  const EpisodeKey clean{"pyramid", "instructflow", 3};
+  const EpisodeKey pose{"pyramid", "instructflow", 3, {0.01, FeedbackNoise::kNone}};
+  const EpisodeKey wrong{"pyramid", "instructflow", 3, {0.0, FeedbackNoise::kIncorrect}};
+  const EpisodeKey both{"pyramid", "instructflow", 3, {0.02, FeedbackNoise::kIncomplete}};
+  for (const auto& key : {both, wrong, pose}) ASSERT_TRUE(Put(*store, key));
+  EXPECT_FALSE(*store->IsDone(clean));
+  EXPECT_FALSE(*store->IsDone({"pyramid", "instructflow", 3, {0.005, FeedbackNoise::kNone}}));
+  ASSERT_TRUE(Put(*store, clean));
+  EXPECT_EQ(*store->Count(), 4);
+  for (const auto& key : {clean, pose, wrong, both}) {
+    EXPECT_TRUE(*store->IsDone(key)) << key.ToString();
+    EXPECT_EQ(*store->RecordText(key), SyntheticRecord(key).dump()) << key.ToString();
+  }
+  EXPECT_EQ(*store->DoneKeys(), (std::set<EpisodeKey>{clean, pose, wrong, both}));
+  // Key order: the clean condition first, then by sigma, then by feedback kind.
+  auto rows = store->All();
+  ASSERT_TRUE(rows);
+  ASSERT_EQ(rows->size(), 4u);
+  EXPECT_EQ((*rows)[0].summary.key, clean);
+  EXPECT_EQ((*rows)[1].summary.key, wrong);
+  EXPECT_EQ((*rows)[2].summary.key, pose);
+  EXPECT_EQ((*rows)[3].summary.key, both);
+  EXPECT_EQ(pose.ToString(), "pyramid/instructflow/3@pose=0.01");
+  EXPECT_EQ(both.ToString(), "pyramid/instructflow/3@pose=0.02,feedback=incomplete");
+  // The same key from another record is a conflict; a record's key includes its noise.
+  Json other = SyntheticRecord(pose);
+  other["success"] = !other["success"].get<bool>();
+  EXPECT_EQ(*store->InsertRecord(other), InsertOutcome::kConflict);
+}
+
+// The version-1 schema (before the noise condition), as the previous build wrote it.
+constexpr const char* kVersion1Schema = R"sql(
+CREATE TABLE schema_version (version INTEGER NOT NULL);
+INSERT INTO schema_version VALUES (1);
+CREATE TABLE episodes (
+  task TEXT NOT NULL, method TEXT NOT NULL, seed INTEGER NOT NULL,
+  success INTEGER NOT NULL CHECK (success IN (0, 1)), feedback_rounds INTEGER NOT NULL,
+  wall_seconds REAL, model_seconds REAL, model_calls INTEGER, prompt_tokens INTEGER,
+  completion_tokens INTEGER, ccsp_samples INTEGER, ccsp_seconds REAL,
+  record TEXT NOT NULL, finished_at TEXT NOT NULL, PRIMARY KEY (task, method, seed));
+INSERT INTO episodes VALUES ('line', 'proc3s', 2, 1, 3, 12.0, 5.0, 4, 2000, 200, 100, 0.5,
+  '{"method":"proc3s","seed":2,"success":true,"task":"line"}', '2026-12-01T10:00:00Z');
+INSERT INTO episodes VALUES ('star', 'cap', 1, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL, NULL,
+  '{"method":"cap","seed":1,"success":false,"task":"star"}', '2026-12-01T10:01:00Z');
+)sql";
+
+int RawVersion(const std::filesystem::path& path) {
+  sqlite3* db = nullptr;
+  sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+  sqlite3_stmt* st = nullptr;
+  sqlite3_prepare_v2(db, "SELECT version FROM schema_version", -1, &st, nullptr);
+  const int version = sqlite3_step(st) == SQLITE_ROW ? sqlite3_column_int(st, 0) : -1;
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  return version;
+}
+
+TEST(ResultsStore, AVersion1StoreIsReadReadOnlyAndMigratedOnWrite) {
+  TempDir dir;
+  const auto path = dir.path() / "v1.sqlite";
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, kVersion1Schema, nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  const EpisodeKey line{"line", "proc3s", 2}, star{"star", "cap", 1};
+  {
+    // Read-only: every row reads as a clean episode; the file is not changed.
+    auto old = ResultsStore::Open(path, /*read_only=*/true);
+    ASSERT_TRUE(old) << old.error().ToString();
+    EXPECT_EQ(old->SchemaVersion(), 1);
+    auto rows = old->All();
+    ASSERT_TRUE(rows) << rows.error().ToString();
+    ASSERT_EQ(rows->size(), 2u);
+    EXPECT_EQ((*rows)[0].summary.key, line);
+    EXPECT_EQ((*rows)[0].summary.feedback_rounds, 3);
+    EXPECT_DOUBLE_EQ(*(*rows)[0].summary.wall_seconds, 12.0);
+    EXPECT_TRUE(*old->IsDone(star));
+    EXPECT_EQ(*old->DoneKeys(), (std::set<EpisodeKey>{line, star}));
+  }
+  EXPECT_EQ(RawVersion(path), 1);
+  // A merge reads version-1 inputs as they are.
+  auto merged = MergeStores(dir.path() / "merged.sqlite", {path});
+  ASSERT_TRUE(merged) << merged.error().ToString();
+  EXPECT_EQ(merged->inserted, 2);
+  EXPECT_EQ(RawVersion(path), 1);
+  {
+    // Read-write: migrated in place, rows and their finished_at kept.
+    auto store = ResultsStore::Open(path);
+    ASSERT_TRUE(store) << store.error().ToString();
+    EXPECT_EQ(store->SchemaVersion(), kStoreSchemaVersion);
+    auto rows = store->All();
+    ASSERT_TRUE(rows);
+    ASSERT_EQ(rows->size(), 2u);
+    EXPECT_EQ((*rows)[1].summary.key, star);
+    EXPECT_EQ((*rows)[1].finished_at, "2026-12-01T10:01:00Z");
+    EXPECT_FALSE((*rows)[1].summary.wall_seconds.has_value());
+    // The noisy run of a stored clean episode is a new episode.
+    const EpisodeKey noisy{"line", "proc3s", 2, {0.01, FeedbackNoise::kNone}};
+    EXPECT_FALSE(*store->IsDone(noisy));
+    EXPECT_EQ(*store->InsertRecord(SyntheticRecord(noisy)), InsertOutcome::kInserted);
+    EXPECT_EQ(*store->Count(), 3);
+    EXPECT_EQ(*store->IntegrityCheck(), "ok");
+  }
+  EXPECT_EQ(RawVersion(path), kStoreSchemaVersion);
+  auto reopened = ResultsStore::Open(path, /*read_only=*/true);
+  ASSERT_TRUE(reopened);
+  EXPECT_EQ(*reopened->Count(), 3);
 }
 
 TEST(ResultsStore, RefusesAForeignDatabase) {
@@ -110,12 +228,14 @@ TEST(ResultsStore, MergeCombinesShardsAndResolvesConflictsDeterministically) {
     ASSERT_TRUE(Put(*sb, {"star", "cap", 4}));
     ASSERT_TRUE(Put(*sb, {"line", "proc3s", 3}));
     ASSERT_TRUE(sb->InsertRecord(variant));
+    // The noisy twin of the conflicting episode is another episode, in neither conflict.
+    ASSERT_TRUE(Put(*sb, {"line", "proc3s", 2, {0.0, FeedbackNoise::kIncorrect}}));
   }
   auto ab = MergeStores(dir.path() / "ab.sqlite", {a, b});
   auto ba = MergeStores(dir.path() / "ba.sqlite", {b, a});
   ASSERT_TRUE(ab) << ab.error().ToString();
   ASSERT_TRUE(ba) << ba.error().ToString();
-  EXPECT_EQ(ab->inserted, 4);
+  EXPECT_EQ(ab->inserted, 5);
   EXPECT_EQ(ab->identical, 1);
   ASSERT_EQ(ab->conflicts.size(), 1u);
   EXPECT_NE(ab->conflicts[0].find("line/proc3s/2"), std::string::npos);
@@ -126,9 +246,9 @@ TEST(ResultsStore, MergeCombinesShardsAndResolvesConflictsDeterministically) {
   ASSERT_TRUE(out_ab && out_ba);
   auto rows_ab = out_ab->All();
   auto rows_ba = out_ba->All();
-  ASSERT_EQ(rows_ab->size(), 4u);
-  ASSERT_EQ(rows_ba->size(), 4u);
-  for (std::size_t i = 0; i < 4; ++i) {
+  ASSERT_EQ(rows_ab->size(), 5u);
+  ASSERT_EQ(rows_ba->size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
     EXPECT_EQ((*rows_ab)[i].summary.key, (*rows_ba)[i].summary.key);
     EXPECT_EQ((*rows_ab)[i].record, (*rows_ba)[i].record);
   }

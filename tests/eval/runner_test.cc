@@ -95,6 +95,41 @@ TEST(Runner, FailedEpisodesAreNotStoredAndAreRetriedLater) {
   EXPECT_EQ(*store->Count(), 24);
 }
 
+TEST(Runner, NoiseConditionIsFilledInAndChecked) {
+  TempDir dir;
+  auto store = ResultsStore::Open(dir.path() / "r.sqlite");
+  ASSERT_TRUE(store);
+  Grid grid{{"pyramid"}, {"instructflow"}, {1, 2}};
+  grid.conditions = {NoiseCondition{}, NoiseCondition{0.01, FeedbackNoise::kNone},
+                     NoiseCondition{0.0, FeedbackNoise::kIncomplete}};
+  // The method writes no "noise" except for seed 2 under feedback noise, where it claims the
+  // wrong condition: that record is a failure, not stored under either key.
+  auto run = [&](const EpisodeKey& key, const EpisodeEnv&) -> Result<Json> {
+    Json r = SyntheticRecord(key);
+    r.erase("noise");
+    if (key.seed == 2 && key.noise.feedback == FeedbackNoise::kIncomplete) {
+      r["noise"] = NoiseCondition{0.0, FeedbackNoise::kIncorrect}.ToJson();
+    }
+    return r;
+  };
+  auto report = RunGrid(grid.Keys(), *store, run, RunnerOptions{.jobs = 2, .progress = nullptr});
+  ASSERT_TRUE(report) << report.error().ToString();
+  EXPECT_EQ(report->stored, 5);
+  ASSERT_EQ(report->failures.size(), 1u);
+  EXPECT_EQ(report->failures[0].key.noise.feedback, FeedbackNoise::kIncomplete);
+  EXPECT_NE(report->failures[0].error.ToString().find("feedback=incorrect"), std::string::npos)
+      << report->failures[0].error.ToString();
+  // Stored records of noisy keys carry the condition; clean ones stay without it.
+  const EpisodeKey pose{"pyramid", "instructflow", 1, {0.01, FeedbackNoise::kNone}};
+  EXPECT_EQ(*store->RecordText(pose), SyntheticRecord(pose).dump());
+  auto clean = ParseJson(*store->RecordText({"pyramid", "instructflow", 1}), "clean");
+  ASSERT_TRUE(clean);
+  EXPECT_FALSE(clean->contains("noise"));
+  auto again = RunGrid(grid.Keys(), *store, run, RunnerOptions{.jobs = 1, .progress = nullptr});
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->skipped, 5);
+}
+
 TEST(Runner, LlmLimitBoundsConcurrentModelCalls) {
   TempDir dir;
   auto store = ResultsStore::Open(dir.path() / "r.sqlite");

@@ -1,5 +1,6 @@
-// Child process of the kill test: runs a fake grid (tasks t0..t{T-1} × methods m0, m1 ×
-// seeds 1..S) into the store, each episode taking a few milliseconds, until done or killed.
+// Child process of the kill test: runs a fake grid (testing::WriterGrid: tasks × methods ×
+// noise conditions × seeds) into the store, each episode taking a few milliseconds, until
+// done or killed.
 // Usage: eval_store_writer STORE TASKS SEEDS JOBS
 #include <fmt/core.h>
 
@@ -17,10 +18,7 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "usage: eval_store_writer STORE TASKS SEEDS JOBS\n");
     return 2;
   }
-  Grid grid;
-  for (int t = 0; t < std::atoi(argv[2]); ++t) grid.tasks.push_back(fmt::format("t{}", t));
-  grid.methods = {"m0", "m1"};
-  for (int s = 1; s <= std::atoi(argv[3]); ++s) grid.seeds.push_back(s);
+  const Grid grid = testing::WriterGrid(std::atoi(argv[2]), std::atoi(argv[3]));
   auto store = ResultsStore::Open(argv[1]);
   if (!store) {
     fmt::print(stderr, "{}\n", store.error().ToString());

@@ -1,5 +1,5 @@
-// Helpers for the eval tests: a synthetic episode record for a key, and a temporary
-// directory removed at the end of the test.
+// Helpers for the eval tests: a synthetic episode record for a key, the kill test's grid,
+// and a temporary directory removed at the end of the test.
 #pragma once
 
 #include <unistd.h>
@@ -9,14 +9,19 @@
 
 #include "core/json.h"
 #include "eval/episode_key.h"
+#include "eval/grid.h"
 
 namespace ifl::eval::testing {
 
 // A record whose success and metrics are a fixed function of the key, so any process can
 // recompute what a stored row must hold.
+// A noisy key's record carries its "noise" object (as the runner would fill it in) and
+// its success also depends on the condition.
 inline Json SyntheticRecord(const EpisodeKey& key) {
-  const bool success = (key.seed + static_cast<int>(key.task.size())) % 3 != 0;
-  return Json{{"task", key.task},
+  const int noise =
+      static_cast<int>(key.noise.pose_sigma * 1000) + static_cast<int>(key.noise.feedback);
+  const bool success = (key.seed + static_cast<int>(key.task.size()) + noise) % 3 != 0;
+  Json record{{"task", key.task},
               {"method", key.method},
               {"seed", key.seed},
               {"success", success},
@@ -29,6 +34,20 @@ inline Json SyntheticRecord(const EpisodeKey& key) {
                 {"completion_tokens", 100 * key.seed},
                 {"ccsp_samples", 50 * key.seed},
                 {"ccsp_seconds", 0.25 * key.seed}}}};
+  if (!key.noise.IsClean()) record["noise"] = key.noise.ToJson();
+  return record;
+}
+
+// The grid of the kill test (its writer process and the test itself): tasks t0..t{T-1} ×
+// methods m0, m1 × {clean, pose 0.01, incorrect feedback} × seeds 1..S.
+inline Grid WriterGrid(int tasks, int seeds) {
+  Grid grid;
+  for (int t = 0; t < tasks; ++t) grid.tasks.push_back("t" + std::to_string(t));
+  grid.methods = {"m0", "m1"};
+  grid.conditions = {NoiseCondition{}, NoiseCondition{0.01, FeedbackNoise::kNone},
+                     NoiseCondition{0.0, FeedbackNoise::kIncorrect}};
+  for (int s = 1; s <= seeds; ++s) grid.seeds.push_back(s);
+  return grid;
 }
 
 class TempDir {
