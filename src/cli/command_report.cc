@@ -1,6 +1,6 @@
 // `instructflow report tables`: the paper's tables from a results store.
 //   instructflow report tables --store results.sqlite [--format md|csv|json]
-//                              [--tables paper|costs|all|1,2,6,7,model-time,...]
+//                              [--tables paper|costs|all|1,2,3,4,6,7,model-time,...]
 // Prints to stdout. Exit code 0, or 2 on bad input (an unreadable store, an unknown table).
 #include <fmt/core.h>
 
@@ -55,15 +55,16 @@ Command ReportCommand() {
         report->require_subcommand(1);
         args.tables = report->add_subcommand(
             "tables",
-            "Print Table 1 (success), 2 (ablations), 6 (feedback rounds), 7 (latency) "
-            "and the cost tables");
+            "Print Table 1 (success), 2 (ablations), 3 (pose noise), 4 (feedback noise), "
+            "6 (feedback rounds), 7 (latency) and the cost tables");
         args.tables->add_option("--store", args.store, "Results store (SQLite)")
             ->required()
             ->check(CLI::ExistingFile);
         args.tables->add_option("--format", args.format, "md, csv or json")->capture_default_str();
         args.tables
             ->add_option("--tables", args.which,
-                         "paper (1,2,6,7), costs, all, or a list of 1, 2, 6, 7, model-time, "
+                         "paper (1,2,3,4,6,7), costs, all, or a list of 1, 2, 3, 4, 6, 7, "
+                         "model-time, "
                          "other-time, model-calls, tokens, ccsp-samples, ccsp-time")
             ->capture_default_str();
       },

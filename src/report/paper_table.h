@@ -1,6 +1,6 @@
-// A table of the paper computed from stored episodes: rows are methods, columns tasks, each
-// cell a success rate or a mean ± std with its episode count. Built by paper_tables.h,
-// printed by table_format.h.
+// A table of the paper computed from stored episodes: rows are methods (robustness tables:
+// method × noise condition), columns tasks, each cell a success rate or a mean ± std with its
+// episode count. Built by paper_tables.h, printed by table_format.h.
 #pragma once
 
 #include <string>
@@ -19,10 +19,15 @@ struct TableCell {
 };
 
 struct TableRow {
-  std::string method;            // "proc3s"
-  std::string label;             // "PRoC3S"
-  std::vector<TableCell> cells;  // one per column
-  TableCell average;             // over the tasks present in this row (mean of the cell values)
+  std::string method;                // "proc3s"
+  std::string label;                 // "PRoC3S"
+  std::string condition = "clean";   // NoiseCondition::ToString ("pose=0.01"); Tables 3, 4
+  std::string condition_label = {};  // "σ = 0.01", "Incorrect feedback"; Tables 3, 4
+  std::vector<TableCell> cells;      // one per column
+  TableCell average;                 // over the tasks present in this row (mean of the cell values)
+  // Tables 3 and 4: the mean over tasks present in both rows of (the method's clean success
+  // rate − this row's), in [−1, 1]; n = the tasks compared. Absent on the clean row.
+  TableCell drop = {};
 };
 
 struct PaperTable {
@@ -34,6 +39,10 @@ struct PaperTable {
   std::vector<std::string> tasks;        // column keys
   std::vector<std::string> task_labels;  // column headers
   std::vector<TableRow> rows;
+  // Tables 3 and 4: the header of the condition column ("Noise", "Feedback") and the
+  // "Avg. Drop" column; empty for the other tables.
+  std::string condition_header = {};
+  std::string empty_note = "no episodes";  // the Markdown body of a table without rows
 };
 
 }  // namespace ifl::report

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
+#include <set>
 
 #include "eval/metrics.h"
 #include "report/labels.h"
@@ -54,42 +56,68 @@ std::vector<std::string> MethodsOf(std::span<const EpisodeSummary> episodes,
   return OrderMethods(std::move(methods));
 }
 
-// Fills a table's rows: one per method, one cell per task, from `cell_of`.
-PaperTable Build(std::string id, std::string title, CellKind kind, int decimals, std::string unit,
-                 std::span<const EpisodeSummary> episodes,
-                 const std::function<bool(const std::string&)>& keep_method,
+// The episodes of one noise condition (Tables 1, 2, 6, 7 and the cost tables: the clean one).
+std::vector<EpisodeSummary> UnderCondition(std::span<const EpisodeSummary> episodes,
+                                           const eval::NoiseCondition& condition) {
+  std::vector<EpisodeSummary> out;
+  for (const auto& e : episodes) {
+    if (e.key.noise == condition) out.push_back(e);
+  }
+  return out;
+}
+
+// The row of `method`: one cell per task from `cell_of`, and the average of the cells.
+TableRow MakeRow(const std::string& method, const std::vector<std::string>& tasks,
+                 const std::map<eval::CellKey, CellMetrics>& cells,
                  const std::function<TableCell(const CellMetrics&)>& cell_of) {
+  TableRow row;
+  row.method = method;
+  row.label = MethodLabel(method);
+  double sum = 0.0;
+  int present = 0;
+  for (const auto& task : tasks) {
+    TableCell cell;
+    if (auto it = cells.find({task, method}); it != cells.end()) cell = cell_of(it->second);
+    if (cell.present) {
+      sum += cell.value;
+      ++present;
+      row.average.n += cell.n;
+      row.average.successes += cell.successes;
+    }
+    row.cells.push_back(cell);
+  }
+  if (present > 0) {
+    row.average.present = true;
+    row.average.value = sum / present;
+  }
+  return row;
+}
+
+PaperTable EmptyTable(std::string id, std::string title, CellKind kind, int decimals,
+                      std::string unit, std::vector<std::string> tasks) {
   PaperTable table;
   table.id = std::move(id);
   table.title = std::move(title);
   table.kind = kind;
   table.decimals = decimals;
   table.unit = std::move(unit);
-  table.tasks = TasksOf(episodes);
+  table.tasks = std::move(tasks);
   for (const auto& t : table.tasks) table.task_labels.push_back(TaskLabel(t));
+  return table;
+}
+
+// Fills a table's rows from the clean episodes: one per method, one cell per task, from
+// `cell_of`.
+PaperTable Build(std::string id, std::string title, CellKind kind, int decimals, std::string unit,
+                 std::span<const EpisodeSummary> all_episodes,
+                 const std::function<bool(const std::string&)>& keep_method,
+                 const std::function<TableCell(const CellMetrics&)>& cell_of) {
+  const auto episodes = UnderCondition(all_episodes, eval::NoiseCondition{});
+  PaperTable table = EmptyTable(std::move(id), std::move(title), kind, decimals, std::move(unit),
+                                TasksOf(episodes));
   const auto cells = eval::Aggregate(episodes);
   for (const auto& method : MethodsOf(episodes, keep_method)) {
-    TableRow row;
-    row.method = method;
-    row.label = MethodLabel(method);
-    double sum = 0.0;
-    int present = 0;
-    for (const auto& task : table.tasks) {
-      TableCell cell;
-      if (auto it = cells.find({task, method}); it != cells.end()) cell = cell_of(it->second);
-      if (cell.present) {
-        sum += cell.value;
-        ++present;
-        row.average.n += cell.n;
-        row.average.successes += cell.successes;
-      }
-      row.cells.push_back(cell);
-    }
-    if (present > 0) {
-      row.average.present = true;
-      row.average.value = sum / present;
-    }
-    table.rows.push_back(std::move(row));
+    table.rows.push_back(MakeRow(method, table.tasks, cells, cell_of));
   }
   return table;
 }
@@ -101,6 +129,61 @@ TableCell SuccessCell(const CellMetrics& c) {
 TableCell MeanStdCell(const MeanStd& m) { return TableCell{m.n > 0, m.n, 0, m.mean, m.std}; }
 
 bool AnyMethod(const std::string&) { return true; }
+
+// (clean success rate − row success rate), averaged over the tasks present in both rows.
+TableCell Drop(const TableRow& clean, const TableRow& row) {
+  TableCell drop;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < row.cells.size(); ++i) {
+    if (!clean.cells[i].present || !row.cells[i].present) continue;
+    sum += clean.cells[i].value - row.cells[i].value;
+    ++drop.n;
+  }
+  if (drop.n > 0) {
+    drop.present = true;
+    drop.value = sum / drop.n;
+  }
+  return drop;
+}
+
+// A robustness table: the columns are the tasks with an episode under a condition that
+// `in_table` accepts; per method, its clean row, then one row per condition it was run
+// under (in condition order), each with its average drop from the clean row.
+PaperTable RobustnessTable(std::string id, std::string title, std::string header,
+                           std::string empty_note, std::span<const EpisodeSummary> episodes,
+                           const std::function<bool(const eval::NoiseCondition&)>& in_table,
+                           const std::string& clean_label,
+                           const std::function<std::string(const eval::NoiseCondition&)>& label) {
+  std::vector<EpisodeSummary> noisy;
+  for (const auto& e : episodes) {
+    if (!e.key.noise.IsClean() && in_table(e.key.noise)) noisy.push_back(e);
+  }
+  PaperTable table =
+      EmptyTable(std::move(id), std::move(title), CellKind::kSuccessRate, 0, "%", TasksOf(noisy));
+  table.condition_header = std::move(header);
+  table.empty_note = std::move(empty_note);
+  for (const auto& method : MethodsOf(noisy, AnyMethod)) {
+    std::set<eval::NoiseCondition> conditions;
+    for (const auto& e : noisy) {
+      if (e.key.method == method) conditions.insert(e.key.noise);
+    }
+    auto row_of = [&](const eval::NoiseCondition& condition) {
+      TableRow row = MakeRow(method, table.tasks,
+                             eval::Aggregate(UnderCondition(episodes, condition)), SuccessCell);
+      row.condition = condition.ToString();
+      row.condition_label = condition.IsClean() ? clean_label : label(condition);
+      return row;
+    };
+    const TableRow clean = row_of(eval::NoiseCondition{});
+    table.rows.push_back(clean);
+    for (const auto& condition : conditions) {
+      TableRow row = row_of(condition);
+      row.drop = Drop(clean, row);
+      table.rows.push_back(std::move(row));
+    }
+  }
+  return table;
+}
 
 }  // namespace
 
@@ -115,6 +198,26 @@ PaperTable Table2Ablations(std::span<const EpisodeSummary> episodes) {
       "table2", "Table 2: Ablations of InstructFlow (% task success)", CellKind::kSuccessRate, 0,
       "%", episodes, [](const std::string& m) { return m == "instructflow" || IsAblation(m); },
       SuccessCell);
+}
+
+PaperTable Table3PoseNoise(std::span<const EpisodeSummary> episodes) {
+  return RobustnessTable(
+      "table3", "Table 3: Success rate (%) under perceptual noise (Gaussian σ on object positions)",
+      "Noise", "no episodes under pose noise (bench --pose-noise SIGMA)", episodes,
+      [](const eval::NoiseCondition& c) { return c.feedback == eval::FeedbackNoise::kNone; },
+      "No noise",
+      [](const eval::NoiseCondition& c) { return fmt::format("σ = {}", c.pose_sigma); });
+}
+
+PaperTable Table4FeedbackNoise(std::span<const EpisodeSummary> episodes) {
+  return RobustnessTable(
+      "table4", "Table 4: Success rate (%) under incorrect and incomplete feedback", "Feedback",
+      "no episodes under feedback noise (bench --feedback-noise incorrect|incomplete)", episodes,
+      [](const eval::NoiseCondition& c) { return c.pose_sigma == 0.0; }, "Ideal feedback",
+      [](const eval::NoiseCondition& c) {
+        return c.feedback == eval::FeedbackNoise::kIncorrect ? "Incorrect feedback"
+                                                             : "Incomplete feedback";
+      });
 }
 
 PaperTable Table6FeedbackRounds(std::span<const EpisodeSummary> episodes) {
@@ -145,7 +248,7 @@ Result<std::vector<PaperTable>> BuildTables(std::span<const EpisodeSummary> epis
   std::vector<std::string> expanded;
   for (const auto& id : ids) {
     if (id == "paper" || id == "all") {
-      for (const char* t : {"1", "2", "6", "7"}) expanded.emplace_back(t);
+      for (const char* t : {"1", "2", "3", "4", "6", "7"}) expanded.emplace_back(t);
     }
     if (id == "costs" || id == "all") {
       for (const auto& spec : kCosts) expanded.emplace_back(spec.id);
@@ -158,6 +261,10 @@ Result<std::vector<PaperTable>> BuildTables(std::span<const EpisodeSummary> epis
       tables.push_back(Table1Success(episodes));
     } else if (id == "2") {
       tables.push_back(Table2Ablations(episodes));
+    } else if (id == "3") {
+      tables.push_back(Table3PoseNoise(episodes));
+    } else if (id == "4") {
+      tables.push_back(Table4FeedbackNoise(episodes));
     } else if (id == "6") {
       tables.push_back(Table6FeedbackRounds(episodes));
     } else if (id == "7") {
@@ -165,7 +272,7 @@ Result<std::vector<PaperTable>> BuildTables(std::span<const EpisodeSummary> epis
     } else {
       auto cost = CostTable(episodes, id);
       if (!cost) {
-        std::string valid = "1, 2, 6, 7";
+        std::string valid = "1, 2, 3, 4, 6, 7";
         for (const auto& spec : kCosts) valid += fmt::format(", {}", spec.id);
         return MakeError(
             ErrorCode::kNotFound,

@@ -1,6 +1,8 @@
 // The paper's tables from a set of episode summaries: Table 1 (success by task × method),
-// Table 2 (InstructFlow and its ablations), Table 6 (feedback rounds, mean ± std), Table 7
-// (wall-clock latency, mean ± std), and a cost table separating model time from the rest.
+// Table 2 (InstructFlow and its ablations), Table 3 (success under pose noise), Table 4
+// (success under incorrect / incomplete feedback), Table 6 (feedback rounds, mean ± std),
+// Table 7 (wall-clock latency, mean ± std), and cost tables separating model time from the
+// rest. Every table but 3 and 4 is computed from the clean episodes only.
 #pragma once
 
 #include <span>
@@ -17,6 +19,13 @@ namespace ifl::report {
 PaperTable Table1Success(std::span<const eval::EpisodeSummary> episodes);
 // Success rate of "instructflow" and every "instructflow-no-*" ablation.
 PaperTable Table2Ablations(std::span<const eval::EpisodeSummary> episodes);
+// Success rate under pose noise: columns are the tasks run with a sigma > 0 (and no feedback
+// noise); per method, a "No noise" row (its clean episodes) then one row per sigma, with the
+// average drop from the clean row (mean over tasks of the difference in success rate).
+PaperTable Table3PoseNoise(std::span<const eval::EpisodeSummary> episodes);
+// The same for feedback noise (sigma 0): "Ideal feedback", "Incorrect feedback",
+// "Incomplete feedback" rows per method.
+PaperTable Table4FeedbackNoise(std::span<const eval::EpisodeSummary> episodes);
 // Feedback rounds per episode (mean ± std) per task × method, every method.
 PaperTable Table6FeedbackRounds(std::span<const eval::EpisodeSummary> episodes);
 // Wall-clock seconds per episode (mean ± std) per task × method, every method.
@@ -26,7 +35,8 @@ PaperTable Table7Latency(std::span<const eval::EpisodeSummary> episodes);
 // "tokens" (prompt + completion), "ccsp-samples", "ccsp-time".
 Result<PaperTable> CostTable(std::span<const eval::EpisodeSummary> episodes, std::string_view id);
 
-// The tables named by `ids`: "1", "2", "6", "7", a cost table id, "paper" (1, 2, 6, 7),
+// The tables named by `ids`: "1", "2", "3", "4", "6", "7", a cost table id, "paper" (1, 2, 3,
+// 4, 6, 7),
 // "costs" (every cost table) or "all". An unknown id is an error listing the valid ones.
 Result<std::vector<PaperTable>> BuildTables(std::span<const eval::EpisodeSummary> episodes,
                                             const std::vector<std::string>& ids);

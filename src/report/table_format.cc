@@ -53,41 +53,54 @@ std::string FormatCell(const PaperTable& table, const TableCell& cell) {
                      Number(cell.std, table.decimals));
 }
 
+std::string FormatDrop(const TableCell& drop) {
+  if (!drop.present) return "–";
+  return fmt::format("{:.1f}%", 100.0 * drop.value);
+}
+
 std::string ToMarkdown(const PaperTable& table) {
+  const bool conditions = !table.condition_header.empty();
   std::string out = fmt::format("**{}**\n\n| Method |", table.title);
+  if (conditions) out += fmt::format(" {} |", table.condition_header);
   for (const auto& label : table.task_labels) out += fmt::format(" {} |", label);
-  out += " Avg |\n|---|";
+  out += conditions ? " Avg | Avg. Drop |\n|---|---|" : " Avg |\n|---|";
   for (std::size_t i = 0; i < table.tasks.size(); ++i) out += "---|";
-  out += "---|\n";
+  out += conditions ? "---|---|\n" : "---|\n";
   for (const auto& row : table.rows) {
     out += fmt::format("| {} |", row.label);
+    if (conditions) out += fmt::format(" {} |", row.condition_label);
     for (const auto& cell : row.cells) out += fmt::format(" {} |", FormatCell(table, cell));
     std::string avg = "–";
     if (row.average.present) {
       avg = table.kind == CellKind::kSuccessRate ? fmt::format("{:.0f}%", 100.0 * row.average.value)
                                                  : Number(row.average.value, table.decimals);
     }
-    out += fmt::format(" {} |\n", avg);
+    out += fmt::format(" {} |", avg);
+    if (conditions) out += fmt::format(" {} |", FormatDrop(row.drop));
+    out += "\n";
   }
-  if (table.rows.empty()) out += "| (no episodes) |\n";
+  if (table.rows.empty()) out += fmt::format("| ({}) |\n", table.empty_note);
   return out;
 }
 
 std::string ToCsv(const std::vector<PaperTable>& tables) {
-  std::string out = "table,method,task,n,successes,value,std\n";
+  std::string out = "table,method,task,n,successes,value,std,condition\n";
   for (const auto& table : tables) {
     const bool rate = table.kind == CellKind::kSuccessRate;
     for (const auto& row : table.rows) {
-      auto line = [&](const std::string& task, const TableCell& cell, bool is_avg) {
+      // `summary`: the row average or drop (no std, no success count for the drop).
+      auto line = [&](const std::string& task, const TableCell& cell, bool summary, bool drop) {
         if (!cell.present) return;
-        out += fmt::format("{},{},{},{},{},{},{}\n", table.id, CsvField(row.method), CsvField(task),
-                           cell.n, rate ? std::to_string(cell.successes) : "",
-                           fmt::format("{:.6g}", cell.value),
-                           rate || is_avg ? "" : fmt::format("{:.6g}", cell.std));
+        out += fmt::format(
+            "{},{},{},{},{},{},{},{}\n", table.id, CsvField(row.method), CsvField(task), cell.n,
+            rate && !drop ? std::to_string(cell.successes) : "", fmt::format("{:.6g}", cell.value),
+            rate || summary ? "" : fmt::format("{:.6g}", cell.std), CsvField(row.condition));
       };
-      for (std::size_t i = 0; i < table.tasks.size(); ++i)
-        line(table.tasks[i], row.cells[i], false);
-      line("avg", row.average, true);
+      for (std::size_t i = 0; i < table.tasks.size(); ++i) {
+        line(table.tasks[i], row.cells[i], false, false);
+      }
+      line("avg", row.average, true, false);
+      line("drop", row.drop, true, true);
     }
   }
   return out;
@@ -100,18 +113,27 @@ Json ToJson(const PaperTable& table) {
     for (std::size_t i = 0; i < table.tasks.size(); ++i) {
       cells[table.tasks[i]] = CellJson(table, row.cells[i]);
     }
-    rows.push_back({{"method", row.method},
-                    {"label", row.label},
-                    {"cells", cells},
-                    {"average", row.average.present ? Json(row.average.value) : Json(nullptr)}});
+    Json j = {{"method", row.method},
+              {"label", row.label},
+              {"cells", cells},
+              {"average", row.average.present ? Json(row.average.value) : Json(nullptr)}};
+    if (!table.condition_header.empty()) {
+      j["condition"] = row.condition;
+      j["condition_label"] = row.condition_label;
+      j["drop"] =
+          row.drop.present ? Json{{"tasks", row.drop.n}, {"value", row.drop.value}} : Json(nullptr);
+    }
+    rows.push_back(std::move(j));
   }
-  return {{"id", table.id},
-          {"title", table.title},
-          {"kind", table.kind == CellKind::kSuccessRate ? "success_rate" : "mean_std"},
-          {"unit", table.unit},
-          {"tasks", table.tasks},
-          {"task_labels", table.task_labels},
-          {"rows", rows}};
+  Json out = {{"id", table.id},
+              {"title", table.title},
+              {"kind", table.kind == CellKind::kSuccessRate ? "success_rate" : "mean_std"},
+              {"unit", table.unit},
+              {"tasks", table.tasks},
+              {"task_labels", table.task_labels},
+              {"rows", rows}};
+  if (!table.condition_header.empty()) out["condition_header"] = table.condition_header;
+  return out;
 }
 
 std::string RenderTables(const std::vector<PaperTable>& tables, TableFormat format) {

@@ -71,8 +71,26 @@ TEST_F(CliBenchTest, ImportMergeAndPrintTables) {
   ASSERT_EQ(json.code, 0) << json.err;
   auto parsed = ParseJson(json.out, "stdout");
   ASSERT_TRUE(parsed) << parsed.error().ToString();
-  ASSERT_EQ(parsed->size(), 4u);
-  EXPECT_EQ((*parsed)[2]["id"], "table6");
+  ASSERT_EQ(parsed->size(), 6u);
+  EXPECT_EQ((*parsed)[4]["id"], "table6");
+}
+
+TEST_F(CliBenchTest, RobustnessTablesFromOneStore) {
+  // Clean and noisy runs of the same episodes share one store (the noise is in the key).
+  const std::string noise = "tests/data/fixtures/episodes-noise/";
+  RunResult a = RunCli("bench import " + Store("n.sqlite") + " " + noise + "*.json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_THAT(a.out, HasSubstr("imported 23 records"));
+  EXPECT_THAT(a.out, HasSubstr("23 new, 0 identical, 0 conflicts"));
+  RunResult t = RunCli("report tables --store " + Store("n.sqlite") + " --tables 4");
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_THAT(t.out, HasSubstr("| InstructFlow | Incorrect feedback | 50% (1/2) | 50% (1/2) | "
+                               "50% | 50.0% |\n"));
+  RunResult csv =
+      RunCli("report tables --store " + Store("n.sqlite") + " --tables 1,3 --format csv");
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  EXPECT_THAT(csv.out, HasSubstr("\ntable1,instructflow,pyramid,2,2,1,,clean\n"));
+  EXPECT_THAT(csv.out, HasSubstr("\ntable3,instructflow,pyramid,2,0,0,,pose=0.02\n"));
 }
 
 TEST_F(CliBenchTest, MergeReportsConflicts) {
@@ -109,9 +127,9 @@ TEST_F(CliBenchTest, BadInputIsAOneLineErrorAndStoresNothing) {
 
   ASSERT_EQ(
       RunCli("bench import " + Store("s.sqlite") + " " + kFixtures + "star-proc3s-1.json").code, 0);
-  RunResult t = RunCli("report tables --store " + Store("s.sqlite") + " --tables 3");
+  RunResult t = RunCli("report tables --store " + Store("s.sqlite") + " --tables 5");
   EXPECT_EQ(t.code, 2);
-  EXPECT_THAT(t.err, HasSubstr("unknown table '3'"));
+  EXPECT_THAT(t.err, HasSubstr("unknown table '5'"));
   RunResult f = RunCli("report tables --store " + Store("s.sqlite") + " --format xml");
   EXPECT_EQ(f.code, 2);
   EXPECT_THAT(f.err, HasSubstr("unknown format 'xml'"));

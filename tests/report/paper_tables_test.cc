@@ -15,23 +15,25 @@
 namespace ifl::report {
 namespace {
 
-class FixtureStore : public ::testing::Test {
+// A store built from every record of one fixture folder.
+class FixtureStoreBase : public ::testing::Test {
  protected:
-  void SetUp() override {
+  void Load(const std::string& folder, int expected_files) {
     std::string pattern =
         (std::filesystem::temp_directory_path() / "ifl_report_test_XXXXXX").string();
     dir_ = mkdtemp(pattern.data());
     auto store = eval::ResultsStore::Open(dir_ / "fixtures.sqlite");
     ASSERT_TRUE(store) << store.error().ToString();
     int files = 0;
-    for (const auto& entry : std::filesystem::directory_iterator("tests/data/fixtures/episodes")) {
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
       auto record = ReadJsonFile(entry.path());
       ASSERT_TRUE(record) << record.error().ToString();
       auto inserted = store->InsertRecord(*record);
       ASSERT_TRUE(inserted) << inserted.error().ToString();
+      ASSERT_EQ(*inserted, eval::InsertOutcome::kInserted) << entry.path();
       ++files;
     }
-    ASSERT_EQ(files, 8);
+    ASSERT_EQ(files, expected_files);
     auto summaries = store->Summaries();
     ASSERT_TRUE(summaries);
     episodes_ = std::move(*summaries);
@@ -41,6 +43,91 @@ class FixtureStore : public ::testing::Test {
   std::filesystem::path dir_;
   std::vector<eval::EpisodeSummary> episodes_;
 };
+
+class FixtureStore : public FixtureStoreBase {
+ protected:
+  void SetUp() override { Load("tests/data/fixtures/episodes", 8); }
+};
+
+// tests/data/fixtures/episodes-noise: instructflow on pyramid and line, seeds 1-2, clean,
+// pose sigma 0.01 and 0.02, incorrect and incomplete feedback; proc3s on pyramid seed 1 clean
+// and at sigma 0.01; one episode under pose noise and incorrect feedback at once (in neither
+// Table 3 nor 4). Successes (seed 1, seed 2):
+//   instructflow  clean     pyramid 1 1  line 1 1
+//                 σ 0.01    pyramid 1 0  line 1 1
+//                 σ 0.02    pyramid 0 0  line 1 0
+//                 incorrect pyramid 0 1  line 1 0
+//                 incomplete pyramid 1 1 line 0 1
+//   proc3s        clean pyramid 1; σ 0.01 pyramid 0
+// Failed episodes report 60 s and 3 rounds, successful ones 20 s and 0 rounds.
+class NoiseFixtureStore : public FixtureStoreBase {
+ protected:
+  void SetUp() override { Load("tests/data/fixtures/episodes-noise", 23); }
+};
+
+TEST_F(NoiseFixtureStore, Table3IsSuccessPerSigmaWithTheAverageDrop) {
+  const PaperTable t3 = Table3PoseNoise(episodes_);
+  EXPECT_EQ(ToMarkdown(t3),
+            "**Table 3: Success rate (%) under perceptual noise (Gaussian σ on object "
+            "positions)**\n\n"
+            "| Method | Noise | Pyramid | Line | Avg | Avg. Drop |\n"
+            "|---|---|---|---|---|---|\n"
+            "| PRoC3S | No noise | 100% (1/1) | – | 100% | – |\n"
+            "| PRoC3S | σ = 0.01 | 0% (0/1) | – | 0% | 100.0% |\n"
+            "| InstructFlow | No noise | 100% (2/2) | 100% (2/2) | 100% | – |\n"
+            "| InstructFlow | σ = 0.01 | 50% (1/2) | 100% (2/2) | 75% | 25.0% |\n"
+            "| InstructFlow | σ = 0.02 | 0% (0/2) | 50% (1/2) | 25% | 75.0% |\n");
+  EXPECT_EQ(t3.rows[3].condition, "pose=0.01");
+  EXPECT_EQ(t3.rows[3].drop.n, 2);
+}
+
+TEST_F(NoiseFixtureStore, Table4IsSuccessUnderIncorrectAndIncompleteFeedback) {
+  const PaperTable t4 = Table4FeedbackNoise(episodes_);
+  EXPECT_EQ(ToMarkdown(t4),
+            "**Table 4: Success rate (%) under incorrect and incomplete feedback**\n\n"
+            "| Method | Feedback | Pyramid | Line | Avg | Avg. Drop |\n"
+            "|---|---|---|---|---|---|\n"
+            "| InstructFlow | Ideal feedback | 100% (2/2) | 100% (2/2) | 100% | – |\n"
+            "| InstructFlow | Incorrect feedback | 50% (1/2) | 50% (1/2) | 50% | 50.0% |\n"
+            "| InstructFlow | Incomplete feedback | 100% (2/2) | 50% (1/2) | 75% | 25.0% |\n");
+}
+
+TEST_F(NoiseFixtureStore, CleanTablesIgnoreNoisyEpisodes) {
+  EXPECT_EQ(ToMarkdown(Table1Success(episodes_)),
+            "**Table 1: Task success rate (%) by task and method**\n\n"
+            "| Method | Pyramid | Line | Avg |\n"
+            "|---|---|---|---|\n"
+            "| PRoC3S | 100% (1/1) | – | 100% |\n"
+            "| InstructFlow | 100% (2/2) | 100% (2/2) | 100% |\n");
+  const PaperTable t7 = Table7Latency(episodes_);
+  EXPECT_EQ(FormatCell(t7, t7.rows[1].cells[0]), "20.00 ± 0.00");  // the 60 s failures are noisy
+  const PaperTable t6 = Table6FeedbackRounds(episodes_);
+  EXPECT_EQ(FormatCell(t6, t6.rows[1].cells[1]), "0.00 ± 0.00");
+}
+
+TEST_F(NoiseFixtureStore, RobustnessCsvAndJsonCarryConditionsAndDrops) {
+  auto tables = BuildTables(episodes_, {"3", "4"});
+  ASSERT_TRUE(tables);
+  const std::string csv = ToCsv(*tables);
+  EXPECT_NE(csv.find("\ntable3,instructflow,pyramid,2,1,0.5,,pose=0.01\n"), std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("\ntable3,instructflow,drop,2,,0.75,,pose=0.02\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ntable3,instructflow,avg,4,4,1,,clean\n"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find("table3,instructflow,drop,2,,0,,clean"), std::string::npos);
+  EXPECT_NE(csv.find("\ntable4,instructflow,line,2,1,0.5,,feedback=incomplete\n"),
+            std::string::npos)
+      << csv;
+  const Json json = ToJson((*tables)[1]);
+  EXPECT_EQ(json["condition_header"], "Feedback");
+  ASSERT_EQ(json["rows"].size(), 3u);
+  EXPECT_EQ(json["rows"][0]["drop"], nullptr);
+  EXPECT_EQ(json["rows"][1]["condition"], "feedback=incorrect");
+  EXPECT_EQ(json["rows"][1]["condition_label"], "Incorrect feedback");
+  EXPECT_DOUBLE_EQ(json["rows"][1]["drop"]["value"].get<double>(), 0.5);
+  EXPECT_EQ(json["rows"][1]["drop"]["tasks"], 2);
+  EXPECT_EQ(json["rows"][2]["cells"]["pyramid"]["successes"], 2);
+  EXPECT_FALSE(ToJson(Table1Success(episodes_)).contains("condition_header"));
+}
 
 TEST_F(FixtureStore, Table1MarkdownIsThePaperLayout) {
   const PaperTable t1 = Table1Success(episodes_);
@@ -93,10 +180,10 @@ TEST_F(FixtureStore, CsvAndJsonCarryTheNumbers) {
   auto tables = BuildTables(episodes_, {"1", "6"});
   ASSERT_TRUE(tables);
   const std::string csv = ToCsv(*tables);
-  EXPECT_TRUE(csv.starts_with("table,method,task,n,successes,value,std\n"));
-  EXPECT_NE(csv.find("\ntable1,proc3s,pyramid,2,1,0.5,\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\ntable1,proc3s,avg,3,2,0.75,\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\ntable6,proc3s,pyramid,2,,3,2\n"), std::string::npos) << csv;
+  EXPECT_TRUE(csv.starts_with("table,method,task,n,successes,value,std,condition\n"));
+  EXPECT_NE(csv.find("\ntable1,proc3s,pyramid,2,1,0.5,,clean\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ntable1,proc3s,avg,3,2,0.75,,clean\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ntable6,proc3s,pyramid,2,,3,2,clean\n"), std::string::npos) << csv;
 
   const Json json = ToJson((*tables)[0]);
   EXPECT_EQ(json["id"], "table1");
@@ -114,14 +201,19 @@ TEST_F(FixtureStore, CsvAndJsonCarryTheNumbers) {
 TEST_F(FixtureStore, TableSelection) {
   auto paper = BuildTables(episodes_, {"paper"});
   ASSERT_TRUE(paper);
-  ASSERT_EQ(paper->size(), 4u);
-  EXPECT_EQ((*paper)[3].id, "table7");
+  ASSERT_EQ(paper->size(), 6u);
+  EXPECT_EQ((*paper)[2].id, "table3");
+  EXPECT_EQ((*paper)[5].id, "table7");
   auto all = BuildTables(episodes_, {"all"});
   ASSERT_TRUE(all);
-  EXPECT_EQ(all->size(), 10u);
+  EXPECT_EQ(all->size(), 12u);
   auto bad = BuildTables(episodes_, {"5"});
   ASSERT_FALSE(bad);
-  EXPECT_NE(bad.error().message.find("1, 2, 6, 7"), std::string::npos);
+  EXPECT_NE(bad.error().message.find("1, 2, 3, 4, 6, 7"), std::string::npos);
+  // A store without noisy episodes: Tables 3 and 4 say how to fill them.
+  EXPECT_TRUE((*paper)[2].rows.empty());
+  EXPECT_NE(ToMarkdown((*paper)[2]).find("(no episodes under pose noise (bench --pose-noise"),
+            std::string::npos);
 }
 
 TEST(Labels, PaperOrderFirstThenAlphabetical) {
@@ -140,7 +232,7 @@ TEST(Tables, EmptyStoreGivesEmptyTables) {
   const PaperTable t = Table1Success({});
   EXPECT_TRUE(t.rows.empty());
   EXPECT_NE(ToMarkdown(t).find("(no episodes)"), std::string::npos);
-  EXPECT_EQ(ToCsv({t}), "table,method,task,n,successes,value,std\n");
+  EXPECT_EQ(ToCsv({t}), "table,method,task,n,successes,value,std,condition\n");
 }
 
 }  // namespace
