@@ -9,5 +9,6 @@ target_link_libraries(eval_store_writer PRIVATE ifl_build_flags ifl::eval)
 
 ifl_add_test(NAME eval_kill_test SRCS kill_resume_test.cc DEPS ifl::eval)
 add_dependencies(eval_kill_test eval_store_writer)
+target_include_directories(eval_kill_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(eval_kill_test PRIVATE
   IFL_STORE_WRITER="$<TARGET_FILE:eval_store_writer>")

@@ -15,6 +15,7 @@
 
 #include "eval/grid.h"
 #include "eval/runner.h"
+#include "store_kill_harness.h"
 #include "test_records.h"
 
 namespace ifl::eval {
@@ -28,43 +29,14 @@ constexpr int kSeeds = 10;  // 8 tasks × 2 methods × 3 noise conditions × 10 
 
 Grid WriterGrid() { return testing::WriterGrid(kTasks, kSeeds); }
 
-pid_t StartWriter(const std::filesystem::path& store, int jobs) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const std::string path = store.string(), tasks = std::to_string(kTasks),
-                      seeds = std::to_string(kSeeds), j = std::to_string(jobs);
-    execl(IFL_STORE_WRITER, IFL_STORE_WRITER, path.c_str(), tasks.c_str(), seeds.c_str(), j.c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
-}
-
-// Count of rows, read through a separate connection (as another process would).
-long long RowsNow(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) return 0;
-  auto store = ResultsStore::Open(path, /*read_only=*/true);
-  if (!store) return 0;  // schema not written yet
-  auto n = store->Count();
-  return n ? *n : 0;
-}
-
 void KillAndCheck(int kill_after_rows, int jobs) {
   TempDir dir;
   const auto path = dir.path() / "results.sqlite";
-  const pid_t child = StartWriter(path, jobs);
-  ASSERT_GT(child, 0);
-  // Wait (without a time bound on correctness) until the child has stored some episodes.
-  for (int i = 0; i < 30000 && RowsNow(path) < kill_after_rows; ++i) {
-    int status = 0;
-    ASSERT_EQ(waitpid(child, &status, WNOHANG), 0) << "the writer exited early: " << status;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  ASSERT_EQ(kill(child, SIGKILL), 0);
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
-      << "the writer was not killed mid-run (status " << status << ")";
+  const pid_t child =
+      testing_support::StartWriter({IFL_STORE_WRITER, path.string(), std::to_string(kTasks),
+                                    std::to_string(kSeeds), std::to_string(jobs)});
+  testing_support::KillWhenStored(child, path, kill_after_rows);
+  if (::testing::Test::HasFatalFailure()) return;
 
   auto store = ResultsStore::Open(path);
   ASSERT_TRUE(store) << store.error().ToString();
