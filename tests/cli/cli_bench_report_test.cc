@@ -66,7 +66,7 @@ TEST_F(CliBenchTest, ImportMergeAndPrintTables) {
             "| InstructFlow | 100% (1/1) | 100% (2/2) | 100% |\n");
   RunResult csv = RunCli("report tables --store " + Store("all.sqlite") + " --format csv");
   ASSERT_EQ(csv.code, 0) << csv.err;
-  EXPECT_THAT(csv.out, HasSubstr("\ntable7,proc3s,pyramid,2,,100,50\n"));
+  EXPECT_THAT(csv.out, HasSubstr("\ntable7,proc3s,pyramid,2,,100,50,clean\n"));
   RunResult json = RunCli("report tables --store " + Store("all.sqlite") + " --format json");
   ASSERT_EQ(json.code, 0) << json.err;
   auto parsed = ParseJson(json.out, "stdout");
