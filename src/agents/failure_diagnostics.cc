@@ -162,9 +162,11 @@ double SupportOverlap(const sim::Scene& scene, const Vec3& c) {
   return std::min(1.0, area / (kBlockSize * kBlockSize));
 }
 
-std::string ComputeDiagnostics(const sim::Scene& scene, const FailureContext& context) {
+std::string ComputeDiagnostics(const sim::Scene* scene, const FailureContext& context) {
   std::string out;
-  for (const FailureExample& ex : context.examples) DescribeExample(scene, ex, out);
+  if (scene != nullptr) {
+    for (const FailureExample& ex : context.examples) DescribeExample(*scene, ex, out);
+  }
   if (context.statistics != nullptr && !context.statistics->parameters.empty()) {
     const auto& st = *context.statistics;
     out += fmt::format(
@@ -182,8 +184,8 @@ std::string ComputeDiagnostics(const sim::Scene& scene, const FailureContext& co
   }
   if (context.kind == FailureKind::kGoalNotMet) {
     out += fmt::format("Goal check: {}\n", context.goal_reason);
-    if (context.final_state != nullptr) {
-      for (const auto& o : scene.objects) {
+    if (context.final_state != nullptr && scene != nullptr) {
+      for (const auto& o : scene->objects) {
         const sim::ObjectState* s = context.final_state->Find(o.name);
         if (s == nullptr) continue;
         if ((s->pose.position - o.pose.position).norm() < 0.005) continue;

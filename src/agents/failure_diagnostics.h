@@ -38,8 +38,10 @@ struct FailureContext {
 // Neighbourhood radius (xy) within which objects count as "near" an action's target.
 inline constexpr double kNearRadius = 0.10;
 
-// Plain text, one finding per line; "none" parts are omitted. Deterministic.
-std::string ComputeDiagnostics(const sim::Scene& scene, const FailureContext& context);
+// Plain text, one finding per line; "none" parts are omitted. Deterministic. `scene` is the
+// tabletop scene the agents saw (null for drawing: only the parameter statistics and the
+// goal reason are described).
+std::string ComputeDiagnostics(const sim::Scene* scene, const FailureContext& context);
 
 // The fraction of a block footprint centred at `xy` that rests on the top faces of the
 // blocks whose top is at `support_z` (±1 cm), in [0, 1] (axis-aligned squares).

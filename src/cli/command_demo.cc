@@ -8,12 +8,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/episode_runner.h"
 #include "cli/scene_source.h"
 #include "core/json.h"
-#include "domains/scene_json.h"
+#include "domains/task_catalog.h"
 
 namespace ifl::cli {
 
@@ -46,13 +47,12 @@ std::vector<std::string> Shipped() {
 int Run() {
   DemoArgs& args = Args();
   if (args.source.task.empty()) args.source.task = "unstack";
-  auto task = args.source.ResolveTask(/*require_task=*/true);
-  if (!task) return Fail(task.error().ToString());
-  auto scene = args.source.Resolve(*task);
-  if (!scene) return Fail(scene.error().ToString());
+  auto entry = domains::LookupEntry(args.source.task);
+  if (!entry) return Fail(entry.error().ToString());
+  const std::string task_name = (*entry)->info.name;
   std::string path = args.transcript;
   if (path.empty()) {
-    const std::string name = fmt::format("{}-seed{}.jsonl", (*task)->name, args.source.seed);
+    const std::string name = fmt::format("{}-seed{}.jsonl", task_name, args.source.seed);
     for (const auto& dir : methods::DataDirectories()) {
       const std::string candidate = dir + "/transcripts/" + name;
       if (std::filesystem::exists(candidate)) {
@@ -64,11 +64,13 @@ int Run() {
       const auto shipped = Shipped();
       return Fail(fmt::format(
           "no shipped transcript for task {} seed {} (looked for transcripts/{} in {}); {}",
-          (*task)->name, args.source.seed, name, fmt::join(methods::DataDirectories(), ", "),
+          task_name, args.source.seed, name, fmt::join(methods::DataDirectories(), ", "),
           shipped.empty() ? std::string("no transcripts are shipped in this build")
                           : fmt::format("shipped: {}", fmt::join(shipped, ", "))));
     }
   }
+  // The recorded options and scene, so the replay sends the same prompts.
+  std::optional<Json> recorded_scene;
   if (std::filesystem::exists(path + ".options.json")) {
     auto text = ReadFile(path + ".options.json");
     if (!text) return Fail(text.error().ToString());
@@ -77,14 +79,15 @@ int Run() {
     if (auto ok = args.episode.FromJson(*j, path + ".options.json"); !ok) {
       return Fail(ok.error().ToString());
     }
-    if (j->contains("scene") && args.source.scene_file.empty()) {
-      auto recorded = domains::SceneFromJson((*j)["scene"], path + ".options.json#/scene");
-      if (!recorded) return Fail(recorded.error().ToString());
-      scene = std::move(*recorded);
-    }
+    if (j->contains("scene") && args.source.scene_file.empty()) recorded_scene = (*j)["scene"];
   }
+  const domains::InstanceOptions instance_options = args.episode.ToInstanceOptions();
+  auto instance = recorded_scene ? (*entry)->load(*recorded_scene, path + ".options.json#/scene",
+                                                  instance_options)
+                                 : args.source.ResolveInstance(instance_options);
+  if (!instance) return Fail(instance.error().ToString());
   fmt::print("Replaying the recorded model transcript {}\n", path);
-  return RunEpisodeCommand(args.episode, **task, args.source.seed, *scene, "replay:" + path,
+  return RunEpisodeCommand(args.episode, **instance, args.source.seed, "replay:" + path,
                            /*no_cache=*/true);
 }
 

@@ -8,7 +8,6 @@
 #include "cli/commands.h"
 #include "cli/episode_runner.h"
 #include "cli/scene_source.h"
-#include "domains/scene_json.h"
 #include "llm/provider_factory.h"
 
 namespace ifl::cli {
@@ -30,27 +29,25 @@ RunArgs& Args() {
 
 int Run() {
   RunArgs& args = Args();
-  auto task = args.source.ResolveTask(/*require_task=*/true);
-  if (!task) return Fail(task.error().ToString());
-  auto scene = args.source.Resolve(*task);
-  if (!scene) return Fail(scene.error().ToString());
+  auto instance = args.source.ResolveInstance(args.episode.ToInstanceOptions());
+  if (!instance) return Fail(instance.error().ToString());
   auto spec = llm::ResolveSpec(args.llm, "");
   if (!spec) return Fail(spec.error().ToString());
   std::string provider_spec = *spec;
   if (!args.record.empty()) {
     provider_spec = fmt::format("record:{}={}", args.record, *spec);
     Json side = args.episode.ToJson();
-    side["task"] = (*task)->name;
+    side["task"] = (*instance)->info().name;
     side["seed"] = args.source.seed;
     side["llm"] = *spec;
     // The scene itself, so a replay does not depend on the scene generator staying the same.
-    side["scene"] = Json::parse(domains::SceneToJson(*scene).dump());
+    side["scene"] = Json::parse((*instance)->SceneJson().dump());
     side["note"] = "options of the run that recorded the transcript beside this file";
     if (auto ok = WriteFileAtomic(args.record + ".options.json", side.dump(2) + "\n"); !ok) {
       return Fail(ok.error().ToString());
     }
   }
-  return RunEpisodeCommand(args.episode, **task, args.source.seed, *scene, provider_spec,
+  return RunEpisodeCommand(args.episode, **instance, args.source.seed, provider_spec,
                            args.no_cache);
 }
 

@@ -22,6 +22,14 @@ void EpisodeArgs::AddOptions(CLI::App& c) {
       ->capture_default_str();
   c.add_option("--out", out_dir, "directory of the episode record")->capture_default_str();
   c.add_flag("--no-record", no_record, "do not write the episode record");
+  c.add_flag("--planar", planar,
+             "drawing: check plans in the planar twin instead of the embodied (UR5e) one");
+  c.add_option("--ycb-dir", ycb_dir,
+               "YCB: build objects from the real meshes under this dataset folder");
+}
+
+domains::InstanceOptions EpisodeArgs::ToInstanceOptions() const {
+  return domains::InstanceOptions{.embodied = !planar, .ycb_mesh_dir = ycb_dir};
 }
 
 Result<methods::MethodOptions> EpisodeArgs::ToMethodOptions() const {
@@ -37,8 +45,8 @@ Result<methods::MethodOptions> EpisodeArgs::ToMethodOptions() const {
 }
 
 Json EpisodeArgs::ToJson() const {
-  return {
-      {"method", method}, {"max_rounds", max_rounds}, {"reasoning", reasoning}, {"budget", budget}};
+  return {{"method", method},       {"max_rounds", max_rounds}, {"reasoning", reasoning},
+          {"budget", budget},       {"planar", planar}};
 }
 
 Status EpisodeArgs::FromJson(const Json& j, std::string_view where) {
@@ -47,14 +55,15 @@ Status EpisodeArgs::FromJson(const Json& j, std::string_view where) {
     max_rounds = j.value("max_rounds", max_rounds);
     reasoning = j.value("reasoning", reasoning);
     budget = j.value("budget", budget);
+    planar = j.value("planar", planar);
   } catch (const Json::exception& e) {
     return MakeError(ErrorCode::kParse, e.what(), std::string(where));
   }
   return {};
 }
 
-int RunEpisodeCommand(const EpisodeArgs& args, const domains::Task& task, std::uint64_t seed,
-                      const sim::Scene& scene, const std::string& provider_spec, bool no_cache) {
+int RunEpisodeCommand(const EpisodeArgs& args, const domains::TaskInstance& instance,
+                      std::uint64_t seed, const std::string& provider_spec, bool no_cache) {
   auto options = args.ToMethodOptions();
   if (!options) return Fail(options.error().ToString());
   auto method = methods::MakeMethod(args.method, *options);
@@ -65,8 +74,8 @@ int RunEpisodeCommand(const EpisodeArgs& args, const domains::Task& task, std::u
   if (!provider) return Fail(provider.error().ToString());
   program::ProgramRuntime runtime;
   methods::TextTrace trace(stdout, args.progress_bar && isatty(fileno(stdout)) != 0);
-  methods::MethodServices services{provider->get(), &runtime, &trace};
-  methods::EpisodeSpec spec{&task, seed, scene, provider_spec};
+  methods::MethodServices services{provider->get(), &runtime, &trace, {}};
+  methods::EpisodeSpec spec{&instance, seed, provider_spec};
   auto outcome = (*method)->RunEpisode(spec, services);
   if (!outcome) return Fail(outcome.error().ToString());
   if (!args.no_record) {

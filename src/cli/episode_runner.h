@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "domains/task_instance.h"
 #include "methods/method_registry.h"
 
 namespace ifl::cli {
@@ -19,17 +20,21 @@ struct EpisodeArgs {
   std::string out_dir = "runs";
   bool no_record = false;
   bool progress_bar = true;
+  bool planar = false;  // drawing: the planar twin instead of the paper's embodied one
+  std::string ycb_dir;  // YCB: real meshes from this dataset folder
 
-  // Adds --method, --max-rounds, --reasoning, --budget, --threads, --out.
+  // Adds --method, --max-rounds, --reasoning, --budget, --threads, --out, --no-record,
+  // --planar, --ycb-dir.
   void AddOptions(CLI::App& command);
   Result<methods::MethodOptions> ToMethodOptions() const;
+  domains::InstanceOptions ToInstanceOptions() const;
   Json ToJson() const;  // the method options, for the transcript's side file
   Status FromJson(const Json& j, std::string_view where);
 };
 
 // Runs one episode with `provider_spec` and prints the trace; returns the exit code
 // (0 success, 1 goal not reached, 2 error).
-int RunEpisodeCommand(const EpisodeArgs& args, const domains::Task& task, std::uint64_t seed,
-                      const sim::Scene& scene, const std::string& provider_spec, bool no_cache);
+int RunEpisodeCommand(const EpisodeArgs& args, const domains::TaskInstance& instance,
+                      std::uint64_t seed, const std::string& provider_spec, bool no_cache);
 
 }  // namespace ifl::cli

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "constraints/parser.h"
+#include "core/json_candidates.h"
 #include "core/json.h"
 
 namespace ifl::constraints {
@@ -31,45 +32,6 @@ bool IsConstraintKey(std::string_view key) {
 bool IsExplanationKey(std::string_view key) {
   const std::string k = NormaliseKey(key);
   return k == "explanation" || k == "diagnosis" || k == "reason" || k == "reasoning";
-}
-
-// Candidate JSON texts: the bodies of ``` fences first, then balanced {...} spans of the text.
-std::vector<std::string_view> JsonCandidates(std::string_view text) {
-  std::vector<std::string_view> out;
-  std::size_t pos = 0;
-  while ((pos = text.find("```", pos)) != std::string_view::npos) {
-    std::size_t body = text.find('\n', pos + 3);
-    if (body == std::string_view::npos) break;
-    ++body;
-    const std::size_t close = text.find("```", body);
-    if (close == std::string_view::npos) break;
-    out.push_back(text.substr(body, close - body));
-    pos = close + 3;
-  }
-  for (std::size_t start = text.find('{'); start != std::string_view::npos;
-       start = text.find('{', start + 1)) {
-    int depth = 0;
-    bool in_string = false;
-    for (std::size_t i = start; i < text.size(); ++i) {
-      const char c = text[i];
-      if (in_string) {
-        if (c == '\\') {
-          ++i;
-        } else if (c == '"') {
-          in_string = false;
-        }
-      } else if (c == '"') {
-        in_string = true;
-      } else if (c == '{') {
-        ++depth;
-      } else if (c == '}' && --depth == 0) {
-        out.push_back(text.substr(start, i - start + 1));
-        start = i;  // continue after this object
-        break;
-      }
-    }
-  }
-  return out;
 }
 
 // Reads the JSON string literal starting at text[pos] == '"', tolerating bad escapes (a model
@@ -191,8 +153,8 @@ Result<ConstraintReply> FromText(std::string text, std::string explanation, bool
 
 Result<ConstraintReply> ParseConstraintReply(std::string_view reply) {
   // 1. JSON objects holding a constraint field.
-  for (std::string_view candidate : JsonCandidates(reply)) {
-    auto json = ParseJson(candidate, "reply");
+  for (const JsonCandidate& candidate : FindJsonCandidates(reply, {.arrays = false})) {
+    auto json = ParseJson(candidate.text, "reply");
     if (json && json->is_object()) {
       std::optional<std::string> constraint_text;
       std::string explanation;
@@ -226,8 +188,8 @@ Result<ConstraintReply> ParseConstraintReply(std::string_view reply) {
       continue;
     }
     // Not valid JSON (e.g. "\in" inside a string): read the fields leniently.
-    if (auto text = LenientField(candidate, IsConstraintKey)) {
-      return FromText(*text, LenientField(candidate, IsExplanationKey).value_or(""), true,
+    if (auto text = LenientField(candidate.text, IsConstraintKey)) {
+      return FromText(*text, LenientField(candidate.text, IsExplanationKey).value_or(""), true,
                       "SymbolicConstraint");
     }
   }

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,7 +18,9 @@
 #include "core/violation.h"
 #include "domains/program_api.h"
 #include "domains/task.h"
+#include "sim/scene.h"
 #include "sim/simulator.h"
+#include "sim/twin.h"
 
 namespace ifl::domains {
 
@@ -51,6 +54,8 @@ struct Outcome {
   int executed_actions = 0;                             // min(plan size, budget.max_env_steps)
   Json final_state;  // blocks: {"objects": [{"name", "pose"}], "held"}; drawing: ToJson
   GoalResult goal;
+  // Tabletop domains: the final world state (for the computed diagnostics); drawing: empty.
+  std::optional<sim::WorldState> world_state;
 };
 
 class TaskInstance {
@@ -65,6 +70,9 @@ class TaskInstance {
   virtual std::string StateText() const = 0;
   // The program API (prelude + domain file) with the observed initial state.
   virtual ProgramApi MakeProgramApi() const = 0;
+  // Tabletop domains (blocks, YCB): the observed scene, for the agents' exact spatial and
+  // density reasoning and the failure diagnostics. Null for drawing.
+  virtual const sim::Scene* ObservedTabletopScene() const { return nullptr; }
   // The true scene as JSON (the scene file format; LoadInstance reads it back).
   virtual OrderedJson SceneJson() const = 0;
   // The observed scene as JSON (equal to SceneJson() without observation noise).

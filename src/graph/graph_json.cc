@@ -5,6 +5,8 @@
 #include <optional>
 #include <vector>
 
+#include "core/json_candidates.h"
+
 namespace ifl::graph {
 namespace {
 
@@ -119,70 +121,6 @@ bool LooksLikeGraph(const Json& json) {
   return false;
 }
 
-struct Candidate {
-  std::size_t offset;  // in the reply
-  std::string_view text;
-};
-
-std::size_t BalancedEnd(std::string_view text, std::size_t start) {
-  std::vector<char> stack;
-  bool in_string = false;
-  for (std::size_t i = start; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\') {
-        ++i;
-      } else if (c == '"') {
-        in_string = false;
-      }
-      continue;
-    }
-    if (c == '"') {
-      in_string = true;
-    } else if (c == '{' || c == '[') {
-      stack.push_back(c == '{' ? '}' : ']');
-    } else if (c == '}' || c == ']') {
-      if (stack.empty() || stack.back() != c) return std::string_view::npos;
-      stack.pop_back();
-      if (stack.empty()) return i + 1;
-    }
-  }
-  return std::string_view::npos;
-}
-
-std::vector<Candidate> Candidates(std::string_view reply) {
-  std::vector<Candidate> fenced;
-  std::vector<std::pair<std::size_t, std::size_t>> fence_spans;
-  for (std::size_t pos = 0; (pos = reply.find("```", pos)) != std::string_view::npos;) {
-    std::size_t body = reply.find('\n', pos + 3);
-    if (body == std::string_view::npos) break;
-    ++body;
-    std::size_t close = reply.find("```", body);
-    const std::size_t end = close == std::string_view::npos ? reply.size() : close;
-    fenced.push_back({body, reply.substr(body, end - body)});
-    fence_spans.emplace_back(pos, end + 3);
-    if (close == std::string_view::npos) break;
-    pos = close + 3;
-  }
-  std::vector<Candidate> out = fenced;
-  for (std::size_t i = 0; i < reply.size(); ++i) {
-    bool in_fence = false;
-    for (const auto& [a, b] : fence_spans) {
-      if (i >= a && i < b) {
-        i = b - 1;
-        in_fence = true;
-        break;
-      }
-    }
-    if (in_fence || (reply[i] != '[' && reply[i] != '{')) continue;
-    const std::size_t end = BalancedEnd(reply, i);
-    if (end == std::string_view::npos) continue;
-    out.push_back({i, reply.substr(i, end - i)});
-    i = end - 1;
-  }
-  return out;
-}
-
 }  // namespace
 
 Json GraphToJson(const InstructionGraph& graph) {
@@ -243,7 +181,7 @@ Result<BuiltGraph> ParseGraphReply(std::string_view reply, const BuildOptions& o
   std::optional<BuiltGraph> best;
   std::optional<Error> graph_error;
   std::optional<Error> syntax_error;
-  for (const Candidate& c : Candidates(reply)) {
+  for (const JsonCandidate& c : FindJsonCandidates(reply)) {
     Json json;
     try {
       json = Json::parse(c.text.begin(), c.text.end(), nullptr, true, /*ignore_comments=*/true);

@@ -5,6 +5,8 @@ ifl_add_module(NAME methods
   SRCS
     plan_check.cc
     episode_record.cc
+    episode_recorder.cc
+    task_inputs.cc
     text_trace.cc
     instructflow_method.cc
     method_registry.cc

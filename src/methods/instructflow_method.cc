@@ -11,13 +11,12 @@
 #include "constraints/printer.h"
 #include "core/check.h"
 #include "constraints/vocabulary.h"
-#include "domains/blocks/belief_text.h"
-#include "domains/blocks/program_api.h"
-#include "domains/scene_json.h"
 #include "graph/graph_diff.h"
 #include "methods/episode_observer.h"
 #include "methods/episode_record.h"
+#include "methods/episode_recorder.h"
 #include "methods/plan_check.h"
+#include "methods/task_inputs.h"
 
 namespace ifl::methods {
 
@@ -45,76 +44,31 @@ Json ConstraintRecord(const agents::InducedConstraint& c) {
 
 Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
                                                       MethodServices& services) {
-  IFL_CHECK(spec.task != nullptr && services.provider != nullptr && services.runtime != nullptr,
-            "RunEpisode needs a task, a provider and a runtime");
-  const domains::Task& task = *spec.task;
-  if (task.domain != "blocks") {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     fmt::format("InstructFlow runs Arrange-Blocks tasks; task {} is in domain {}",
-                                 task.name, task.domain));
-  }
-  const auto episode_start = Clock::now();
+  IFL_CHECK(spec.instance != nullptr && services.provider != nullptr &&
+                services.runtime != nullptr,
+            "RunEpisode needs a task instance, a provider and a runtime");
+  const domains::TaskInstance& instance = *spec.instance;
   EpisodeObserver* observer = services.observer;
   if (observer != nullptr) observer->OnEpisodeStart(spec, Name());
 
-  IFL_ASSIGN_OR_RETURN(auto model, sim::TwinModel::Build(spec.scene, task.twin_options));
-  const domains::ProgramApi api = blocks::MakeProgramApi(spec.scene);
-  agents::TaskInputs inputs;
-  inputs.goal = task.goal;
-  inputs.state_text = blocks::BeliefText(spec.scene);
-  inputs.scene = &spec.scene;
-  IFL_ASSIGN_OR_RETURN(inputs.preamble, agents::SharedPreamble(task.domain, api.python_source));
+  const domains::ProgramApi api = instance.MakeProgramApi();
+  IFL_ASSIGN_OR_RETURN(const agents::TaskInputs inputs, MakeTaskInputs(instance, api));
+  const std::int64_t budget =
+      options_.budget > 0 ? options_.budget : instance.info().budget.paper_samples;
+  EpisodeRecorder recorder(spec, Name(), *services.provider,
+                           {{"max_feedback_rounds", options_.max_feedback_rounds},
+                            {"reasoning", agents::ToString(options_.reasoning)},
+                            {"ccsp_budget", budget},
+                            {"ccsp_threads", options_.threads},
+                            {"temperature", options_.temperature}});
+  agents::AgentContext context = recorder.MakeContext(services.provider, options_.temperature);
 
-  auto accounting = std::make_shared<llm::Accounting>();
-  std::vector<agents::ModelExchange> exchanges;
-  agents::AgentContext context;
-  context.provider = services.provider;
-  context.options.temperature = options_.temperature;
-  context.options.episode = fmt::format("{}/{}/seed{}", Name(), task.name, spec.seed);
-  context.options.accounting = accounting.get();
-  context.log = &exchanges;
-
-  const std::int64_t budget = options_.budget > 0 ? options_.budget : task.budget.paper_samples;
-  Json record;
-  record["schema"] = kEpisodeSchema;
-  record["method"] = Name();
-  record["task"] = task.name;
-  record["domain"] = task.domain;
-  record["seed"] = spec.seed;
-  record["goal"] = task.goal;
-  record["llm"] = spec.llm_spec;
-  record["model"] = services.provider->Model();
-  record["options"] = {{"max_feedback_rounds", options_.max_feedback_rounds},
-                       {"reasoning", agents::ToString(options_.reasoning)},
-                       {"ccsp_budget", budget},
-                       {"ccsp_threads", options_.threads},
-                       {"temperature", options_.temperature}};
-  record["initial_state"] = inputs.state_text;
-  record["scene"] = Json::parse(domains::SceneToJson(spec.scene).dump());
-  record["rounds"] = Json::array();
-
-  EpisodeOutcome outcome;
   auto finish = [&](bool success, std::string status, int rounds, std::string reason) {
-    outcome.success = success;
-    outcome.status = std::move(status);
-    outcome.feedback_rounds = rounds;
-    outcome.reason = std::move(reason);
-    Json ex = Json::array();
-    for (const auto& e : exchanges) ex.push_back(agents::ToJson(e));
-    record["exchanges"] = std::move(ex);
-    record["tokens"] = accounting->ToJson();
-    record["timings"] = {{"total_seconds", Since(episode_start)}};
-    record["result"] = {{"success", outcome.success},
-                        {"status", outcome.status},
-                        {"feedback_rounds", outcome.feedback_rounds},
-                        {"reason", outcome.reason}};
-    outcome.record = std::move(record);
-    if (observer != nullptr) observer->OnResult(outcome);
-    return outcome;
+    return recorder.Finish(success, std::move(status), rounds, std::move(reason), observer);
   };
   auto agent_failure = [&](Json& round_json, int round, const Error& error) {
     round_json["error"] = error.ToString();
-    record["rounds"].push_back(std::move(round_json));
+    recorder.AddRound(std::move(round_json));
     const bool parse = error.code == ErrorCode::kParse;
     return finish(false, parse ? "agent_error" : "llm_error", round, error.ToString());
   };
@@ -180,19 +134,19 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
       };
     }
     t0 = Clock::now();
-    PlanCheck check =
-        CheckProgram(code, task, spec.scene, api, model, *services.runtime, check_options);
+    IFL_ASSIGN_OR_RETURN(PlanCheck check,
+                         CheckProgram(code, instance, *services.runtime, check_options));
     timings["check_seconds"] = Since(t0);
     round_json["check"] = ToJson(check);
     round_json["timings"] = timings;
     if (observer != nullptr) observer->OnCheck(round, check);
     if (check.outcome == CheckOutcome::kSuccess) {
-      record["rounds"].push_back(std::move(round_json));
+      recorder.AddRound(std::move(round_json));
       return finish(true, "success", round,
                     fmt::format("goal met in round {}: {}", round, check.goal->reason));
     }
     if (round >= options_.max_feedback_rounds) {
-      record["rounds"].push_back(std::move(round_json));
+      recorder.AddRound(std::move(round_json));
       return finish(
           false, "failure", round,
           fmt::format("no success within {} feedback round{}; last check: {}",
@@ -206,19 +160,23 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
     failure.statistics = check.ccsp ? &check.ccsp->statistics : nullptr;
     failure.examples = check.examples;
     if (check.goal) failure.goal_reason = check.goal->reason;
-    if (check.execution) failure.final_state = &check.execution->final_state;
-    const std::string diagnostics = agents::ComputeDiagnostics(spec.scene, failure);
+    if (check.execution && check.execution->world_state) {
+      failure.final_state = &*check.execution->world_state;
+    }
+    const std::string diagnostics = agents::ComputeDiagnostics(inputs.scene, failure);
     round_json["diagnostics"] = diagnostics;
+    // What the model reads (Table 4's noisy feedback perturbs it; the record keeps both).
+    const std::string feedback = services.PerturbFeedback(check.feedback, round);
+    if (feedback != check.feedback) round_json["feedback_shown"] = feedback;
     t0 = Clock::now();
-    auto constraint =
-        agents::InduceConstraint(context, inputs, {code, check.feedback, diagnostics});
+    auto constraint = agents::InduceConstraint(context, inputs, {code, feedback, diagnostics});
     timings["constraints_seconds"] = Since(t0);
     round_json["timings"] = timings;
     if (!constraint) return agent_failure(round_json, round, constraint.error());
     round_json["constraint"] = ConstraintRecord(*constraint);
     constraint_text = constraint->ForPlanner();
     if (observer != nullptr) observer->OnConstraint(round, *constraint);
-    record["rounds"].push_back(std::move(round_json));
+    recorder.AddRound(std::move(round_json));
   }
 }
 

@@ -48,7 +48,7 @@ double Since(Clock::time_point t0) {
 // Draws fresh samples (their own stream) until each of the top violation modes has one
 // failing plan that shows it, or the attempts run out.
 std::vector<agents::FailureExample> FindExamples(program::Grounder& grounder,
-                                                 const std::shared_ptr<const sim::TwinModel>& model,
+                                                 const domains::TaskInstance& instance,
                                                  const ccsp::CcspResult& result,
                                                  const PlanCheckOptions& options) {
   std::vector<std::string> wanted;
@@ -61,14 +61,14 @@ std::vector<agents::FailureExample> FindExamples(program::Grounder& grounder,
   std::vector<bool> have(wanted.size(), false);
   std::size_t missing = wanted.size();
   if (missing == 0) return {};
-  sim::Twin twin(model);
+  std::unique_ptr<sim::PlanSimulator> simulator = instance.MakeSimulator();
   Rng rng = Rng::Derive({options.episode_seed, options.round, 0x6578616d706c65 /* "example" */});
   constexpr int kAttempts = 64;
   for (int i = 0; i < kAttempts && missing > 0; ++i) {
     program::ParameterVector values = ccsp::DrawParameters(grounder.domain(), rng);
     auto plan = grounder.Ground(values, std::uint64_t(i));
     if (!plan) continue;
-    ccsp::SampleOutcome outcome = ccsp::EvaluatePlan(twin, *plan, true);
+    ccsp::SampleOutcome outcome = ccsp::EvaluatePlan(*simulator, *plan, true);
     if (outcome.failing_step < 0 || outcome.violations.empty()) continue;
     const std::string text = ccsp::ViolationModeText(outcome.failing_step, outcome.failing_action,
                                                      outcome.violations.front().message);
@@ -96,12 +96,11 @@ std::string PlanText(const Plan& plan) {
 
 }  // namespace
 
-PlanCheck CheckProgram(std::string_view code, const domains::Task& task, const sim::Scene& scene,
-                       const domains::ProgramApi& api,
-                       const std::shared_ptr<const sim::TwinModel>& model,
-                       program::ProgramRuntime& runtime, const PlanCheckOptions& options) {
+Result<PlanCheck> CheckProgram(std::string_view code, const domains::TaskInstance& instance,
+                               program::ProgramRuntime& runtime, const PlanCheckOptions& options) {
   PlanCheck check;
   const int threads = std::max(1, options.threads);
+  const domains::ProgramApi api = instance.MakeProgramApi();
 
   // Load one program per CCSP worker; the first load's error is the program's error.
   auto t0 = Clock::now();
@@ -109,6 +108,9 @@ PlanCheck CheckProgram(std::string_view code, const domains::Task& task, const s
   for (int i = 0; i < threads; ++i) {
     auto loaded = runtime.LoadCode(std::string(code), api);
     if (!loaded) {
+      if (loaded.error().kind == program::ProgramErrorKind::kInternal) {
+        return std::unexpected(loaded.error().ToError().WithContext("sandbox worker"));
+      }
       check.load_seconds = Since(t0);
       check.outcome = CheckOutcome::kProgramError;
       check.program_error = loaded.error();
@@ -126,7 +128,7 @@ PlanCheck CheckProgram(std::string_view code, const domains::Task& task, const s
   if (auto loaded = runtime.LoadCode(std::string(code), api)) probe = std::move(*loaded);
 
   ccsp::CcspProblem problem;
-  problem.make_simulator = [model] { return std::make_unique<sim::Twin>(model); };
+  problem.make_simulator = [&instance] { return instance.MakeSimulator(); };
   problem.make_grounder = [programs]() -> std::unique_ptr<program::Grounder> {
     IFL_CHECK(!programs->empty(), "more CCSP workers than loaded programs");
     auto p = std::move(programs->front());
@@ -134,7 +136,7 @@ PlanCheck CheckProgram(std::string_view code, const domains::Task& task, const s
     return p;
   };
   ccsp::CcspOptions copt;
-  copt.strategy = ccsp::StrategyKind::kRejection;
+  copt.strategy = options.strategy;
   copt.budget = options.budget;
   copt.threads = threads;
   copt.episode_seed = options.episode_seed;
@@ -161,22 +163,31 @@ PlanCheck CheckProgram(std::string_view code, const domains::Task& task, const s
         "The sampler tried {} parameter combinations from gen_domain; none gave a plan that "
         "passes the simulation checks. The most frequent failures:\n{}",
         result.samples_used, result.Feedback());
-    if (probe) check.examples = FindExamples(*probe, model, result, options);
+    if (probe) check.examples = FindExamples(*probe, instance, result, options);
     return check;
   }
+  IFL_TRY(ExecuteAndJudge(result.plan, instance, options,
+                          fmt::format("sample {}", result.solution_index.value_or(0)), check));
+  return check;
+}
 
-  // Execution with full physics, then the goal check.
-  check.executed_plan = result.plan;
-  const auto cap = std::size_t(std::max(0, task.budget.max_env_steps));
+Status ExecuteAndJudge(const Plan& plan, const domains::TaskInstance& instance,
+                       const PlanCheckOptions& options, std::string_view solution_text,
+                       PlanCheck& check) {
+  check.executed_plan = plan;
+  const auto cap = std::size_t(std::max(0, instance.info().budget.max_env_steps));
   if (check.executed_plan.size() > cap) {
     check.executed_plan.resize(cap);
     check.truncated = true;
   }
-  t0 = Clock::now();
-  Rng rng = Rng::Derive({options.episode_seed, options.round, 0x65786563 /* "exec" */});
-  check.execution = sim::Execute(*model, check.executed_plan, sim::ExecutionOptions{}, rng);
+  const auto t0 = Clock::now();
+  domains::ExecutionRequest request;
+  request.seed = Rng::Derive({options.episode_seed, options.round}).NextU64();
+  auto executed = instance.Execute(check.executed_plan, request);
   check.execute_seconds = Since(t0);
-  check.goal = task.check(scene, check.execution->final_state);
+  if (!executed) return std::unexpected(executed.error().WithContext("executing the found plan"));
+  check.execution = std::move(*executed);
+  check.goal = check.execution->goal;
   std::string violations;
   int first_step = -1;
   for (std::size_t i = 0; i < check.execution->step_violations.size(); ++i) {
@@ -188,12 +199,12 @@ PlanCheck CheckProgram(std::string_view code, const domains::Task& task, const s
   }
   if (check.goal->met && violations.empty()) {
     check.outcome = CheckOutcome::kSuccess;
-    return check;
+    check.feedback.clear();
+    return {};
   }
   check.outcome = CheckOutcome::kGoalNotMet;
-  check.feedback =
-      fmt::format("A plan passed the simulation checks (sample {}) and was executed:\n{}",
-                  result.solution_index.value_or(0), PlanText(check.executed_plan));
+  check.feedback = fmt::format("A plan passed the simulation checks ({}) and was executed:\n{}",
+                               solution_text, PlanText(check.executed_plan));
   if (check.truncated) {
     check.feedback +=
         fmt::format("Only the first {} actions were executed (the task's limit).\n", cap);
@@ -205,7 +216,7 @@ PlanCheck CheckProgram(std::string_view code, const domains::Task& task, const s
     check.examples.push_back({check.executed_plan, first_step,
                               check.execution->step_violations[std::size_t(first_step)]});
   }
-  return check;
+  return {};
 }
 
 Json ToJson(const program::ProgramError& e) {
@@ -230,15 +241,10 @@ Json ToJson(const PlanCheck& c) {
       for (const auto& v : vs) step.push_back(ifl::ToJson(v));
       steps.push_back(std::move(step));
     }
-    Json objects = Json::array();
-    for (const auto& o : c.execution->final_state.objects) {
-      const auto& p = o.pose.position;
-      objects.push_back({{"name", o.name}, {"position", {p.x(), p.y(), p.z()}}});
-    }
     j["execution"] = {{"plan", ifl::ToJson(c.executed_plan)},
                       {"truncated", c.truncated},
                       {"step_violations", steps},
-                      {"final_state", objects}};
+                      {"final_state", c.execution->final_state}};
   } else {
     j["execution"] = nullptr;
   }

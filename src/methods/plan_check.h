@@ -1,7 +1,8 @@
-// Checking one program against a task, shared by every method: load it in the sandbox, run
-// CCSP over its domain in the twin, execute the feasible plan with full physics and run the
-// task's goal check. On failure it also finds representative failing samples for the
-// diagnostics and builds the model-facing feedback text.
+// Checking one program against a task instance of any domain, shared by every method: load it
+// in the sandbox, run CCSP over its domain in the instance's simulators, execute the feasible
+// plan (blocks/YCB: full physics; drawing: the canvas) and run the task's goal check. On
+// failure it also finds representative failing samples for the diagnostics and builds the
+// model-facing feedback text.
 #pragma once
 
 #include <cstdint>
@@ -15,10 +16,8 @@
 #include "ccsp/ccsp_options.h"
 #include "ccsp/ccsp_result.h"
 #include "core/error.h"
-#include "domains/program_api.h"
-#include "domains/task.h"
+#include "domains/task_instance.h"
 #include "program/python_program.h"
-#include "sim/twin.h"
 
 namespace ifl::methods {
 
@@ -29,6 +28,7 @@ struct PlanCheckOptions {
   std::uint64_t episode_seed = 0;
   std::uint64_t round = 0;
   int examples = 2;  // representative failing samples to look for (one per top mode)
+  ccsp::StrategyKind strategy = ccsp::StrategyKind::kRejection;
   std::function<void(const ccsp::CcspProgress&)> on_progress;
 };
 
@@ -39,7 +39,7 @@ struct PlanCheck {
   CheckOutcome outcome = CheckOutcome::kProgramError;
   std::optional<program::ProgramError> program_error;  // load-time error
   std::optional<ccsp::CcspResult> ccsp;
-  std::optional<sim::ExecutionResult> execution;
+  std::optional<domains::Outcome> execution;
   std::optional<domains::GoalResult> goal;
   Plan executed_plan;      // the feasible plan, cut at the task's max_env_steps
   bool truncated = false;  // the plan was longer than max_env_steps
@@ -51,11 +51,20 @@ struct PlanCheck {
   agents::FailureKind failure_kind() const;
 };
 
-// `api` is the domain's program API for `scene` (e.g. blocks::MakeProgramApi(scene)).
-PlanCheck CheckProgram(std::string_view code, const domains::Task& task, const sim::Scene& scene,
-                       const domains::ProgramApi& api,
-                       const std::shared_ptr<const sim::TwinModel>& model,
-                       program::ProgramRuntime& runtime, const PlanCheckOptions& options);
+// The program sees instance.MakeProgramApi() (the observed state). An Error is an
+// infrastructure failure (a sandbox worker that could not start), never the program's fault:
+// methods return it from RunEpisode instead of feeding it back.
+Result<PlanCheck> CheckProgram(std::string_view code, const domains::TaskInstance& instance,
+                               program::ProgramRuntime& runtime, const PlanCheckOptions& options);
+
+// Executes a found plan on the instance's true scene and judges the goal, filling
+// check.executed_plan/truncated/execution/goal/outcome/feedback/examples (the part of
+// CheckProgram after CCSP; methods that write grounded plans use it directly after their own
+// simulation check). `solution_text` names where the plan came from in the feedback
+// ("sample 12", "your action list").
+Status ExecuteAndJudge(const Plan& plan, const domains::TaskInstance& instance,
+                       const PlanCheckOptions& options, std::string_view solution_text,
+                       PlanCheck& check);
 
 Json ToJson(const PlanCheck& check);
 Json ToJson(const program::ProgramError& error);

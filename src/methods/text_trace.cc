@@ -32,8 +32,8 @@ std::string Indent(std::string_view text, std::string_view prefix) {
 }  // namespace
 
 void TextTrace::OnEpisodeStart(const EpisodeSpec& spec, std::string_view method) {
-  fmt::print(out_, "== {} on {} (seed {}), model {}\nGoal: {}\n", method, spec.task->name,
-             spec.seed, spec.llm_spec, spec.task->goal);
+  fmt::print(out_, "== {} on {} (seed {}), model {}\nGoal: {}\n", method,
+             spec.instance->info().name, spec.seed, spec.llm_spec, spec.instance->info().goal);
 }
 
 void TextTrace::OnRoundStart(int round) {

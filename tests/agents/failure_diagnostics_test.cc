@@ -47,7 +47,7 @@ TEST(FailureDiagnostics, CollisionNamesTargetStackAndNeighbours) {
               {"object_5", "gripper finger"},
               {{"penetration", 0.003}}};
   c.examples.push_back({{Action{"pick", {0.1, -0.5, 0.02}}}, 0, {v}});
-  const std::string d = ComputeDiagnostics(s, c);
+  const std::string d = ComputeDiagnostics(&s, c);
   EXPECT_THAT(d, HasSubstr("Failing step 0: pick"));
   EXPECT_THAT(d, HasSubstr("object_5 (initially at [0.100, -0.500, 0.060]) is 0.000 m from the "
                            "target point in xy, +0.040 m in z"));
@@ -80,7 +80,7 @@ TEST(FailureDiagnostics, InstabilityAndParameterRanges) {
   p.by_mode.emplace_back("Step 1, Action place, Violation: Unstable placement", mode);
   st.parameters.push_back(p);
   c.statistics = &st;
-  const std::string d = ComputeDiagnostics(s, c);
+  const std::string d = ComputeDiagnostics(&s, c);
   EXPECT_THAT(d, HasSubstr("drifted 0.070 m after release (threshold 0.040)"));
   EXPECT_THAT(
       d, HasSubstr("footprint overlap with the blocks below the place point: 75%"));  // 0.25 + 0.5

@@ -1,3 +1,3 @@
 ifl_add_test(NAME core_test
-  SRCS rng_test.cc pose_test.cc json_test.cc action_test.cc error_test.cc
+  SRCS rng_test.cc pose_test.cc json_test.cc json_candidates_test.cc action_test.cc error_test.cc
   DEPS ifl::core)

@@ -3,12 +3,14 @@
 // collision -> constraint -> revision with reasoning nodes -> repaired program that succeeds;
 // a program error -> traceback feedback; a malformed graph -> a re-ask; the feedback budget;
 // and a complete episode record.
+#include <fmt/core.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 
+#include "domains/blocks/blocks_instance.h"
 #include "domains/task_registry.h"
 #include "llm/accounting.h"
 #include "llm/record_provider.h"
@@ -21,6 +23,7 @@ namespace ifl::methods {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 using sim::Rgba;
 
@@ -39,6 +42,13 @@ sim::Scene StackedScene(bool covered) {
   add("object_7", sim::ObjectKind::kBowl, "green", {0, 1, 0, 1}, -0.15, -0.6, 0.03);
   add("object_8", sim::ObjectKind::kBlock, "red", {1, 0, 0, 1}, -0.1, -0.35, 0.02);
   return scene;
+}
+
+std::unique_ptr<domains::TaskInstance> StackedInstance(bool covered) {
+  auto instance =
+      blocks::MakeTabletopInstance(*domains::FindTask("unstack"), StackedScene(covered), 7);
+  EXPECT_TRUE(instance) << instance.error().ToString();
+  return std::move(*instance);
 }
 
 struct Episode {
@@ -64,8 +74,9 @@ Result<EpisodeOutcome> RunWith(llm::Provider& provider, bool covered, int max_ro
   options.max_feedback_rounds = max_rounds;
   options.budget = 40;
   InstructFlowMethod method(options);
-  EpisodeSpec spec{domains::FindTask("unstack"), 7, StackedScene(covered), provider.Describe()};
-  MethodServices services{&provider, &Runtime(), nullptr};
+  const auto instance = StackedInstance(covered);
+  EpisodeSpec spec{instance.get(), 7, provider.Describe()};
+  MethodServices services{&provider, &Runtime(), nullptr, {}};
   return method.RunEpisode(spec, services);
 }
 
@@ -83,8 +94,9 @@ Episode RunFixture(const std::string& fixture, bool covered, int max_rounds = 5,
   options.max_feedback_rounds = max_rounds;
   options.budget = 40;
   InstructFlowMethod method(options);
-  EpisodeSpec spec{domains::FindTask("unstack"), 7, StackedScene(covered), "fixture:" + fixture};
-  MethodServices services{&provider, &runtime, nullptr};
+  const auto instance = StackedInstance(covered);
+  EpisodeSpec spec{instance.get(), 7, "fixture:" + fixture};
+  MethodServices services{&provider, &runtime, nullptr, {}};
   auto outcome = method.RunEpisode(spec, services);
   EXPECT_TRUE(outcome) << outcome.error().ToString();
   EXPECT_TRUE(MissingRecordFields(outcome->record).empty())
@@ -181,6 +193,59 @@ TEST(InstructFlowLoop, FeedbackBudgetIsRespected) {
                                       "constraints", "planner", "codegen"}));
   EXPECT_FALSE(e.outcome.record["rounds"][2].contains("constraint"));
   EXPECT_THAT(e.outcome.reason, HasSubstr("2 feedback rounds"));
+}
+
+// Table 4's noisy feedback: the perturbation reaches the constraint generator's prompt and
+// the record keeps both texts.
+TEST(InstructFlowLoop, PerturbedFeedbackIsWhatTheModelReads) {
+  auto loaded = testing::ScriptedProvider::Load(
+      testing::FixturePath("collision_repair.fixture.jsonl"));
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  testing::ScriptedProvider provider(std::move(*loaded));
+  InstructFlowOptions options;
+  options.budget = 40;
+  InstructFlowMethod method(options);
+  const auto instance = StackedInstance(/*covered=*/true);
+  EpisodeSpec spec{instance.get(), 7, "fixture:collision_repair"};
+  int calls = 0;
+  MethodServices services{&provider, &Runtime(), nullptr,
+                          [&calls](std::string_view feedback, int round) {
+                            ++calls;
+                            return fmt::format("PERTURBED(round {}) {}", round, feedback);
+                          }};
+  auto outcome = method.RunEpisode(spec, services);
+  ASSERT_TRUE(outcome) << outcome.error().ToString();
+  EXPECT_EQ(calls, outcome->feedback_rounds);  // once per failing round
+  bool seen = false;
+  for (const auto& call : provider.calls()) {
+    if (call.role != "constraints") continue;
+    for (const auto& m : call.messages) seen |= m.text.find("PERTURBED(round 0)") != std::string::npos;
+  }
+  EXPECT_TRUE(seen) << "the constraint generator never read the perturbed feedback";
+  const Json& r0 = outcome->record["rounds"][0];
+  EXPECT_THAT(r0["feedback_shown"].get<std::string>(), HasSubstr("PERTURBED(round 0)"));
+  EXPECT_THAT(r0["check"]["feedback"].get<std::string>(), Not(HasSubstr("PERTURBED")));
+}
+
+// A sandbox worker that cannot start is infrastructure, not the program's fault: the episode
+// returns an error instead of feeding it back, and no constraint call is made.
+TEST(InstructFlowLoop, WorkerStartFailureIsAnErrorNotFeedback) {
+  auto loaded =
+      testing::ScriptedProvider::Load(testing::FixturePath("success_round0.fixture.jsonl"));
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  testing::ScriptedProvider provider(std::move(*loaded));
+  program::RuntimeOptions broken = TestRuntimeOptions();
+  broken.worker = "/nonexistent/instructflow-worker";
+  broken.start = program::WorkerStart::kExec;
+  program::ProgramRuntime runtime(broken);
+  InstructFlowMethod method(InstructFlowOptions{.budget = 40});
+  const auto instance = StackedInstance(/*covered=*/false);
+  EpisodeSpec spec{instance.get(), 7, "fixture:success_round0"};
+  MethodServices services{&provider, &runtime, nullptr, {}};
+  auto outcome = method.RunEpisode(spec, services);
+  ASSERT_FALSE(outcome) << "expected an infrastructure error, got status " << outcome->status;
+  EXPECT_THAT(outcome.error().ToString(), HasSubstr("sandbox worker"));
+  EXPECT_EQ(Roles(provider), (std::vector<std::string>{"planner", "codegen"}));
 }
 
 TEST(InstructFlowLoop, RecordHasTheDocumentedFields) {

@@ -38,6 +38,7 @@ class TabletopInstance final : public domains::TaskInstance {
 
   std::string StateText() const override { return BeliefText(observed_); }
   domains::ProgramApi MakeProgramApi() const override { return blocks::MakeProgramApi(observed_); }
+  const sim::Scene* ObservedTabletopScene() const override { return &observed_; }
   OrderedJson SceneJson() const override { return domains::SceneToJson(truth_); }
   OrderedJson ObservedSceneJson() const override { return domains::SceneToJson(observed_); }
 
@@ -65,6 +66,7 @@ class TabletopInstance final : public domains::TaskInstance {
     out.executed_actions = int(run_plan.size());
     out.final_state = WorldStateToJson(run.final_state);
     out.goal = task_->check(truth_, run.final_state);
+    out.world_state = run.final_state;
     return out;
   }
 
