@@ -2,24 +2,44 @@
 
 #include <fmt/core.h>
 
-#include "domains/blocks/program_api.h"
+#include "core/check.h"
+#include "domains/task_catalog.h"
 
 namespace ifl::ccsp {
 
-Result<std::unique_ptr<TaskProblem>> TaskProblem::Create(const domains::Task& task,
-                                                         std::uint64_t seed, std::string_view reply,
+Result<std::unique_ptr<TaskProblem>> TaskProblem::Create(const domains::TaskInstance& instance,
+                                                         std::string_view reply,
                                                          program::RuntimeOptions runtime) {
-  if (task.domain != "blocks") {
-    return MakeError(
-        ErrorCode::kInvalidArgument,
-        fmt::format("task {}: domain {} has no program API for CCSP yet", task.name, task.domain));
-  }
+  // A non-owning shared_ptr: the caller keeps the instance alive.
+  return Load(std::shared_ptr<const domains::TaskInstance>(
+                  std::shared_ptr<const domains::TaskInstance>(), &instance),
+              reply, std::move(runtime));
+}
+
+Result<std::unique_ptr<TaskProblem>> TaskProblem::Create(
+    std::unique_ptr<const domains::TaskInstance> instance, std::string_view reply,
+    program::RuntimeOptions runtime) {
+  IFL_CHECK(instance != nullptr, "TaskProblem::Create: null instance");
+  return Load(std::shared_ptr<const domains::TaskInstance>(std::move(instance)), reply,
+              std::move(runtime));
+}
+
+Result<std::unique_ptr<TaskProblem>> TaskProblem::ForTask(std::string_view task, std::uint64_t seed,
+                                                          std::string_view reply,
+                                                          const domains::InstanceOptions& options,
+                                                          program::RuntimeOptions runtime) {
+  IFL_ASSIGN_OR_RETURN(std::unique_ptr<domains::TaskInstance> instance,
+                       domains::MakeInstance(task, seed, options));
+  return Create(std::unique_ptr<const domains::TaskInstance>(std::move(instance)), reply,
+                std::move(runtime));
+}
+
+Result<std::unique_ptr<TaskProblem>> TaskProblem::Load(
+    std::shared_ptr<const domains::TaskInstance> instance, std::string_view reply,
+    program::RuntimeOptions runtime) {
   std::unique_ptr<TaskProblem> p(new TaskProblem());
-  p->task_ = &task;
-  p->seed_ = seed;
-  IFL_ASSIGN_OR_RETURN(p->scene_, task.SceneForSeed(seed));
-  IFL_ASSIGN_OR_RETURN(p->model_, sim::TwinModel::Build(p->scene_, task.twin_options));
-  p->api_ = blocks::MakeProgramApi(p->scene_);
+  p->instance_ = std::move(instance);
+  p->api_ = p->instance_->MakeProgramApi();
   p->runtime_ = std::make_unique<program::ProgramRuntime>(std::move(runtime));
   // A model reply has fenced code; a .py file is bare Python.
   auto loaded = reply.find("```") != std::string_view::npos
@@ -35,7 +55,7 @@ Result<std::unique_ptr<TaskProblem>> TaskProblem::Create(const domains::Task& ta
 CcspProblem TaskProblem::Problem() {
   CcspProblem problem;
   problem.make_simulator = [this]() -> std::unique_ptr<sim::PlanSimulator> {
-    return std::make_unique<sim::Twin>(model_);
+    return instance_->MakeSimulator();
   };
   problem.make_grounder = [this]() -> std::unique_ptr<program::Grounder> {
     if (first_) return std::move(first_);
@@ -49,13 +69,10 @@ CcspProblem TaskProblem::Problem() {
   return problem;
 }
 
-TaskProblem::Execution TaskProblem::Execute(const Plan& plan, double noise) const {
-  Execution e;
-  Rng rng = Rng::Derive({seed_, 0x65786563 /* "exec" */});
-  e.run = sim::Execute(*model_, plan, sim::ExecutionOptions{.place_noise_stddev = noise}, rng);
-  for (const auto& step : e.run.step_violations) e.violations += int(step.size());
-  e.goal = task_->check(scene_, e.run.final_state);
-  return e;
+int ViolationCount(const domains::Outcome& outcome) {
+  int n = 0;
+  for (const auto& step : outcome.step_violations) n += int(step.size());
+  return n;
 }
 
 }  // namespace ifl::ccsp

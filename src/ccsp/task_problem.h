@@ -1,7 +1,9 @@
-// A CCSP problem on a registered task: the task's scene for a seed, one immutable twin model
-// shared by every thread, and a model-written program loaded into the sandboxed runtime (one
-// PythonProgram worker per thread). This is what `instructflow solve` and the integration
-// tests run; the plain CcspProblem stays domain-agnostic.
+// A CCSP problem on a task instance of any domain (domains/task_instance.h): the instance's
+// program API with its observed state, a model-written program loaded into the sandboxed
+// runtime (one PythonProgram worker per thread), the instance's simulators of the true scene
+// (one per thread), and execution of a found plan with the task's goal check. This is what
+// `instructflow solve`, the benchmark and the integration tests run; the plain CcspProblem
+// stays domain-agnostic.
 #pragma once
 
 #include <cstdint>
@@ -11,52 +13,66 @@
 
 #include "ccsp/ccsp_solver.h"
 #include "domains/program_api.h"
-#include "domains/task.h"
+#include "domains/task_instance.h"
 #include "program/python_program.h"
-#include "sim/scene.h"
-#include "sim/twin.h"
 
 namespace ifl::ccsp {
 
 class TaskProblem {
  public:
-  // Generates the task's scene for `seed`, builds its twin model and loads `reply` (a model
-  // reply with fenced code, extracted as the protocol does; text without a ``` fence is taken
-  // as bare Python, e.g. a .py file). Errors: a domain without a program API, a scene
-  // or twin that cannot be built, and any load error of the program (syntax, a bad domain,
-  // ...), whose message is the runtime's located diagnostic.
-  static Result<std::unique_ptr<TaskProblem>> Create(const domains::Task& task, std::uint64_t seed,
+  // Loads `reply` against instance.MakeProgramApi(). A model reply has fenced code,
+  // extracted as the protocol does; text without a ``` fence is taken as bare Python (a .py
+  // file). Errors: any load error of the program (syntax, a bad domain, ...), whose message
+  // is the runtime's located diagnostic. This overload borrows `instance`, which must
+  // outlive the problem (an episode's instance, the methods' EpisodeSpec::instance).
+  static Result<std::unique_ptr<TaskProblem>> Create(const domains::TaskInstance& instance,
                                                      std::string_view reply,
                                                      program::RuntimeOptions runtime = {});
+  // The same, owning the instance.
+  static Result<std::unique_ptr<TaskProblem>> Create(
+      std::unique_ptr<const domains::TaskInstance> instance, std::string_view reply,
+      program::RuntimeOptions runtime = {});
+  // The catalog task `task` for `seed` (domains::MakeInstance with `options`, e.g. the
+  // embodied drawing twin), owned by the problem. Errors also: an unknown task (the message
+  // lists the valid ones) and a scene or twin that cannot be built.
+  static Result<std::unique_ptr<TaskProblem>> ForTask(std::string_view task, std::uint64_t seed,
+                                                      std::string_view reply,
+                                                      const domains::InstanceOptions& options = {},
+                                                      program::RuntimeOptions runtime = {});
 
-  // Factories for SolveCcsp: a Twin on the shared model per call, and a PythonProgram per
+  // Factories for SolveCcsp: instance().MakeSimulator() per call, and a PythonProgram per
   // call (the first call hands out the program loaded by Create). A later load that fails
-  // returns null, which SolveCcsp reports; load_error() then holds the reason.
+  // returns null, which SolveCcsp reports; load_error() then holds the reason. The problem
+  // must outlive the returned CcspProblem.
   CcspProblem Problem();
 
-  const domains::Task& task() const { return *task_; }
-  const sim::Scene& scene() const { return scene_; }
-  const std::shared_ptr<const sim::TwinModel>& twin_model() const { return model_; }
+  const domains::TaskInstance& instance() const { return *instance_; }
+  const domains::TaskInfo& info() const { return instance_->info(); }
+  // The task's paper budget (1000 samples; 10000 for drawing), the default of `solve`.
+  std::int64_t DefaultBudget() const { return info().budget.paper_samples; }
+  const domains::ProgramApi& api() const { return api_; }
   const program::ParameterDomain& domain() const { return domain_; }
   const std::string& code() const { return code_; }
   const std::string& load_error() const { return load_error_; }
 
-  // The paper's "real" run of a found plan: full-physics execution (sim::Execute) with the
-  // task's goal check on the final state. `noise` is the std. dev. (m) on place x, y.
-  struct Execution {
-    sim::ExecutionResult run;
-    domains::GoalResult goal;
-    int violations = 0;
-  };
-  Execution Execute(const Plan& plan, double noise = 0.0) const;
+  // The paper's "real" run of a found plan: instance().Execute (blocks: full physics with
+  // seeded place noise; drawing: the lines replayed on the canvas) and the goal check.
+  Result<domains::Outcome> Execute(const Plan& plan,
+                                   const domains::ExecutionRequest& request) const {
+    return instance_->Execute(plan, request);
+  }
+  // With no noise and the instance's seed as the noise stream's seed.
+  Result<domains::Outcome> Execute(const Plan& plan) const {
+    return Execute(plan, domains::ExecutionRequest{.seed = instance_->seed()});
+  }
 
  private:
   TaskProblem() = default;
+  static Result<std::unique_ptr<TaskProblem>> Load(
+      std::shared_ptr<const domains::TaskInstance> instance, std::string_view reply,
+      program::RuntimeOptions runtime);
 
-  const domains::Task* task_ = nullptr;
-  std::uint64_t seed_ = 0;
-  sim::Scene scene_;
-  std::shared_ptr<const sim::TwinModel> model_;
+  std::shared_ptr<const domains::TaskInstance> instance_;  // owning or not (see Create)
   domains::ProgramApi api_;
   std::unique_ptr<program::ProgramRuntime> runtime_;
   std::unique_ptr<program::PythonProgram> first_;
@@ -64,5 +80,8 @@ class TaskProblem {
   std::string code_;
   std::string load_error_;
 };
+
+// The total number of violations over the executed steps of `outcome`.
+int ViolationCount(const domains::Outcome& outcome);
 
 }  // namespace ifl::ccsp

@@ -1,11 +1,15 @@
 // `instructflow solve`: runs CCSP for a plan program (a model reply or a .py file) on a
-// task's scene, with a progress bar on stderr, prints the feasible plan or the feedback and
-// ranked modes, then executes the plan with full physics and prints the goal check.
+// task's scene (any domain of the catalog), with a progress bar on stderr, prints the feasible
+// plan or the feedback and ranked modes, then executes the plan (blocks: full physics;
+// drawing: the lines replayed on the canvas) and prints the goal check.
 //   instructflow solve --task unstack --seed 0 --program prog.py [--threads N] [--budget B]
-//                      [--top-k K] [--json]
+//                      [--top-k K] [--batch G] [--json] [--quiet] [--noise S]
+//   instructflow solve --task star --seed 1 --program star.py [--embodied]
+//   instructflow solve --task star --scene scene.json --program star.py
 // Exit code: 0 when a plan is found and execution meets the goal, 1 when CCSP finds no plan
 // or the goal is not met, 2 on bad input (unknown task, unreadable or invalid program).
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -15,7 +19,7 @@
 #include "ccsp/task_problem.h"
 #include "cli/commands.h"
 #include "core/json.h"
-#include "domains/task_registry.h"
+#include "domains/task_catalog.h"
 
 namespace ifl::cli {
 
@@ -24,13 +28,17 @@ namespace {
 struct SolveArgs {
   std::string task;
   std::uint64_t seed = 0;
+  std::string scene_file;
   std::string program;
   int threads = 1;
   std::int64_t budget = 0;  // 0: the paper's budget of the task
   int top_k = 2;
-  int batch = 1;
+  int batch = 8;  // the methods' default (methods/plan_check.h); results do not depend on it
   bool json = false;
   bool quiet = false;
+  bool embodied = false;
+  std::string ycb_dir;
+  double noise = 0.0;
 };
 
 SolveArgs& Args() {
@@ -71,12 +79,18 @@ std::string ParamText(const ActionParam& v) {
 
 int Run() {
   const SolveArgs& args = Args();
-  auto task = domains::LookupTask(args.task);
-  if (!task) return Fail(task.error().ToString());
+  if (args.threads < 1) return Fail(fmt::format("--threads must be >= 1, got {}", args.threads));
+  if (args.noise < 0) return Fail(fmt::format("--noise must be >= 0, got {}", args.noise));
+  const domains::InstanceOptions instance_options{.embodied = args.embodied,
+                                                  .ycb_mesh_dir = args.ycb_dir};
+  auto instance = args.scene_file.empty()
+                      ? domains::MakeInstance(args.task, args.seed, instance_options)
+                      : domains::LoadInstance(args.task, args.scene_file, instance_options);
+  if (!instance) return Fail(instance.error().ToString());
   auto text = ReadFile(args.program);
   if (!text) return Fail(text.error().ToString());
-  if (args.threads < 1) return Fail(fmt::format("--threads must be >= 1, got {}", args.threads));
-  auto problem = ccsp::TaskProblem::Create(**task, args.seed, *text);
+  auto problem = ccsp::TaskProblem::Create(
+      std::unique_ptr<const domains::TaskInstance>(std::move(*instance)), *text);
   if (!problem) {
     std::string msg = problem.error().ToString();
     for (char& c : msg) {
@@ -85,9 +99,10 @@ int Run() {
     return Fail(fmt::format("{}: {}", args.program, msg));
   }
   ccsp::TaskProblem& p = **problem;
+  const domains::TaskInfo& info = p.info();
 
   ccsp::CcspOptions options;
-  options.budget = args.budget > 0 ? args.budget : (*task)->budget.paper_samples;
+  options.budget = args.budget > 0 ? args.budget : p.DefaultBudget();
   options.threads = args.threads;
   options.episode_seed = args.seed;
   options.top_k = args.top_k;
@@ -107,26 +122,33 @@ int Run() {
   ccsp::FeedbackOptions feedback;
   feedback.top_k = args.top_k;
 
-  std::optional<ccsp::TaskProblem::Execution> exec;
-  if (r.feasible) exec = p.Execute(r.plan);
+  std::optional<domains::Outcome> exec;
+  if (r.feasible) {
+    auto run = p.Execute(
+        r.plan, domains::ExecutionRequest{.place_noise_stddev = args.noise, .seed = args.seed});
+    if (!run) return Fail(run.error().ToString());
+    exec = std::move(*run);
+  }
 
   if (args.json) {
     Json j;
-    j["task"] = (*task)->name;
+    j["task"] = info.name;
+    j["domain"] = info.domain;
     j["seed"] = args.seed;
     j["ccsp"] = ccsp::ToJson(r);
     j["feedback"] = r.Feedback(feedback);
     if (exec) {
-      j["execution"] = {{"violations", exec->violations},
+      j["execution"] = {{"violations", ccsp::ViolationCount(*exec)},
+                        {"executed_actions", exec->executed_actions},
                         {"goal_met", exec->goal.met},
                         {"goal_reason", exec->goal.reason}};
     }
     fmt::print("{}\n", j.dump(2));
   } else {
     const ccsp::CcspTiming& t = r.timing;
-    fmt::print("Task {} seed {}: {} parameter{}, budget {}, {} thread{}\n", (*task)->name,
-               args.seed, r.parameters.size(), r.parameters.size() == 1 ? "" : "s", r.budget,
-               t.threads, t.threads == 1 ? "" : "s");
+    fmt::print("Task {} seed {}: {} parameter{}, budget {}, {} thread{}\n", info.name, args.seed,
+               r.parameters.size(), r.parameters.size() == 1 ? "" : "s", r.budget, t.threads,
+               t.threads == 1 ? "" : "s");
     if (r.feasible) {
       fmt::print("CCSP: feasible plan at sample {} ({} samples used)\n", *r.solution_index,
                  r.samples_used);
@@ -149,12 +171,12 @@ int Run() {
         "Time: {:.3f} s wall, grounding {:.3f} s, simulation {:.3f} s (summed over threads)\n",
         t.total_seconds, t.ground_seconds, t.simulate_seconds);
     if (exec) {
-      for (std::size_t i = 0; i < exec->run.step_violations.size(); ++i) {
-        for (const Violation& v : exec->run.step_violations[i]) {
+      for (std::size_t i = 0; i < exec->step_violations.size(); ++i) {
+        for (const Violation& v : exec->step_violations[i]) {
           fmt::print("Execution step {}, Action {}, Violation: {}\n", i, r.plan[i].name, v.message);
         }
       }
-      fmt::print("Goal ({}): {}: {}\n", (*task)->name, exec->goal.met ? "met" : "not met",
+      fmt::print("Goal ({}): {}: {}\n", info.name, exec->goal.met ? "met" : "not met",
                  exec->goal.reason);
     }
   }
@@ -169,21 +191,33 @@ Command SolveCommand() {
       [](CLI::App& app) {
         CLI::App* c = app.add_subcommand(
             "solve", "run CCSP for a plan program on a task scene, execute the plan found");
-        c->add_option("--task", Args().task, "task name (see `instructflow scene --help`)")
+        c->add_option("--task", Args().task,
+                      fmt::format("task name ({})", fmt::join(domains::CatalogNames(), ", ")))
             ->required();
-        c->add_option("--seed", Args().seed, "episode seed (scene and sampling)")
+        c->add_option("--seed", Args().seed, "episode seed (scene, sampling and execution noise)")
             ->capture_default_str();
+        c->add_option("--scene", Args().scene_file,
+                      "load the task's scene from this JSON file instead of generating it");
         c->add_option("--program", Args().program,
                       "a model reply with a ```python block, or a .py file")
             ->required();
         c->add_option("--threads", Args().threads, "worker threads")->capture_default_str();
-        c->add_option("--budget", Args().budget,
-                      "sample budget (default: the paper's budget of the task)");
+        c->add_option(
+            "--budget", Args().budget,
+            "sample budget (default: the paper's budget of the task, 1000; drawing 10000)");
         c->add_option("--top-k", Args().top_k, "modes in the feedback text")->capture_default_str();
         c->add_option("--batch", Args().batch, "samples grounded per worker round trip")
             ->capture_default_str();
         c->add_flag("--json", Args().json, "print the result as JSON");
         c->add_flag("--quiet", Args().quiet, "no progress bar");
+        c->add_flag("--embodied", Args().embodied,
+                    "drawing: sample in the embodied twin (UR5e reachability of the pen)");
+        c->add_option("--ycb-dir", Args().ycb_dir,
+                      "YCB dataset folder: build YCB objects from "
+                      "<id>_<name>/google_16k/nontextured.ply as convex pieces");
+        c->add_option("--noise", Args().noise,
+                      "std. dev. (m) of Gaussian noise on executed place x, y (blocks)")
+            ->capture_default_str();
       },
       Run};
 }

@@ -1,5 +1,6 @@
-// CCSP against the real sandboxed Python runtime and the MuJoCo twin, on registry task
-// scenes. The programs are hand-written fixtures in tests/data/programs (not model output).
+// CCSP against the real sandboxed Python runtime and the MuJoCo twin, on blocks task
+// instances of the catalog. The programs are hand-written fixtures in tests/data/programs (not
+// model output). The drawing domain is in ccsp_drawing_test.cc.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include "ccsp/task_problem.h"
 #include "core/check.h"
 #include "core/json.h"
+#include "domains/task_catalog.h"
 #include "domains/task_registry.h"
 
 namespace ifl::ccsp {
@@ -37,11 +39,25 @@ program::RuntimeOptions LoadedMachineOptions() {
 
 std::unique_ptr<TaskProblem> Make(const std::string& task, std::uint64_t seed,
                                   const std::string& program) {
-  auto t = domains::LookupTask(task);
-  IFL_CHECK(t.has_value(), "{}", t.error().ToString());
-  auto p = TaskProblem::Create(**t, seed, Fixture(program), LoadedMachineOptions());
+  auto p = TaskProblem::ForTask(task, seed, Fixture(program), {}, LoadedMachineOptions());
   IFL_CHECK(p.has_value(), "{}", p.error().ToString());
   return std::move(*p);
+}
+
+// The registry scene the catalog instance of a tabletop task is built on.
+sim::Scene SceneOf(const std::string& task, std::uint64_t seed) {
+  const domains::Task* t = domains::FindTask(task);
+  IFL_CHECK(t != nullptr, "no task {}", task);
+  auto scene = t->SceneForSeed(seed);
+  IFL_CHECK(scene.has_value(), "{}", scene.error().ToString());
+  return *scene;
+}
+
+// Executes a found plan; an infrastructure error fails the test.
+domains::Outcome ExecutePlan(const TaskProblem& p, const Plan& plan) {
+  auto e = p.Execute(plan);
+  IFL_CHECK(e.has_value(), "{}", e.error().ToString());
+  return *e;
 }
 
 Json WithoutTiming(const CcspResult& r) {
@@ -68,23 +84,27 @@ std::set<std::string> BlocksAboveGreen(const sim::Scene& scene) {
 
 TEST(CcspIntegrationTest, Figure5UnstackProgramFindsAPlanThatAchievesTheGoal) {
   auto p = Make("unstack", 0, "unstack_clear_then_place.py");
-  ASSERT_FALSE(BlocksAboveGreen(p->scene()).empty());
+  const sim::Scene scene = SceneOf("unstack", 0);
+  ASSERT_FALSE(BlocksAboveGreen(scene).empty());
+  EXPECT_EQ(p->info().domain, "blocks");
+  EXPECT_EQ(p->api().domain, "blocks");
   CcspOptions options;
   options.budget = 200;
   auto r = SolveCcsp(p->Problem(), options);
   ASSERT_TRUE(r.has_value()) << r.error().ToString();
   ASSERT_TRUE(r->feasible) << r->Feedback();
   EXPECT_EQ(r->samples_used, *r->solution_index + 1);
-  EXPECT_EQ(r->plan.size(), 2 * BlocksAboveGreen(p->scene()).size() + 2);
+  EXPECT_EQ(r->plan.size(), 2 * BlocksAboveGreen(scene).size() + 2);
   EXPECT_EQ(r->Feedback(), "");
-  const TaskProblem::Execution e = p->Execute(r->plan);
-  EXPECT_EQ(e.violations, 0);
+  const domains::Outcome e = ExecutePlan(*p, r->plan);
+  EXPECT_EQ(ViolationCount(e), 0);
+  EXPECT_EQ(e.executed_actions, int(r->plan.size()));
   EXPECT_TRUE(e.goal.met) << e.goal.reason;
 }
 
 TEST(CcspIntegrationTest, PickingTheBuriedBlockFailsWithFeedbackNamingTheBlocksAbove) {
   auto p = Make("unstack", 0, "unstack_pick_buried.py");
-  const std::set<std::string> above = BlocksAboveGreen(p->scene());
+  const std::set<std::string> above = BlocksAboveGreen(SceneOf("unstack", 0));
   ASSERT_FALSE(above.empty());
   CcspOptions options;
   options.budget = 20;
@@ -125,7 +145,7 @@ TEST(CcspIntegrationTest, PyramidNarrowOffsetSucceedsWhereTheWideOneIsUnstable) 
   auto rn = SolveCcsp(narrow->Problem(), options);
   ASSERT_TRUE(rn.has_value()) << rn.error().ToString();
   ASSERT_TRUE(rn->feasible) << rn->Feedback();
-  const TaskProblem::Execution e = narrow->Execute(rn->plan);
+  const domains::Outcome e = ExecutePlan(*narrow, rn->plan);
   EXPECT_TRUE(e.goal.met) << e.goal.reason;
 }
 
@@ -173,12 +193,34 @@ TEST(CcspIntegrationTest, ProgramErrorsForSomeValuesAreAModeAndSamplingGoesOn) {
 }
 
 TEST(CcspIntegrationTest, BadProgramIsALoadErrorNotACrash) {
-  auto t = domains::LookupTask("unstack");
-  ASSERT_TRUE(t.has_value());
-  auto p = TaskProblem::Create(**t, 0, "```python\ndef gen_plan(initial, x):\n  return [\n```\n",
-                               LoadedMachineOptions());
+  auto p =
+      TaskProblem::ForTask("unstack", 0, "```python\ndef gen_plan(initial, x):\n  return [\n```\n",
+                           {}, LoadedMachineOptions());
   ASSERT_FALSE(p.has_value());
   EXPECT_THAT(p.error().ToString(), HasSubstr("line"));
+}
+
+TEST(CcspIntegrationTest, UnknownTaskIsAnErrorListingTheValidOnes) {
+  auto p = TaskProblem::ForTask("nosuch", 0, Fixture("unstack_pick_buried.py"));
+  ASSERT_FALSE(p.has_value());
+  EXPECT_THAT(p.error().ToString(), HasSubstr("nosuch"));
+  EXPECT_THAT(p.error().ToString(), HasSubstr("unstack"));
+}
+
+TEST(CcspIntegrationTest, ABorrowedInstanceIsUsedAsIs) {
+  auto instance = domains::MakeInstance("unstack", 0);
+  ASSERT_TRUE(instance.has_value()) << instance.error().ToString();
+  auto p =
+      TaskProblem::Create(**instance, Fixture("unstack_pick_buried.py"), LoadedMachineOptions());
+  ASSERT_TRUE(p.has_value()) << p.error().ToString();
+  EXPECT_EQ(&(*p)->instance(), instance->get());
+  EXPECT_EQ((*p)->DefaultBudget(), 1000);  // the paper's budget, not the protocol's 250
+  CcspOptions options;
+  options.budget = 5;
+  auto r = SolveCcsp((*p)->Problem(), options);
+  ASSERT_TRUE(r.has_value()) << r.error().ToString();
+  EXPECT_FALSE(r->feasible);
+  EXPECT_EQ(r->samples_used, 5);
 }
 
 }  // namespace

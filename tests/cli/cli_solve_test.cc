@@ -1,5 +1,6 @@
 // End-to-end tests of `instructflow solve`: the built binary runs CCSP with the real Python
-// runtime and twin on a registry scene; exit code, stdout and stderr are checked.
+// runtime and twin on a catalog task (blocks and drawing); exit code, stdout and stderr are
+// checked.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -83,6 +85,83 @@ TEST(CliSolveTest, BadInputIsAOneLineError) {
   ExpectOneLineError(RunCli("solve --task unstack --program " + bad.string()), "bad.py");
   ExpectOneLineError(RunCli("solve --task unstack --program /nonexistent/prog.py"),
                      "/nonexistent/prog.py");
+}
+
+// The drawing domain: the default budget is the paper's 10000, the plan is a star of draw_line
+// actions, and its execution on the canvas passes the star check.
+TEST(CliSolveTest, DrawingStarIsFoundExecutedAndChecked) {
+  const RunResult r = RunCli("solve --task star --seed 1 --program " + Program("star_free.py"));
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Task star seed 1: 4 parameters, budget 10000, 1 thread\n"));
+  EXPECT_THAT(r.out, HasSubstr("CCSP: feasible plan at sample "));
+  EXPECT_THAT(r.out, HasSubstr("  rotation = "));
+  EXPECT_THAT(r.out, HasSubstr("  4. draw_line(["));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("  5. ")));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("Execution step")));
+  EXPECT_THAT(r.out, HasSubstr("Goal (star): met: "));
+}
+
+// --embodied samples in the UR5e twin; on a reachable canvas it rejects what the planar twin
+// rejects, so the JSON is the same apart from timing, for 1 and 2 threads.
+TEST(CliSolveTest, DrawingEmbodiedTwinGivesTheSameJson) {
+  auto run = [](const std::string& extra) {
+    const RunResult r = RunCli("solve --task star --seed 2 --budget 150 --quiet --json " + extra +
+                               " --program " + Program("star_free.py"));
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    auto j = ParseJson(r.out, "stdout");
+    EXPECT_TRUE(j.has_value()) << r.out;
+    Json out = j ? *j : Json();
+    if (out.contains("ccsp")) out["ccsp"].erase("timing");
+    return out;
+  };
+  const Json planar = run("");
+  EXPECT_EQ(planar["task"], "star");
+  EXPECT_EQ(planar["domain"], "drawing");
+  EXPECT_EQ(planar["execution"]["goal_met"], true);
+  EXPECT_EQ(planar["execution"]["violations"], 0);
+  EXPECT_EQ(planar["execution"]["executed_actions"], 5);
+  EXPECT_EQ(planar["ccsp"]["budget"], 150);
+  EXPECT_EQ(run("--embodied"), planar);
+  EXPECT_EQ(run("--embodied --threads 2"), planar);
+}
+
+// A scene file whose two obstacles leave no room for the sliding star: no plan, and the
+// feedback lines are the drawing twin's modes.
+TEST(CliSolveTest, DrawingSceneFileWithNoRoomPrintsTheObstacleModes) {
+  const fs::path scene = TempDir() / "closed_gap.json";
+  std::ofstream(scene) << R"({"domain": "drawing", "obstacles": [
+      {"name": "obstacle_0", "x_pos": 25, "y_pos": 56.18, "radius": 5, "color": "blue"},
+      {"name": "obstacle_1", "x_pos": 75, "y_pos": 56.18, "radius": 5, "color": "red"}]})";
+  const RunResult r = RunCli("solve --task star --scene " + scene.string() +
+                             " --budget 200 --program " + Program("star_slide.py"));
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("CCSP: no feasible plan in 200 samples\nFeedback:\n"));
+  const std::string feedback = r.out.substr(r.out.find("Feedback:\n") + 10);
+  std::istringstream lines(feedback.substr(0, feedback.find("\nModes:")));
+  const std::regex line_re(
+      "[0-9]+ occurrences: Step [0-4], Action draw_line, Violation: (obstacle_[01]|[xy] "
+      "coordinate (below environment minimum of 0|above environment maximum of 100))");
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    if (line.empty()) continue;
+    ++n;
+    EXPECT_TRUE(std::regex_match(line, line_re)) << line;
+  }
+  EXPECT_EQ(n, 2);
+  EXPECT_THAT(r.out, HasSubstr("Violation: obstacle_0"));
+  EXPECT_THAT(r.out, HasSubstr("Violation: obstacle_1"));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("Goal (")));
+}
+
+TEST(CliSolveTest, DrawingBadSceneFileIsAOneLineError) {
+  const fs::path scene = TempDir() / "bad_scene.json";
+  std::ofstream(scene) << R"({"obstacles": [{"name": "o", "x_pos": 1, "y_pos": 2, "radius": -1,
+      "color": "blue"}]})";
+  ExpectOneLineError(RunCli("solve --task star --scene " + scene.string() + " --program " +
+                            Program("star_free.py")),
+                     "radius");
 }
 
 }  // namespace
