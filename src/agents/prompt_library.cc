@@ -64,11 +64,14 @@ Result<std::string> RenderPrompt(std::string_view name, const PromptVars& vars) 
 
 Result<std::string> SharedPreamble(std::string_view domain, std::string_view api_source) {
   IFL_ASSIGN_OR_RETURN(std::string_view system, PromptTemplate("shared/system"));
-  IFL_ASSIGN_OR_RETURN(std::string_view preface, PromptTemplate("shared/skill_preface"));
   IFL_ASSIGN_OR_RETURN(std::string_view skills, PromptTemplate(fmt::format("{}/skills", domain)));
+  // A domain whose frame is not the tabletop's (drawing: canvas units) has its own preface.
+  auto preface = PromptTemplate(fmt::format("{}/skill_preface", domain));
+  if (!preface) preface = PromptTemplate("shared/skill_preface");
+  if (!preface) return std::unexpected(preface.error());
   std::string api(api_source);
   while (!api.empty() && api.back() == '\n') api.pop_back();
-  return fmt::format("{}\n```python\n{}\n```\n\n{}\n{}", system, api, preface, skills);
+  return fmt::format("{}\n```python\n{}\n```\n\n{}\n{}", system, api, *preface, skills);
 }
 
 }  // namespace ifl::agents

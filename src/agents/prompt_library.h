@@ -28,7 +28,9 @@ Result<std::string> RenderTemplate(std::string_view text, const PromptVars& vars
 Result<std::string> RenderPrompt(std::string_view name, const PromptVars& vars);
 
 // The system message of every agent: shared/system, the domain's API source verbatim (in a
-// ```python fence), shared/skill_preface and <domain>/skills.
+// ```python fence), the skill preface and <domain>/skills. The preface is <domain>/skill_preface
+// when the domain has one (drawing: the canvas frame), else shared/skill_preface (the tabletop
+// frame). A domain without <domain>/skills is an error.
 Result<std::string> SharedPreamble(std::string_view domain, std::string_view api_source);
 
 }  // namespace ifl::agents

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "core/json.h"
+#include "domains/drawing/program_api.h"
+#include "domains/drawing/turtle_state.h"
 
 namespace ifl::agents {
 namespace {
@@ -78,6 +80,40 @@ TEST(PromptLibrary, SharedPreambleHasSystemApiPrefaceAndSkillsInOrder) {
   EXPECT_LT(api, preface);
   EXPECT_LT(preface, skills);
   EXPECT_FALSE(SharedPreamble("drawing-unknown", ""));
+}
+
+// The drawing preamble: the drawing API verbatim, the canvas frame instead of the tabletop's
+// metres, and the draw_line skill with what the twin checks.
+TEST(PromptLibrary, DrawingPreambleHasTheCanvasFrameAndTheDrawLineSkill) {
+  const domains::ProgramApi api = drawing::MakeProgramApi(drawing::TurtleState{});
+  auto p = SharedPreamble("drawing", api.python_source);
+  ASSERT_TRUE(p) << p.error().ToString();
+  const auto sys = p->find("planning component");
+  const auto source = p->find("class TurtleState");
+  const auto preface = p->find("Coordinates are canvas units");
+  const auto skills = p->find("- `Action(\"draw_line\", [x1, y1, x2, y2])`");
+  ASSERT_NE(sys, std::string::npos);
+  ASSERT_NE(source, std::string::npos);
+  ASSERT_NE(preface, std::string::npos);
+  ASSERT_NE(skills, std::string::npos);
+  EXPECT_LT(sys, source);
+  EXPECT_LT(source, preface);
+  EXPECT_LT(preface, skills);
+  EXPECT_THAT(*p, HasSubstr("obstacle.radius + OBSTACLE_MARGIN"));
+  EXPECT_THAT(*p, HasSubstr("CANVAS_BOUNDS"));
+  // The tabletop frame and skills are not shown to a drawing model (after the API listing).
+  const std::string after_api = p->substr(p->rfind("```\n"));
+  EXPECT_THAT(after_api, ::testing::Not(HasSubstr("metres")));
+  EXPECT_THAT(after_api, ::testing::Not(HasSubstr("Action(\"pick\"")));
+  // The names the skills text relies on exist in the API the model is shown.
+  for (const char* name : {"CANVAS_BOUNDS", "OBSTACLE_MARGIN", "radius"}) {
+    EXPECT_THAT(api.python_source, HasSubstr(name));
+  }
+  // The blocks preamble keeps the shared tabletop preface.
+  auto blocks = SharedPreamble("blocks", "");
+  ASSERT_TRUE(blocks);
+  EXPECT_THAT(*blocks, HasSubstr("Coordinates are metres"));
+  EXPECT_THAT(*blocks, ::testing::Not(HasSubstr("Coordinates are canvas units")));
 }
 
 }  // namespace
