@@ -1,8 +1,10 @@
-// CCSP throughput: samples per second at 1 and 2 worker threads for each registered plan
-// family: the fake pick-place pair of tests/ccsp (a C++ program and a geometric table), and
-// the real unstack and pyramid families (hand-written fixture programs of tests/data/programs
-// in the sandboxed Python runtime, the MuJoCo twin on the registry scene). Every run samples
-// the whole budget. Compare samples_per_s between the threads:1 and threads:2 rows.
+// CCSP throughput: samples per second at 1 and 2 worker threads, grounding batch 1 and 8 (the
+// methods' default), for each registered plan family: the fake pick-place pair of tests/ccsp
+// (a C++ program and a geometric table), and the real families on catalog task instances
+// (hand-written fixture programs of tests/data/programs in the sandboxed Python runtime):
+// unstack and pyramid in the MuJoCo twin, and a free star in the planar and the embodied
+// drawing twin. Every real run samples the whole budget. Compare samples_per_s between the
+// threads:1 and threads:2 rows.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -14,7 +16,7 @@
 #include "ccsp/task_problem.h"
 #include "core/check.h"
 #include "core/json.h"
-#include "domains/task_registry.h"
+#include "domains/task_instance.h"
 #include "fake_world.h"
 
 namespace ifl::ccsp {
@@ -52,26 +54,25 @@ class BorrowedGrounder final : public program::Grounder {
   program::Grounder& g_;
 };
 
-// A real family: `program` (tests/data/programs) on the registry scene of `task` for seed
+// A real family: `program` (tests/data/programs) on the catalog instance of `task` for seed
 // `seed`, with two warm PythonPrograms handed out in turn.
 BenchFamily RealFamily(std::string task, std::uint64_t seed, std::string program,
-                       std::int64_t budget) {
+                       std::int64_t budget, domains::InstanceOptions options = {},
+                       std::string suffix = "") {
   BenchFamily f;
-  f.name = fmt::format("{}/{}", task, program.substr(0, program.find('.')));
+  f.name = fmt::format("{}/{}{}", task, program.substr(0, program.find('.')), suffix);
   f.budget = budget;
   f.stop_at_first_feasible = false;  // the whole budget, feasible or not
-  f.make = [task, seed, program] {
+  f.make = [task, seed, program, options] {
     struct Owner {
       std::unique_ptr<TaskProblem> problem;
       std::vector<std::unique_ptr<program::Grounder>> grounders;
       std::size_t next = 0;
     };
     auto owner = std::make_shared<Owner>();
-    const domains::Task* t = domains::FindTask(task);
-    IFL_CHECK(t != nullptr, "no task {}", task);
     auto text = ReadFile(std::string(IFL_SOURCE_DIR) + "/tests/data/programs/" + program);
     IFL_CHECK(text.has_value(), "{}", text.error().ToString());
-    auto p = TaskProblem::Create(*t, seed, *text);
+    auto p = TaskProblem::ForTask(task, seed, *text, options);
     IFL_CHECK(p.has_value(), "{}", p.error().ToString());
     owner->problem = std::move(*p);
     CcspProblem base = owner->problem->Problem();
@@ -121,12 +122,18 @@ BenchFamily FakePickPlace(int busy_work) {
   return f;
 }
 
-// The drawing family is added here once its program API exists.
+// star_free.py draws a pentagram with free centre, radius and rotation. On star seed 1 about
+// 9 % of the samples are feasible stars; about 52 % cut an obstacle and 39 % leave the canvas
+// (most at their first line). Grounding through the Python worker dominates: the planar twin
+// costs about a microsecond per sample, the embodied one adds the UR5e IK of each line.
 std::vector<BenchFamily> Families() {
-  return {FakePickPlace(0), FakePickPlace(400),
+  return {FakePickPlace(0),
+          FakePickPlace(400),
           RealFamily("unstack", 0, "unstack_clear_then_place.py", 300),
           RealFamily("unstack", 0, "unstack_pick_buried.py", 1000),
-          RealFamily("pyramid", 1, "pyramid_narrow_offset.py", 100)};
+          RealFamily("pyramid", 1, "pyramid_narrow_offset.py", 100),
+          RealFamily("star", 1, "star_free.py", 2000, {}, "/planar"),
+          RealFamily("star", 1, "star_free.py", 2000, {.embodied = true}, "/embodied")};
 }
 
 void RunFamily(benchmark::State& state, const BenchFamily& family) {
@@ -161,8 +168,8 @@ const bool kRegistered = [] {
         ->ArgNames({"threads", "batch"})
         ->Args({1, 1})
         ->Args({2, 1})
-        ->Args({1, 16})
-        ->Args({2, 16})
+        ->Args({1, 8})
+        ->Args({2, 8})
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
   }
