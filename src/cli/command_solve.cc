@@ -6,8 +6,9 @@
 //                      [--top-k K] [--batch G] [--json] [--quiet] [--noise S]
 //   instructflow solve --task star --seed 1 --program star.py [--embodied]
 //   instructflow solve --task star --scene scene.json --program star.py
-// Exit code: 0 when a plan is found and execution meets the goal, 1 when CCSP finds no plan
-// or the goal is not met, 2 on bad input (unknown task, unreadable or invalid program).
+// Exit code: 0 when a plan is found and execution meets the goal, 1 when CCSP finds no plan,
+// the goal is not met or execution fails (printed after the CCSP result), 2 on bad input
+// (unknown task, bad scene file, unreadable or invalid program).
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 #include <unistd.h>
@@ -122,12 +123,18 @@ int Run() {
   ccsp::FeedbackOptions feedback;
   feedback.top_k = args.top_k;
 
+  // An execution error (an infrastructure failure) is reported after the CCSP result, which is
+  // never lost.
   std::optional<domains::Outcome> exec;
+  std::string exec_error;
   if (r.feasible) {
     auto run = p.Execute(
         r.plan, domains::ExecutionRequest{.place_noise_stddev = args.noise, .seed = args.seed});
-    if (!run) return Fail(run.error().ToString());
-    exec = std::move(*run);
+    if (run) {
+      exec = std::move(*run);
+    } else {
+      exec_error = run.error().ToString();
+    }
   }
 
   if (args.json) {
@@ -142,6 +149,8 @@ int Run() {
                         {"executed_actions", exec->executed_actions},
                         {"goal_met", exec->goal.met},
                         {"goal_reason", exec->goal.reason}};
+    } else if (!exec_error.empty()) {
+      j["execution"] = {{"error", exec_error}};
     }
     fmt::print("{}\n", j.dump(2));
   } else {
@@ -178,8 +187,11 @@ int Run() {
       }
       fmt::print("Goal ({}): {}: {}\n", info.name, exec->goal.met ? "met" : "not met",
                  exec->goal.reason);
+    } else if (!exec_error.empty()) {
+      fmt::print("Execution failed: {}\n", exec_error);
     }
   }
+  if (!exec_error.empty()) fmt::print(stderr, "instructflow: execution failed: {}\n", exec_error);
   return exec && exec->goal.met ? 0 : 1;
 }
 
