@@ -7,3 +7,10 @@ ifl_add_bench(NAME bench_ccsp
 target_include_directories(bench_ccsp PRIVATE ${PROJECT_SOURCE_DIR}/tests/ccsp)
 target_compile_definitions(bench_ccsp PRIVATE IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_ccsp instructflow-worker)
+# YCB grasp draws and pick + place samples through CCSP (see docs/ycb.md).
+ifl_add_bench(NAME bench_ccsp_ycb
+  SRCS ycb_ccsp_bench.cc ${PROJECT_SOURCE_DIR}/tests/ccsp/fake_world.cc
+  DEPS ifl::ccsp ifl::program ifl::domains ifl::sim)
+target_include_directories(bench_ccsp_ycb PRIVATE ${PROJECT_SOURCE_DIR}/tests/ccsp)
+target_compile_definitions(bench_ccsp_ycb PRIVATE IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench_ccsp_ycb instructflow-worker)

@@ -6,6 +6,7 @@ set(IFL_PROMPT_FILES
   shared/system.md
   shared/skill_preface.md
   blocks/skills.md
+  ycb/skills.md
   roles/planner_construct.md
   roles/planner_revise.md
   roles/code_generator.md

@@ -74,6 +74,47 @@ Result<std::vector<Worker>> MakeWorkers(const CcspProblem& problem, int count, b
   return workers;
 }
 
+// EvaluatePlan, except that a grasp the grasp source could not draw makes the first step using
+// it infeasible (steps before it are still simulated: the first violating step is reported).
+SampleOutcome EvaluateProposal(sim::PlanSimulator& simulator, Proposal& p,
+                               bool reject_empty_plans) {
+  Plan& plan = *p.plan;
+  int cut = -1;
+  const GraspDrawFailure* failure = nullptr;
+  for (const GraspDrawFailure& f : p.grasp_failures) {
+    const int s = PlanStepUsingPose(plan, std::get<Pose>(p.values[f.parameter]));
+    if (s >= 0 && (cut < 0 || s < cut)) {
+      cut = s;
+      failure = &f;
+    }
+  }
+  if (failure == nullptr || (plan.empty() && reject_empty_plans)) {
+    return EvaluatePlan(simulator, std::move(plan), reject_empty_plans);
+  }
+  const Action used = plan[static_cast<std::size_t>(cut)];
+  plan.resize(static_cast<std::size_t>(cut));
+  SampleOutcome o = EvaluatePlan(simulator, std::move(plan), false);
+  if (o.status == SampleStatus::kViolation) return o;
+  o.status = SampleStatus::kViolation;
+  o.failing_step = cut;
+  o.failing_action = used.name;
+  o.violations = {failure->violation};
+  o.plan.clear();
+  return o;
+}
+
+Status CheckGraspSources(const SamplingStrategy& strategy, const std::vector<Worker>& workers) {
+  if (!strategy.needs_grasp_source()) return {};
+  for (const Worker& w : workers) {
+    if (w.simulator->grasp_source() == nullptr) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "gen_domain uses GraspSampler(object), but this domain's simulator has no "
+                       "grasp sampler");
+    }
+  }
+  return {};
+}
+
 // The shared state of one run. Claims hand out sample indices in increasing order; `best`
 // is the lowest feasible index seen so far (budget when none).
 class Run {
@@ -98,7 +139,8 @@ class Run {
       const std::int64_t count =
           std::min<std::int64_t>(options_.ground_batch, options_.budget - first);
       const Clock::time_point t0 = Clock::now();
-      std::vector<Proposal> proposals = strategy_.Propose(first, count, seeds, w.grounder.get());
+      std::vector<Proposal> proposals =
+          strategy_.Propose(first, count, seeds, w.grounder.get(), w.simulator->grasp_source());
       const Clock::time_point t1 = Clock::now();
       w.ground_seconds += Seconds(t0, t1);
       IFL_CHECK(static_cast<std::int64_t>(proposals.size()) == count,
@@ -113,7 +155,7 @@ class Run {
           o.error = p.plan.error().ToString();
         } else {
           const Clock::time_point s0 = Clock::now();
-          o = EvaluatePlan(*w.simulator, std::move(*p.plan), options_.reject_empty_plans);
+          o = EvaluateProposal(*w.simulator, p, options_.reject_empty_plans);
           w.simulate_seconds += Seconds(s0, Clock::now());
         }
         o.values = std::move(p.values);
@@ -234,6 +276,7 @@ Result<CcspResult> RunStrategy(const SamplingStrategy& strategy, const CcspProbl
   IFL_TRY(ValidateOptions(options));
   IFL_ASSIGN_OR_RETURN(std::vector<Worker> workers,
                        MakeWorkers(problem, WorkerCount(options), strategy.needs_grounder()));
+  IFL_TRY(CheckGraspSources(strategy, workers));
   return Execute(strategy, workers, options);
 }
 
@@ -251,6 +294,7 @@ Result<CcspResult> SolveCcsp(const CcspProblem& problem, const CcspOptions& opti
         }
       }
       const RejectionStrategy strategy(domain);
+      IFL_TRY(CheckGraspSources(strategy, workers));
       return Execute(strategy, workers, options);
     }
     case StrategyKind::kGaussian: {

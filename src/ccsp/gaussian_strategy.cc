@@ -43,7 +43,8 @@ double GaussianStrategy::AngleSigma(std::int64_t index) const {
 
 std::vector<Proposal> GaussianStrategy::Propose(std::int64_t first, std::int64_t count,
                                                 const SeedBase& seeds,
-                                                program::Grounder* /*grounder*/) const {
+                                                program::Grounder* /*grounder*/,
+                                                sim::GraspSource* /*grasps*/) const {
   std::vector<Proposal> out;
   out.reserve(static_cast<std::size_t>(count));
   for (std::int64_t i = first; i < first + count; ++i) {

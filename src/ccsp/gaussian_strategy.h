@@ -41,7 +41,8 @@ class GaussianStrategy final : public SamplingStrategy {
 
   // Sample i: rng = Rng::Derive({episode_seed, round, i}); noise is drawn in plan order.
   std::vector<Proposal> Propose(std::int64_t first, std::int64_t count, const SeedBase& seeds,
-                                program::Grounder* grounder) const override;
+                                program::Grounder* grounder,
+                                sim::GraspSource* grasps) const override;
 
   double LengthSigma(std::int64_t index) const;
   double AngleSigma(std::int64_t index) const;

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ccsp/parameter_sampling.h"
 #include "core/action.h"
 #include "core/error.h"
 #include "program/grounder.h"
@@ -38,6 +39,8 @@ struct SeedBase {
 struct Proposal {
   program::ParameterVector values;
   Result<Plan> plan;
+  // GraspSampler(object) parameters without a grasp (their step is reported infeasible).
+  std::vector<GraspDrawFailure> grasp_failures = {};
 };
 
 class SamplingStrategy {
@@ -48,14 +51,16 @@ class SamplingStrategy {
   virtual const std::vector<ParameterInfo>& parameters() const = 0;
   // Whether Propose needs a grounder (a worker of the program runtime).
   virtual bool needs_grounder() const = 0;
+  // Whether Propose needs the worker simulator's grasp source (GraspSampler(object)).
+  virtual bool needs_grasp_source() const { return false; }
 
   // Proposals for samples first .. first+count-1, element i for sample first+i. Each must be
   // a pure function of (seeds, sample index): never of the batch split or of earlier calls.
   // Thread-safe: several workers call it at once, each with its own grounder (or nullptr when
-  // needs_grounder() is false).
+  // needs_grounder() is false) and its own simulator's grasp source (or nullptr).
   virtual std::vector<Proposal> Propose(std::int64_t first, std::int64_t count,
-                                        const SeedBase& seeds,
-                                        program::Grounder* grounder) const = 0;
+                                        const SeedBase& seeds, program::Grounder* grounder,
+                                        sim::GraspSource* grasps) const = 0;
 };
 
 }  // namespace ifl::ccsp

@@ -6,6 +6,7 @@ include(IflEmbedText)
 ifl_embed_text(prelude_cc program_api.py ifl::domains ProgramApiPrelude)
 ifl_embed_text(blocks_api_cc blocks/api.py ifl::blocks ProgramApiSource)
 ifl_embed_text(drawing_api_cc drawing/api.py ifl::drawing ProgramApiSource)
+ifl_embed_text(ycb_api_cc ycb/api.py ifl::ycb ProgramApiSource)
 
 # One source per line so that new domains slot in beside these.
 set(IFL_DOMAINS_SRCS
@@ -38,10 +39,13 @@ set(IFL_DOMAINS_SRCS
   ycb/ycb_scenes.cc
   ycb/ycb_goal_checks.cc
   ycb/grasp_sampler.cc
+  ycb/program_api.cc
+  ycb/ycb_simulator.cc
   ycb/ycb_tasks.cc
   ${prelude_cc}
   ${blocks_api_cc}
   ${drawing_api_cc}
+  ${ycb_api_cc}
 )
 ifl_add_module(NAME domains
   SRCS ${IFL_DOMAINS_SRCS}

@@ -5,12 +5,15 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "core/action.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "domains/program_api.h"
 #include "sim/scene.h"
+#include "sim/simulator.h"
 #include "sim/twin.h"
 
 namespace ifl::domains {
@@ -43,6 +46,14 @@ struct Task {
   // Checks that every action names one of the domain's skills with the right arity and
   // parameter types; `where` prefixes the located error ("plan.json[2]").
   std::function<Status(const Plan& plan, std::string_view where)> validate_plan;
+  // The Python program API of the domain (prelude + domain file) for a scene, the observed
+  // one when the instance has observation noise (blocks::MakeProgramApi, ycb::MakeProgramApi).
+  // Set by each domain's task list; never empty for a registered task.
+  std::function<ProgramApi(const sim::Scene& scene)> program_api = {};
+  // A fresh simulator over the task's twin model (CCSP makes one per thread). Empty: a plain
+  // sim::Twin (blocks); YCB adds its grasp source (ycb::YcbSimulator).
+  std::function<std::unique_ptr<sim::PlanSimulator>(std::shared_ptr<const sim::TwinModel>)>
+      make_simulator = {};
 
   // The scene for an episode seed: generate(Rng(seed)).
   Result<sim::Scene> SceneForSeed(std::uint64_t seed) const {

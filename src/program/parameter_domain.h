@@ -24,8 +24,12 @@ struct DiscreteSampler {
   bool operator==(const DiscreteSampler&) const = default;
 };
 
-// GraspSampler() of the YCB domain: a top-down grasp in the object frame.
+// GraspSampler(object) of the YCB domain: a top-down grasp (RavenGrasp, object frame) of
+// `object` that holds it, drawn by the simulator's grasp source (sim::GraspSource,
+// domains/ycb/grasp_sampler.h). A bare GraspSampler() (`object` empty) is the protocol's blind
+// draw (§1.4: x, y ~ U(-0.04, 0.04) about the centroid, not checked to hold anything).
 struct GraspSampler {
+  std::string object;
   bool operator==(const GraspSampler&) const = default;
 };
 

@@ -96,7 +96,14 @@ ProgramResult<ParameterDomain> DomainFromJson(const Json& entries) {
       }
       out.push_back({name, std::move(d)});
     } else if (kind == "grasp") {
-      out.push_back({name, GraspSampler{}});
+      GraspSampler g;
+      if (e.contains("object") && !e["object"].is_null()) {
+        if (!e["object"].is_string() || e["object"].get<std::string>().empty()) {
+          return invalid("GraspSampler(object_name) needs an object name such as \"object_1\"");
+        }
+        g.object = e["object"].get<std::string>();
+      }
+      out.push_back({name, std::move(g)});
     } else {
       return invalid("unknown sampler kind '" + kind + "'");
     }

@@ -80,5 +80,15 @@ TEST(PromptLibrary, SharedPreambleHasSystemApiPrefaceAndSkillsInOrder) {
   EXPECT_FALSE(SharedPreamble("drawing-unknown", ""));
 }
 
+TEST(PromptLibrary, YcbPreambleDescribesTheObjectNamedSkills) {
+  auto p = SharedPreamble("ycb", "class RavenGrasp(RavenPose):\n    pass\n");
+  ASSERT_TRUE(p) << p.error().ToString();
+  EXPECT_NE(p->find("class RavenGrasp"), std::string::npos);
+  EXPECT_NE(p->find("Action(\"pick\", [name, grasp])"), std::string::npos);
+  EXPECT_NE(p->find("Action(\"place\", [name, grasp, pose])"), std::string::npos);
+  EXPECT_NE(p->find("GraspSampler(name)"), std::string::npos);
+  EXPECT_EQ(p->find("BLOCK_SIZE"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ifl::agents

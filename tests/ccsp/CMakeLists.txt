@@ -8,3 +8,9 @@ ifl_add_test(NAME ccsp_integration_test
   DEPS ifl::ccsp ifl::program ifl::domains ifl::sim)
 target_compile_definitions(ccsp_integration_test PRIVATE IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(ccsp_integration_test instructflow-worker)
+# YCB programs (GraspSampler draws by the YCB grasp sampler) through the task instance layer.
+ifl_add_test(NAME ccsp_ycb_test
+  SRCS ycb_ccsp_test.cc
+  DEPS ifl::ccsp ifl::program ifl::domains ifl::sim)
+target_compile_definitions(ccsp_ycb_test PRIVATE IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(ccsp_ycb_test instructflow-worker)

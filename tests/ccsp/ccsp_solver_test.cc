@@ -405,3 +405,108 @@ TEST(CcspSolverTest, JsonCarriesTheEpisodeRecord) {
 
 }  // namespace
 }  // namespace ifl::ccsp
+
+// ---- GraspSampler(object): draws from the simulator's grasp source ---------------------------
+namespace ifl::ccsp {
+namespace {
+
+// Every step is feasible except "bump" (a collision); grasps of "stuck" cannot be drawn. The
+// source burns `burn` numbers of its stream per draw, like a sampler that rejects draws.
+class GraspWorld final : public sim::PlanSimulator, public sim::GraspSource {
+ public:
+  explicit GraspWorld(int burn = 1) : burn_(burn) {}
+  void Reset() override {}
+  std::vector<Violation> Step(const Action& a, int) override {
+    if (a.name == "bump") return {Violation{ViolationKind::kCollision, "[Twin] bump", {}, {}}};
+    return {};
+  }
+  sim::GraspSource* grasp_source() override { return this; }
+  Result<Pose> SampleGrasp(const std::string& object, Rng& rng) override {
+    for (int i = 1; i < burn_; ++i) rng.NextU64();
+    if (object == "stuck") {
+      return MakeError(ErrorCode::kNotFound, "no holding top-down grasp of stuck in 400 draws");
+    }
+    return Pose::FromXyzRpy(rng.Uniform(-0.01, 0.01), 0.0, 0.005, 0.0, 3.14, 0.0);
+  }
+
+ private:
+  int burn_;
+};
+
+CcspResult SolveGrasp(ParameterDomain domain, fake::FakeProgramGrounder::Program program,
+                      CcspOptions o, int burn = 1) {
+  CcspProblem p;
+  p.make_simulator = [burn] { return std::make_unique<GraspWorld>(burn); };
+  p.make_grounder = [d = std::move(domain), f = std::move(program)] {
+    return std::make_unique<fake::FakeProgramGrounder>(d, f);
+  };
+  Result<CcspResult> r = SolveCcsp(p, o);
+  EXPECT_TRUE(r) << r.error().ToString();
+  return r ? *std::move(r) : CcspResult{};
+}
+
+TEST(CcspGraspTest, AGraspThatCannotBeDrawnFailsTheStepThatUsesIt) {
+  const ParameterDomain domain{{"g", program::GraspSampler{"stuck"}},
+                               {"x", ContinuousSampler{0, 1}}};
+  auto program = [](const program::ParameterVector& p, std::uint64_t) {
+    return Result<Plan>(Plan{Action{"move", {std::get<double>(p[1])}},
+                             Action{"pick", {std::string("stuck"), p[0]}}});
+  };
+  CcspOptions o;
+  o.budget = 10;
+  const CcspResult r = SolveGrasp(domain, program, o);
+  EXPECT_FALSE(r.feasible);
+  ASSERT_EQ(r.modes.size(), 1u);
+  EXPECT_EQ(r.modes[0].Text(), "Step 1, Action pick, Violation: Infeasible grasp");
+  EXPECT_EQ(r.modes[0].count, 10);
+  EXPECT_EQ(r.modes[0].violation_kind, ViolationKind::kInfeasibleGrasp);
+}
+
+TEST(CcspGraspTest, AnEarlierViolationIsReportedFirstAndAnUnusedGraspIsHarmless) {
+  const ParameterDomain domain{{"g", program::GraspSampler{"stuck"}}};
+  CcspOptions o;
+  o.budget = 4;
+  const CcspResult bumped = SolveGrasp(domain, [](const program::ParameterVector& p,
+                                                  std::uint64_t) {
+    return Result<Plan>(Plan{Action{"bump", {}}, Action{"pick", {std::string("stuck"), p[0]}}});
+  }, o);
+  ASSERT_EQ(bumped.modes.size(), 1u);
+  EXPECT_EQ(bumped.modes[0].Text(), "Step 0, Action bump, Violation: [Twin] bump");
+  // The program computes its own grasp instead: the failed draw is not used, the plan runs.
+  const CcspResult own = SolveGrasp(domain, [](const program::ParameterVector&, std::uint64_t) {
+    return Result<Plan>(Plan{Action{"pick", {std::string("stuck"), Pose::Identity()}}});
+  }, o);
+  EXPECT_TRUE(own.feasible);
+}
+
+TEST(CcspGraspTest, OtherParametersDoNotDependOnHowManyTriesAGraspTook) {
+  const ParameterDomain domain{{"g", program::GraspSampler{"apple"}},
+                               {"x", ContinuousSampler{0, 1}}};
+  auto program = [](const program::ParameterVector& p, std::uint64_t) {
+    return Result<Plan>(Plan{Action{"move", {std::get<double>(p[1])}}});
+  };
+  CcspOptions o;
+  o.budget = 8;
+  o.stop_at_first_feasible = false;
+  const CcspResult cheap = SolveGrasp(domain, program, o, 1);
+  const CcspResult costly = SolveGrasp(domain, program, o, 37);
+  const auto xs = [](const CcspResult& r) {
+    const Json j = ToJson(r);
+    return j["statistics"]["parameters"][4];  // g.x, g.y, g.z, g.yaw, x
+  };
+  EXPECT_EQ(xs(cheap)["name"], "x");
+  EXPECT_EQ(xs(cheap), xs(costly));
+  EXPECT_NE(ToJson(cheap)["statistics"]["parameters"][0],
+            ToJson(costly)["statistics"]["parameters"][0]);
+}
+
+TEST(CcspGraspTest, GraspSamplerOfAnObjectNeedsAGraspSource) {
+  World w{Table(std::nullopt)};
+  w.domain = {{"g", program::GraspSampler{"object_2"}}};
+  Result<CcspResult> r = SolveCcsp(w.Problem(), CcspOptions{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().ToString().find("has no grasp sampler"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ifl::ccsp

@@ -95,7 +95,7 @@ TEST(GaussianStrategyTest, UnperturbedReplayIsAnExplicitOption) {
   const GaussianStrategy s(base, g, 50);
   EXPECT_EQ(s.LengthSigma(0), 0.0);
   EXPECT_DOUBLE_EQ(s.LengthSigma(49), g.max_relative_noise * g.length_scale);
-  const std::vector<Proposal> p = s.Propose(0, 2, {1, 0}, nullptr);
+  const std::vector<Proposal> p = s.Propose(0, 2, {1, 0}, nullptr, nullptr);
   ASSERT_EQ(p.size(), 2u);
   ASSERT_TRUE(p[0].plan);
   EXPECT_EQ(*p[0].plan, base);
@@ -109,7 +109,7 @@ TEST(GaussianStrategyTest, PerturbsNumbersAndPosesButNotNames) {
   ASSERT_EQ(s.parameters().size(), 3u);
   EXPECT_EQ(s.parameters()[0].shape, ValueShape::kCategory);
   EXPECT_EQ(s.parameters()[1].shape, ValueShape::kPose);
-  const std::vector<Proposal> p = s.Propose(3, 1, {4, 2}, nullptr);
+  const std::vector<Proposal> p = s.Propose(3, 1, {4, 2}, nullptr, nullptr);
   const Action& a = (*p[0].plan)[0];
   EXPECT_EQ(std::get<std::string>(a.params[0]), "object_2");
   const Pose& g = std::get<Pose>(a.params[1]);
@@ -119,7 +119,7 @@ TEST(GaussianStrategyTest, PerturbsNumbersAndPosesButNotNames) {
   EXPECT_NEAR((g.orientation * Vec3::UnitZ()).z(), -1.0, 1e-9);
   EXPECT_NE(std::get<double>(a.params[2]), 0.25);
   // a pure function of the sample index, independent of the batch
-  const std::vector<Proposal> batch = s.Propose(0, 5, {4, 2}, nullptr);
+  const std::vector<Proposal> batch = s.Propose(0, 5, {4, 2}, nullptr, nullptr);
   EXPECT_EQ(*batch[3].plan, *p[0].plan);
 }
 

@@ -99,10 +99,6 @@ TEST_P(EveryTaskTest, StateTextIsDeterministicAndSeedDependent) {
 TEST_P(EveryTaskTest, ProgramApiCarriesTheDomainFileAndTheInitialState) {
   auto inst = MakeInstance(GetParam(), 3);
   ASSERT_TRUE(inst.has_value());
-  if ((*inst)->info().domain == "ycb") {
-    GTEST_SKIP() << "the YCB program API (RavenGrasp, GraspSampler) is not written yet (issue 9); "
-                    "YCB tasks still serve the blocks API";
-  }
   const ProgramApi api = (*inst)->MakeProgramApi();
   EXPECT_EQ(api.domain, (*inst)->info().domain);
   EXPECT_THAT(api.python_source, HasSubstr("def _ifl_initial(state)"));
@@ -114,6 +110,14 @@ TEST_P(EveryTaskTest, ProgramApiCarriesTheDomainFileAndTheInitialState) {
   } else {
     EXPECT_THAT(api.python_source, HasSubstr("class RavenBelief"));
     EXPECT_FALSE(api.initial_state["objects"].empty());
+    if (api.domain == "ycb") {
+      EXPECT_THAT(api.python_source, HasSubstr("class RavenGrasp(RavenPose)"));
+      EXPECT_THAT(api.python_source, HasSubstr("class GraspSampler(Sampler)"));
+      EXPECT_THAT(api.python_source, HasSubstr("Action(\"pick\", [name, grasp])"));
+      EXPECT_TRUE(api.initial_state["objects"][0].contains("bottom_offset"));
+    } else {
+      EXPECT_THAT(api.python_source, Not(HasSubstr("GraspSampler")));
+    }
   }
 }
 

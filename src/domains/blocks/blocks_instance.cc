@@ -4,7 +4,6 @@
 
 #include "core/check.h"
 #include "domains/blocks/belief_text.h"
-#include "domains/blocks/program_api.h"
 #include "domains/scene_json.h"
 #include "sim/twin.h"
 
@@ -37,11 +36,16 @@ class TabletopInstance final : public domains::TaskInstance {
         model_(std::move(model)) {}
 
   std::string StateText() const override { return BeliefText(observed_); }
-  domains::ProgramApi MakeProgramApi() const override { return blocks::MakeProgramApi(observed_); }
+  domains::ProgramApi MakeProgramApi() const override { return task_->program_api(observed_); }
   OrderedJson SceneJson() const override { return domains::SceneToJson(truth_); }
   OrderedJson ObservedSceneJson() const override { return domains::SceneToJson(observed_); }
 
   std::unique_ptr<sim::PlanSimulator> MakeSimulator() const override {
+    if (task_->make_simulator) {
+      std::unique_ptr<sim::PlanSimulator> simulator = task_->make_simulator(model_);
+      simulator->Reset();
+      return simulator;
+    }
     auto twin = std::make_unique<sim::Twin>(model_);
     twin->Reset();
     return twin;
@@ -98,6 +102,7 @@ Result<std::unique_ptr<domains::TaskInstance>> MakeTabletopInstance(const domain
                                                                     sim::Scene scene,
                                                                     std::uint64_t seed,
                                                                     const domains::InstanceOptions& options) {
+  IFL_CHECK(static_cast<bool>(task.program_api), "task {} has no program API", task.name);
   sim::TwinOptions twin_options = task.twin_options;
   twin_options.ycb_mesh_dir = options.ycb_mesh_dir;
   auto model = sim::TwinModel::Build(scene, twin_options);

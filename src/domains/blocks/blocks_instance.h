@@ -1,6 +1,7 @@
-// The TaskInstance of a tabletop Task (Arrange-Blocks; YCB can reuse it): belief text and the
-// blocks program API of the observed scene, sim::Twin simulators and sim::Execute on the true
-// scene, and the Task's goal check.
+// The TaskInstance of a tabletop Task (Arrange-Blocks and Arrange-YCB): belief text and the
+// task's program API (Task::program_api) of the observed scene, the task's simulators
+// (Task::make_simulator, else sim::Twin) and sim::Execute on the true scene, and the Task's
+// goal check.
 #pragma once
 
 #include <cstdint>

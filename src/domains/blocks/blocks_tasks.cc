@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "domains/blocks/goal_checks.h"
+#include "domains/blocks/program_api.h"
 #include "domains/blocks/scene_generators.h"
 
 namespace ifl::blocks {
@@ -50,7 +51,7 @@ Status ValidateBlocksPlan(const Plan& plan, std::string_view where) {
 }
 
 std::vector<Task> BlocksTasks() {
-  return {
+  std::vector<Task> tasks{
       {"pyramid", "blocks", "paper", "Stack a pyramid out of any three blocks", kBudget250,
        Options(true), GenerateLineHardScene, CheckPyramid, ValidateBlocksPlan},
       {"line", "blocks", "paper", "Put five blocks in a line flat on the table", kBudget250,
@@ -79,6 +80,8 @@ std::vector<Task> BlocksTasks() {
        "Put the green block in the far-left corner of the table, within 5 cm of both edges",
        kBudget1000, Options(false), GenerateReachCornerScene, CheckReachCorner, ValidateBlocksPlan},
   };
+  for (Task& t : tasks) t.program_api = MakeProgramApi;
+  return tasks;
 }
 
 }  // namespace ifl::blocks

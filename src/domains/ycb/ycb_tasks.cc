@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "domains/ycb/program_api.h"
 #include "domains/ycb/ycb_goal_checks.h"
 #include "domains/ycb/ycb_scenes.h"
+#include "domains/ycb/ycb_simulator.h"
 
 namespace ifl::ycb {
 
@@ -43,7 +45,7 @@ Status ValidateYcbPlan(const Plan& plan, std::string_view where) {
 
 std::vector<domains::Task> YcbTasks() {
   // Protocol §5.2 budgets: YCB-Packing 1000, YCB-Stacking 250; the paper uses 1000.
-  return {
+  std::vector<domains::Task> tasks{
       {"ycb-packing",
        "ycb",
        "paper",
@@ -63,6 +65,13 @@ std::vector<domains::Task> YcbTasks() {
        CheckStackingYcb,
        ValidateYcbPlan},
   };
+  for (domains::Task& t : tasks) {
+    t.program_api = MakeProgramApi;
+    t.make_simulator = [](std::shared_ptr<const sim::TwinModel> model) {
+      return std::unique_ptr<sim::PlanSimulator>(std::make_unique<YcbSimulator>(std::move(model)));
+    };
+  }
+  return tasks;
 }
 
 }  // namespace ifl::ycb

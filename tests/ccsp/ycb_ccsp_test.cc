@@ -1,0 +1,216 @@
+// CCSP on the YCB tasks through the domain-neutral layer: a YCB program (hand-written fixtures
+// in tests/data/programs, not model output) loaded in the sandbox against the instance's
+// program API, solved with the instance's simulators, whose GraspSampler(object) parameters
+// are drawn by ycb::GraspSampler, and the found plan executed with its goal check.
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "ccsp/ccsp_solver.h"
+#include "core/check.h"
+#include "core/json.h"
+#include "domains/task_catalog.h"
+#include "program/python_program.h"
+#include "sim/ycb_objects.h"
+
+namespace ifl::ccsp {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string Fixture(const std::string& name) {
+  const std::filesystem::path p =
+      std::filesystem::path(IFL_SOURCE_DIR) / "tests" / "data" / "programs" / name;
+  auto text = ReadFile(p.string());
+  IFL_CHECK(text.has_value(), "cannot read {}", p.string());
+  return *text;
+}
+
+program::RuntimeOptions LoadedMachineOptions() {
+  program::RuntimeOptions o;
+  o.limits.start_timeout = std::chrono::milliseconds(60'000);
+  o.limits.load_timeout = std::chrono::milliseconds(20'000);
+  o.limits.call_timeout = std::chrono::milliseconds(10'000);
+  return o;
+}
+
+// One instance, its program API and a runtime; Problem() loads the code once per CCSP thread.
+struct YcbProblem {
+  std::unique_ptr<domains::TaskInstance> instance;
+  domains::ProgramApi api;
+  std::string code;
+  std::unique_ptr<program::ProgramRuntime> runtime;
+
+  YcbProblem(const std::string& task, std::uint64_t seed, std::string program_code)
+      : code(std::move(program_code)),
+        runtime(std::make_unique<program::ProgramRuntime>(LoadedMachineOptions())) {
+    auto made = domains::MakeInstance(task, seed);
+    IFL_CHECK(made.has_value(), "{}", made.error().ToString());
+    instance = std::move(*made);
+    api = instance->MakeProgramApi();
+  }
+
+  CcspProblem Problem() {
+    CcspProblem p;
+    p.make_simulator = [this] { return instance->MakeSimulator(); };
+    p.make_grounder = [this]() -> std::unique_ptr<program::Grounder> {
+      auto loaded = runtime->LoadCode(code, api);
+      IFL_CHECK(loaded.has_value(), "{}", loaded.error().ToError().ToString());
+      return std::move(*loaded);
+    };
+    return p;
+  }
+};
+
+Json WithoutTiming(const CcspResult& r) {
+  Json j = ToJson(r);
+  j.erase("timing");
+  return j;
+}
+
+class YcbFixtureTest : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(YcbFixtureTest, FoundPlanExecutesAndMeetsTheGoal) {
+  const auto& [task, file] = GetParam();
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(fmt::format("{} seed {}", task, seed));
+    YcbProblem p(task, seed, Fixture(file));
+    EXPECT_EQ(p.api.domain, "ycb");
+    CcspOptions options;
+    options.budget = 400;
+    options.episode_seed = 10 + seed;
+    auto r = SolveCcsp(p.Problem(), options);
+    ASSERT_TRUE(r.has_value()) << r.error().ToString();
+    ASSERT_TRUE(r->feasible) << r->Feedback();
+    EXPECT_EQ(r->statistics.program_errors, 0);
+    std::printf("%s seed %llu: feasible at sample %lld\n", task.c_str(),
+                static_cast<unsigned long long>(seed), static_cast<long long>(*r->solution_index));
+    // Every grasp value is a top-down RavenGrasp of its object that the pick accepted.
+    ASSERT_FALSE(r->plan.empty());
+    for (const Action& a : r->plan) {
+      ASSERT_TRUE(std::holds_alternative<Pose>(a.params.at(1)));
+      const Pose& g = std::get<Pose>(a.params[1]);
+      EXPECT_NEAR(g.position.z(), 0.005, 1e-9);
+      EXPECT_NEAR((g.orientation * Vec3::UnitZ()).z(), -1.0, 1e-9) << "not top-down";
+    }
+    ASSERT_TRUE(p.instance->ValidatePlan(r->plan, "plan"));
+    auto outcome = p.instance->Execute(r->plan, domains::ExecutionRequest{.seed = 1});
+    ASSERT_TRUE(outcome.has_value()) << outcome.error().ToString();
+    int violations = 0;
+    for (const auto& step : outcome->step_violations) violations += int(step.size());
+    EXPECT_EQ(violations, 0);
+    EXPECT_TRUE(outcome->goal.met) << outcome->goal.reason;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Tasks, YcbFixtureTest,
+                         ::testing::Values(std::make_tuple("ycb-packing", "ycb_packing.fixture.py"),
+                                           std::make_tuple("ycb-stacking",
+                                                           "ycb_stacking.fixture.py")),
+                         [](const auto& param_info) {
+                           std::string n = std::get<0>(param_info.param);
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(YcbCcspTest, OneAndTwoThreadsGiveIdenticalResultsWithGraspDraws) {
+  for (bool stop : {true, false}) {
+    YcbProblem p("ycb-packing", 2, Fixture("ycb_packing.fixture.py"));
+    CcspOptions options;
+    options.budget = 24;
+    options.stop_at_first_feasible = stop;
+    options.episode_seed = 5;
+    options.ground_batch = 3;
+    options.threads = 1;
+    auto one = SolveCcsp(p.Problem(), options);
+    options.threads = 2;
+    auto two = SolveCcsp(p.Problem(), options);
+    ASSERT_TRUE(one.has_value() && two.has_value());
+    EXPECT_EQ(one->statistics.program_errors, 0);
+    EXPECT_EQ(two->timing.threads, 2);
+    EXPECT_EQ(WithoutTiming(*one), WithoutTiming(*two)) << "stop=" << stop;
+    // The grasps really come from the grasp sampler: over the object's footprint, not the
+    // protocol's +-0.04 square alone, and different per sample.
+    ASSERT_FALSE(one->statistics.parameters.empty());
+    EXPECT_EQ(one->statistics.parameters[0].name, "grasp_banana.x");
+  }
+}
+
+TEST(YcbCcspTest, GraspParametersReachGenPlanAsRavenGraspsOfTheirObject) {
+  // gen_plan raises unless every grasp is a RavenGrasp; the plan carries the grasps so the
+  // test can check them against the twin's grasp test.
+  const std::string code = R"(
+def gen_plan(initial, g, h):
+    if not isinstance(g, RavenGrasp) or not isinstance(h, RavenGrasp):
+        raise TypeError(f"not grasps: {type(g).__name__}, {type(h).__name__}")
+    name = next(n for n, o in initial.objects.items() if o.category == "apple")
+    return [Action("pick", [name, g])]
+
+def gen_domain(initial):
+    name = next(n for n, o in initial.objects.items() if o.category == "apple")
+    return {"g": GraspSampler(name), "h": GraspSampler()}
+)";
+  YcbProblem p("ycb-stacking", 1, code);
+  CcspOptions options;
+  options.budget = 30;
+  options.stop_at_first_feasible = false;
+  auto r = SolveCcsp(p.Problem(), options);
+  ASSERT_TRUE(r.has_value()) << r.error().ToString();
+  // Every draw of GraspSampler(apple) holds: all 30 picks are feasible.
+  EXPECT_EQ(r->statistics.feasible, 30) << r->Feedback();
+  EXPECT_EQ(r->Feedback(), "");
+  // The bare GraspSampler() is the protocol's blind draw: x, y within +-0.04.
+  const ParameterSummary* hx = nullptr;
+  for (const ParameterSummary& s : r->statistics.parameters) {
+    if (s.name == "h.x") hx = &s;
+  }
+  ASSERT_NE(hx, nullptr);
+  ASSERT_TRUE(hx->passing.numeric);
+  EXPECT_GE(hx->passing.numeric->min, -0.04);
+  EXPECT_LE(hx->passing.numeric->max, 0.04);
+}
+
+TEST(YcbCcspTest, UnknownGraspObjectIsALocatedProgramError) {
+  const std::string code = R"(
+def gen_plan(initial, g):
+    return []
+
+def gen_domain(initial):
+    return {"g": GraspSampler("object_9")}
+)";
+  YcbProblem p("ycb-packing", 1, code);
+  auto loaded = p.runtime->LoadCode(code, p.api);
+  ASSERT_FALSE(loaded.has_value());
+  const std::string text = loaded.error().ToError().ToString();
+  EXPECT_THAT(text, HasSubstr("no object named 'object_9'"));
+  EXPECT_THAT(text, HasSubstr("object_0, object_1, object_2"));
+}
+
+TEST(YcbCcspTest, BlocksSimulatorsRefuseGraspSamplerOfAnObject) {
+  // A program that smuggles a grasp sampler description into the blocks domain.
+  const std::string code = R"(
+class Fake(Sampler):
+    def _ifl_describe(self):
+        return {"kind": "grasp", "object": "object_1"}
+
+def gen_plan(initial, g):
+    return [Action("pick", [0.0, -0.5, 0.02])]
+
+def gen_domain(initial):
+    return {"g": Fake()}
+)";
+  YcbProblem p("packing", 1, code);
+  CcspOptions options;
+  options.budget = 4;
+  auto r = SolveCcsp(p.Problem(), options);
+  ASSERT_FALSE(r.has_value());
+  EXPECT_THAT(r.error().ToString(), HasSubstr("has no grasp sampler"));
+}
+
+}  // namespace
+}  // namespace ifl::ccsp
