@@ -8,6 +8,7 @@ set(IFL_PROMPT_FILES
   blocks/skills.md
   drawing/skill_preface.md
   drawing/skills.md
+  ycb/skills.md
   roles/planner_construct.md
   roles/planner_revise.md
   roles/code_generator.md
