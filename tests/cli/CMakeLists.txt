@@ -14,6 +14,11 @@ ifl_add_test(NAME cli_bench_report_test
   SRCS cli_bench_report_test.cc
   DEPS ifl::eval)
 add_dependencies(cli_bench_report_test instructflow)
-foreach(t cli_scene_check_test cli_solve_test cli_bench_report_test)
+# `instructflow bench` runs real episodes (sandbox workers) against a fixture model.
+ifl_add_test(NAME cli_bench_run_test
+  SRCS cli_bench_run_test.cc
+  DEPS ifl::eval)
+add_dependencies(cli_bench_run_test instructflow instructflow-worker)
+foreach(t cli_scene_check_test cli_solve_test cli_bench_report_test cli_bench_run_test)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endforeach()

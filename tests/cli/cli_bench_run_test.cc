@@ -1,0 +1,217 @@
+// End to end tests of `instructflow bench` (the grid run): a tiny grid (the line task,
+// InstructFlow, a few seeds, clean and noisy conditions) against a fixture model — the
+// stateless `command:` server tests/data/fixtures/serve_bench_fixture.py answering from
+// tests/data/fixtures/bench_line.fixture.jsonl (hand-written replies, not model output).
+// Checked: every episode is stored with its noise condition, a rerun runs nothing, a SIGKILL
+// mid-run followed by a rerun completes exactly the missing episodes, episodes that cannot
+// run are listed and not stored, and `report tables` reads the result.
+#include <fmt/core.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "cli_runner.h"
+#include "core/json.h"
+#include "eval/grid.h"
+#include "eval/results_store.h"
+#include "store_kill_harness.h"
+
+namespace ifl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+using testing_support::RunResult;
+
+const std::string kServer = "tests/data/fixtures/serve_bench_fixture.py";
+const std::string kFixture = "tests/data/fixtures/bench_line.fixture.jsonl";
+
+fs::path Dir() { return testing_support::ScratchDir("cli_bench_run"); }
+
+RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
+
+std::string Binary() {
+  const char* build = std::getenv("IFL_BUILD_DIR");
+  return (fs::path(build ? build : "build") / "src" / "cli" / "instructflow").string();
+}
+
+// The fixture model, logging one line per request to `log`.
+std::string LlmSpec(const fs::path& log) {
+  return "command:python3 " + kServer + " " + kFixture + " " + log.string();
+}
+
+int Lines(const fs::path& file, const std::string& fragment) {
+  std::ifstream in(file);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) n += line.find(fragment) != std::string::npos;
+  return n;
+}
+
+// Small CCSP budgets and no response cache: fast, and every answer comes from the fixture.
+const std::string kCommon =
+    "--tasks line --methods instructflow --budget 20 --no-cache "
+    "--no-progress";
+
+class CliBenchRunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::remove_all(Dir());
+    fs::create_directories(Dir());
+  }
+  void TearDown() override { fs::remove_all(Dir()); }
+  fs::path Path(const std::string& name) { return Dir() / name; }
+};
+
+TEST_F(CliBenchRunTest, StoresEveryEpisodeAndARerunRunsNothing) {
+  const fs::path store = Path("r.sqlite"), log = Path("calls.log");
+  const std::string args = "bench " + kCommon +
+                           " --seeds 1-3 --max-rounds 1 --pose-noise 0,0.01 --feedback-noise "
+                           "none,incorrect --jobs 2 --llm-concurrency 1 --store " +
+                           store.string() + " --llm \"" + LlmSpec(log) + "\"";
+  RunResult first = RunCli(args);
+  ASSERT_EQ(first.code, 0) << first.out << first.err;
+  EXPECT_THAT(first.out, StartsWith("bench: 12 stored ("));
+  EXPECT_THAT(first.out, HasSubstr(", 0 already in " + store.string() + ", 0 could not run\n"));
+  EXPECT_THAT(first.err, HasSubstr("bench: 12 episodes in the grid (tasks 1 × methods 1 × noise "
+                                   "conditions 4 × seeds 3)"));
+
+  eval::Grid grid{{"line"}, {"instructflow"}, {1, 2, 3}};
+  grid.conditions = eval::NoiseConditions(
+      {0, 0.01}, {eval::FeedbackNoise::kNone, eval::FeedbackNoise::kIncorrect});
+  int clean_successes = 0;
+  {
+    auto opened = eval::ResultsStore::Open(store, /*read_only=*/true);
+    ASSERT_TRUE(opened) << opened.error().ToString();
+    auto done = opened->DoneKeys();
+    ASSERT_TRUE(done);
+    const auto keys = grid.Keys();
+    EXPECT_EQ(*done, std::set<eval::EpisodeKey>(keys.begin(), keys.end()));
+    for (const auto& key : keys) {
+      auto text = opened->RecordText(key);
+      ASSERT_TRUE(text) << key.ToString();
+      auto record = ParseJson(*text, key.ToString());
+      ASSERT_TRUE(record);
+      // The record names its condition (noisy keys only) and the run's configuration.
+      EXPECT_EQ(record->contains("noise"), !key.noise.IsClean()) << key.ToString();
+      if (!key.noise.IsClean()) {
+        EXPECT_EQ((*record)["noise"], key.noise.ToJson());
+      }
+      EXPECT_EQ((*record)["bench"]["llm"], LlmSpec(log));
+      EXPECT_EQ((*record)["bench"]["budget"], 20);
+    }
+    auto summaries = opened->Summaries();
+    ASSERT_TRUE(summaries);
+    for (const auto& s : *summaries) clean_successes += s.key.noise.IsClean() && s.success;
+  }
+  // Every episode asked the planner at least once.
+  const int planner_calls = Lines(log, "\tplanner");
+  EXPECT_GE(planner_calls, 12);
+
+  RunResult again = RunCli(args);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(again.out, "bench: 0 stored (0 successful), 12 already in " + store.string() +
+                           ", 0 could not run\n");
+  EXPECT_EQ(Lines(log, "\tplanner"), planner_calls);  // no model call at all
+
+  RunResult t1 = RunCli("report tables --store " + store.string() + " --tables 1");
+  ASSERT_EQ(t1.code, 0) << t1.err;
+  EXPECT_EQ(t1.out, fmt::format("**Table 1: Task success rate (%) by task and method**\n\n"
+                                "| Method | Line | Avg |\n|---|---|---|\n"
+                                "| InstructFlow | {0:.0f}% ({1}/3) | {0:.0f}% |\n",
+                                100.0 * clean_successes / 3, clean_successes));
+  RunResult t3 = RunCli("report tables --store " + store.string() + " --tables 3,4");
+  ASSERT_EQ(t3.code, 0) << t3.err;
+  EXPECT_THAT(t3.out, HasSubstr("| InstructFlow | σ = 0.01 | "));
+  EXPECT_THAT(t3.out, HasSubstr("| InstructFlow | Incorrect feedback | "));
+}
+
+TEST_F(CliBenchRunTest, SigkillMidRunThenRerunCompletesExactlyTheMissingEpisodes) {
+  const fs::path store = Path("k.sqlite"), log = Path("calls.log");
+  constexpr int kSeeds = 6;
+  std::vector<std::string> argv = {Binary(),  "bench", "--store",      store.string(),
+                                   "--seeds", "1-6",   "--max-rounds", "0",
+                                   "--jobs",  "1",     "--llm",        LlmSpec(log)};
+  {
+    std::istringstream common(kCommon);
+    for (std::string word; common >> word;) argv.push_back(word);
+  }
+  const pid_t child = testing_support::StartWriter(argv, Path("killed.txt").string());
+  testing_support::KillWhenStored(child, store, 2);
+  if (HasFatalFailure()) return;
+
+  std::set<eval::EpisodeKey> before;
+  {
+    auto opened = eval::ResultsStore::Open(store);
+    ASSERT_TRUE(opened) << opened.error().ToString();
+    EXPECT_EQ(*opened->IntegrityCheck(), "ok");
+    before = *opened->DoneKeys();
+  }
+  ASSERT_GE(before.size(), 2u);
+  ASSERT_LT(before.size(), static_cast<std::size_t>(kSeeds)) << "the run finished before the kill";
+  fs::remove(log);
+
+  std::string args = "bench --store " + store.string() + " --seeds 1-6 --max-rounds 0 --jobs 2 " +
+                     kCommon + " --llm \"" + LlmSpec(log) + "\"";
+  RunResult rerun = RunCli(args);
+  ASSERT_EQ(rerun.code, 0) << rerun.out << rerun.err;
+  const std::size_t missing = kSeeds - before.size();
+  EXPECT_THAT(rerun.out, StartsWith(fmt::format("bench: {} stored (", missing)));
+  EXPECT_THAT(rerun.out, HasSubstr(fmt::format(", {} already in {}, 0 could not run\n",
+                                               before.size(), store.string())));
+  // Exactly the missing episodes asked the model (one planner call each without feedback).
+  EXPECT_EQ(Lines(log, "\tplanner"), static_cast<int>(missing));
+  auto opened = eval::ResultsStore::Open(store, /*read_only=*/true);
+  ASSERT_TRUE(opened);
+  EXPECT_EQ(*opened->Count(), kSeeds);
+  for (const auto& key : before) {
+    EXPECT_TRUE(*opened->IsDone(key)) << key.ToString();
+  }
+}
+
+TEST_F(CliBenchRunTest, EpisodesThatCannotRunAreListedAndNotStored) {
+  const fs::path store = Path("f.sqlite");
+  // A provider that always fails: nothing about the method is learnt, so nothing is stored.
+  RunResult r = RunCli("bench " + kCommon + " --seeds 1-2 --max-rounds 0 --store " +
+                       store.string() + " --llm \"command:exit 7\"");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("bench: 0 stored (0 successful), 0 already in " + store.string() +
+                               ", 2 could not run\n"));
+  EXPECT_THAT(r.out, HasSubstr("Not stored (a rerun retries them):\n  line/instructflow/1: "));
+  EXPECT_THAT(r.out, HasSubstr("\n  line/instructflow/2: "));
+  // --max-errors stops starting episodes once that many could not run.
+  RunResult capped = RunCli("bench " + kCommon + " --seeds 1-3 --max-rounds 0 --max-errors 1 " +
+                            "--store " + store.string() + " --llm \"command:exit 7\"");
+  EXPECT_EQ(capped.code, 1);
+  EXPECT_THAT(capped.out, HasSubstr(", 1 could not run\n"));
+  EXPECT_THAT(capped.out, HasSubstr("\n2 episodes not started: --max-errors 1 was reached\n"));
+  auto opened = eval::ResultsStore::Open(store, /*read_only=*/true);
+  ASSERT_TRUE(opened);
+  EXPECT_EQ(*opened->Count(), 0);
+}
+
+TEST_F(CliBenchRunTest, BadOptionsAreOneLineErrors) {
+  const std::string store = " --store " + Path("b.sqlite").string() + " --llm command:true";
+  testing_support::ExpectOneLineError(RunCli("bench --tasks line --methods nosuch" + store),
+                                      "nosuch");
+  testing_support::ExpectOneLineError(RunCli("bench --tasks nosuch --methods instructflow" + store),
+                                      "nosuch");
+  testing_support::ExpectOneLineError(
+      RunCli("bench --tasks line --methods instructflow --pose-noise -0.01" + store),
+      "--pose-noise");
+  testing_support::ExpectOneLineError(
+      RunCli("bench --tasks line --methods instructflow --feedback-noise wrong" + store), "wrong");
+  testing_support::ExpectOneLineError(
+      RunCli("bench --tasks line --methods instructflow --shard 3/2" + store), "shard");
+  testing_support::ExpectOneLineError(RunCli("bench --tasks line" + store), "--methods");
+  EXPECT_FALSE(fs::exists(Path("b.sqlite")));  // nothing is created on bad input
+}
+
+}  // namespace
+}  // namespace ifl
