@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_runner.h"
 #include "core/json.h"
@@ -71,10 +72,13 @@ class CliBenchRunTest : public ::testing::Test {
 
 TEST_F(CliBenchRunTest, StoresEveryEpisodeAndARerunRunsNothing) {
   const fs::path store = Path("r.sqlite"), log = Path("calls.log");
-  const std::string args = "bench " + kCommon +
-                           " --seeds 1-3 --max-rounds 1 --pose-noise 0,0.01 --feedback-noise "
-                           "none,incorrect --jobs 2 --llm-concurrency 1 --store " +
-                           store.string() + " --llm \"" + LlmSpec(log) + "\"";
+  // CCSP budget 2: some rounds fail, so feedback (and its noise) reaches the agents.
+  const std::string args =
+      "bench --tasks line --methods instructflow --no-cache --no-progress"
+      " --budget 2 --seeds 1-3 --max-rounds 1 --pose-noise 0,0.01"
+      " --feedback-noise "
+      "none,incorrect --jobs 2 --llm-concurrency 1 --store " +
+      store.string() + " --llm \"" + LlmSpec(log) + "\"";
   RunResult first = RunCli(args);
   ASSERT_EQ(first.code, 0) << first.out << first.err;
   EXPECT_THAT(first.out, StartsWith("bench: 12 stored ("));
@@ -104,11 +108,49 @@ TEST_F(CliBenchRunTest, StoresEveryEpisodeAndARerunRunsNothing) {
         EXPECT_EQ((*record)["noise"], key.noise.ToJson());
       }
       EXPECT_EQ((*record)["bench"]["llm"], LlmSpec(log));
-      EXPECT_EQ((*record)["bench"]["budget"], 20);
+      EXPECT_EQ((*record)["bench"]["budget"], 2);
     }
     auto summaries = opened->Summaries();
     ASSERT_TRUE(summaries);
     for (const auto& s : *summaries) clean_successes += s.key.noise.IsClean() && s.success;
+
+    // The noise reached the agents: under pose noise the state they were shown differs
+    // from the truth (which the simulators and execution keep), and under incorrect feedback
+    // the violation lines the constraint agent read name other objects.
+    auto record = [&](int seed, eval::NoiseCondition c) {
+      return *ParseJson(*opened->RecordText({"line", "instructflow", seed, c}), "record");
+    };
+    const eval::NoiseCondition clean, pose{0.01, eval::FeedbackNoise::kNone},
+        wrong{0.0, eval::FeedbackNoise::kIncorrect}, both{0.01, eval::FeedbackNoise::kIncorrect};
+    int with_feedback = 0;
+    for (int seed = 1; seed <= 3; ++seed) {
+      EXPECT_EQ(record(seed, pose)["scene"], record(seed, clean)["scene"]);
+      EXPECT_NE(record(seed, pose)["initial_state"], record(seed, clean)["initial_state"]);
+      // One pose-noise stream per seed, whatever else the condition holds.
+      EXPECT_EQ(record(seed, both)["initial_state"], record(seed, pose)["initial_state"]);
+      EXPECT_EQ(record(seed, wrong)["initial_state"], record(seed, clean)["initial_state"]);
+      auto violations = [](const Json& r) {
+        std::vector<std::string> lines;
+        for (const auto& exchange : r["exchanges"]) {
+          if (exchange["role"] != "constraints" || exchange["round"] != 0) continue;
+          for (const auto& m : exchange["messages"]) {
+            std::istringstream text(m["content"].get<std::string>());
+            for (std::string line; std::getline(text, line);) {
+              if (line.find(" occurrences: Step ") != std::string::npos) lines.push_back(line);
+            }
+          }
+        }
+        return lines;
+      };
+      const auto truth = violations(record(seed, clean));
+      if (truth.empty()) continue;  // round 0 passed: no feedback to perturb
+      ++with_feedback;
+      const auto noisy = violations(record(seed, wrong));
+      ASSERT_EQ(noisy.size(), truth.size()) << "seed " << seed;
+      EXPECT_NE(noisy, truth) << "seed " << seed;
+    }
+    // At CCSP budget 2 some clean episode needs a feedback round (deterministic per seed).
+    EXPECT_GT(with_feedback, 0);
   }
   // Every episode asked the planner at least once.
   const int planner_calls = Lines(log, "\tplanner");
