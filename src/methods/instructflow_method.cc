@@ -163,11 +163,16 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
     if (check.execution && check.execution->world_state) {
       failure.final_state = &*check.execution->world_state;
     }
-    const std::string diagnostics = agents::ComputeDiagnostics(inputs.scene, failure);
+    std::string diagnostics = agents::ComputeDiagnostics(inputs.scene, failure);
     round_json["diagnostics"] = diagnostics;
-    // What the model reads (Table 4's noisy feedback perturbs it; the record keeps both).
-    const std::string feedback = services.PerturbFeedback(check.feedback, round);
+    // What the model reads: Table 4's noisy feedback perturbs the feedback and the diagnostics
+    // together (the same wrong ids in both); the record keeps the true and the shown texts.
+    std::string feedback = check.feedback;
+    services.PerturbFeedbackAndDiagnostics(feedback, diagnostics, round);
     if (feedback != check.feedback) round_json["feedback_shown"] = feedback;
+    if (diagnostics != round_json["diagnostics"].get<std::string>()) {
+      round_json["diagnostics_shown"] = diagnostics;
+    }
     t0 = Clock::now();
     auto constraint = agents::InduceConstraint(context, inputs, {code, feedback, diagnostics});
     timings["constraints_seconds"] = Since(t0);

@@ -40,6 +40,23 @@ struct MethodServices {
   std::string PerturbFeedback(std::string_view feedback, int round) const {
     return perturb_feedback ? perturb_feedback(feedback, round) : std::string(feedback);
   }
+  // The feedback and the computed diagnostics of one round, perturbed in one call so that
+  // both name the same (wrong) object ids.
+  void PerturbFeedbackAndDiagnostics(std::string& feedback, std::string& diagnostics,
+                                     int round) const {
+    if (!perturb_feedback) return;
+    static constexpr std::string_view kSeparator = "\n\x1e\n";
+    const std::string both =
+        perturb_feedback(feedback + std::string(kSeparator) + diagnostics, round);
+    const auto cut = both.find(kSeparator);
+    if (cut == std::string::npos) {  // the separator line is never touched; be safe anyway
+      feedback = perturb_feedback(feedback, round);
+      diagnostics = perturb_feedback(diagnostics, round);
+      return;
+    }
+    feedback = both.substr(0, cut);
+    diagnostics = both.substr(cut + kSeparator.size());
+  }
 };
 
 // How an episode ended. "success": the goal check passed after execution; "failure": the

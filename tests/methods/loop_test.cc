@@ -211,7 +211,12 @@ TEST(InstructFlowLoop, PerturbedFeedbackIsWhatTheModelReads) {
   MethodServices services{&provider, &Runtime(), nullptr,
                           [&calls](std::string_view feedback, int round) {
                             ++calls;
-                            return fmt::format("PERTURBED(round {}) {}", round, feedback);
+                            std::string text(feedback);
+                            for (auto at = text.find("object_"); at != std::string::npos;
+                                 at = text.find("object_", at)) {
+                              text.replace(at, 7, "thing_");
+                            }
+                            return fmt::format("PERTURBED(round {}) {}", round, text);
                           }};
   auto outcome = method.RunEpisode(spec, services);
   ASSERT_TRUE(outcome) << outcome.error().ToString();
@@ -225,6 +230,10 @@ TEST(InstructFlowLoop, PerturbedFeedbackIsWhatTheModelReads) {
   const Json& r0 = outcome->record["rounds"][0];
   EXPECT_THAT(r0["feedback_shown"].get<std::string>(), HasSubstr("PERTURBED(round 0)"));
   EXPECT_THAT(r0["check"]["feedback"].get<std::string>(), Not(HasSubstr("PERTURBED")));
+  // The diagnostics are perturbed with the feedback (the same wrong ids), never left true.
+  ASSERT_THAT(r0["diagnostics"].get<std::string>(), HasSubstr("object_"));
+  EXPECT_THAT(r0["diagnostics_shown"].get<std::string>(), Not(HasSubstr("object_")));
+  EXPECT_THAT(r0["diagnostics_shown"].get<std::string>(), HasSubstr("thing_"));
 }
 
 // A sandbox worker that cannot start is infrastructure, not the program's fault: the episode
