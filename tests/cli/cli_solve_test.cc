@@ -164,5 +164,17 @@ TEST(CliSolveTest, DrawingBadSceneFileIsAOneLineError) {
                      "radius");
 }
 
+// YCB through the same command: the instance's YCB program API (GraspSampler(object) drawn by
+// the YCB simulator), the paper's budget of 1000, and the found plan executed with physics.
+TEST(CliSolveTest, YcbStackingIsFoundExecutedAndChecked) {
+  const RunResult r =
+      RunCli("solve --task ycb-stacking --seed 1 --program " + Program("ycb_stacking.fixture.py"));
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Task ycb-stacking seed 1: 4 parameters, budget 1000, 1 thread\n"));
+  EXPECT_THAT(r.out, HasSubstr("  grasp = ["));
+  EXPECT_THAT(r.out, HasSubstr("  0. pick([\"object_"));
+  EXPECT_THAT(r.out, HasSubstr("Goal (ycb-stacking): met: "));
+}
+
 }  // namespace
 }  // namespace ifl
