@@ -1,4 +1,5 @@
-# The three InstructFlow agents (planner, code generator, constraint generator), the prompt
+# The three InstructFlow agents (planner, code generator, constraint generator), the baselines'
+# model roles (PRoC3S program writer, LLM³ action-list writer, CaP policy writer), the prompt
 # templates they render (prompts/, embedded at build time), exact reasoning-node computations
 # and the failure diagnostics handed to the constraint generator.
 include(IflEmbedText)
@@ -12,6 +13,14 @@ set(IFL_PROMPT_FILES
   roles/code_repair.md
   roles/constraint_generator.md
   roles/reask.md
+  roles/proc3s_program.md
+  roles/proc3s_feedback.md
+  roles/llm3_plan.md
+  roles/llm3_feedback.md
+  roles/cap_policy.md
+  roles/code_generator_direct.md
+  roles/code_repair_constraint.md
+  roles/planner_revise_feedback.md
 )
 set(IFL_PROMPT_SRCS "")
 set(IFL_PROMPT_TABLE "")
@@ -35,6 +44,11 @@ ifl_add_module(NAME agents
     program_diff.cc
     failure_diagnostics.cc
     constraint_generator.cc
+    direct_code_generator.cc
+    action_list.cc
+    action_list_writer.cc
+    program_writer.cc
+    policy_writer.cc
     ${IFL_PROMPT_SRCS}
     ${CMAKE_CURRENT_BINARY_DIR}/prompt_table.cc
   MODULES core graph constraints llm program ccsp domains sim)

@@ -1,0 +1,37 @@
+#include "agents/program_writer.h"
+
+#include "agents/program_diff.h"
+#include "agents/prompt_library.h"
+
+namespace ifl::agents {
+
+ProgramWriter::ProgramWriter(const TaskInputs& inputs)
+    : inputs_(inputs), chat_(std::string(kRole), inputs.preamble) {}
+
+namespace {
+ReplyParser<GeneratedProgram> Parser() {
+  return [](std::string_view reply) { return ParseProgramReply(reply, 0); };
+}
+}  // namespace
+
+Result<GeneratedProgram> ProgramWriter::Write(AgentContext& context) {
+  IFL_ASSIGN_OR_RETURN(std::string user, RenderPrompt("roles/proc3s_program",
+                                                      {{"task_goal", inputs_.goal},
+                                                       {"initial_state", inputs_.state_text}}));
+  IFL_ASSIGN_OR_RETURN(GeneratedProgram out,
+                       chat_.Ask(context, "write", std::move(user), Parser()));
+  last_code_ = out.code;
+  return out;
+}
+
+Result<GeneratedProgram> ProgramWriter::Revise(AgentContext& context, std::string_view feedback) {
+  IFL_ASSIGN_OR_RETURN(std::string user, RenderPrompt("roles/proc3s_feedback",
+                                                      {{"feedback", std::string(feedback)}}));
+  IFL_ASSIGN_OR_RETURN(GeneratedProgram out,
+                       chat_.Ask(context, "revise", std::move(user), Parser()));
+  out.diff = DiffPrograms(last_code_, out.code);
+  last_code_ = out.code;
+  return out;
+}
+
+}  // namespace ifl::agents
