@@ -62,9 +62,14 @@ Result<PlannerResult> ConstructGraph(AgentContext& context, const TaskInputs& in
   return AskParsed(context, "planner", "construct", Chat(inputs, std::move(user)), parse);
 }
 
-Result<PlannerResult> ReviseGraph(AgentContext& context, const TaskInputs& inputs,
-                                  const graph::InstructionGraph& last,
-                                  std::string_view symbolic_constraint, ReasoningMode mode) {
+namespace {
+
+// ReviseGraph and ReviseGraphFromFeedback: `template_name` with the failure text under
+// `failure_key`.
+Result<PlannerResult> Revise(AgentContext& context, const TaskInputs& inputs,
+                             const graph::InstructionGraph& last, std::string_view template_name,
+                             std::string_view failure_key, std::string_view failure,
+                             ReasoningMode mode) {
   std::string note;
   if (mode == ReasoningMode::kComputed && inputs.scene != nullptr) {
     note = fmt::format(
@@ -74,14 +79,13 @@ Result<PlannerResult> ReviseGraph(AgentContext& context, const TaskInputs& input
         ToText(ComputeSpatialRelations(*inputs.scene)),
         ToText(ComputeObjectDensity(*inputs.scene)));
   }
-  IFL_ASSIGN_OR_RETURN(std::string user,
-                       RenderPrompt("roles/planner_revise",
-                                    {{"task_goal", inputs.goal},
-                                     {"initial_state", inputs.state_text},
-                                     {"last_graph", graph::GraphToJson(last).dump(2)},
-                                     {"symbolic_constraint", std::string(symbolic_constraint)},
-                                     {"reasoning_note", note},
-                                     {"node_types", graph::RenderNodeTypesForPrompt(true)}}));
+  PromptVars vars = {{"task_goal", inputs.goal},
+                     {"initial_state", inputs.state_text},
+                     {"last_graph", graph::GraphToJson(last).dump(2)},
+                     {"reasoning_note", note},
+                     {"node_types", graph::RenderNodeTypesForPrompt(true)}};
+  vars[std::string(failure_key)] = std::string(failure);
+  IFL_ASSIGN_OR_RETURN(std::string user, RenderPrompt(template_name, vars));
   ReplyParser<PlannerResult> parse = [](std::string_view reply) {
     return ParsePlanningReply(reply, /*planning_only=*/false);
   };
@@ -92,6 +96,22 @@ Result<PlannerResult> ReviseGraph(AgentContext& context, const TaskInputs& input
         result.graph, InjectComputedReasoning(result.graph, *inputs.scene, &result.computed_nodes));
   }
   return result;
+}
+
+}  // namespace
+
+Result<PlannerResult> ReviseGraph(AgentContext& context, const TaskInputs& inputs,
+                                  const graph::InstructionGraph& last,
+                                  std::string_view symbolic_constraint, ReasoningMode mode) {
+  return Revise(context, inputs, last, "roles/planner_revise", "symbolic_constraint",
+                symbolic_constraint, mode);
+}
+
+Result<PlannerResult> ReviseGraphFromFeedback(AgentContext& context, const TaskInputs& inputs,
+                                              const graph::InstructionGraph& last,
+                                              std::string_view feedback, ReasoningMode mode) {
+  return Revise(context, inputs, last, "roles/planner_revise_feedback", "failure_feedback",
+                feedback, mode);
 }
 
 Result<graph::InstructionGraph> InjectComputedReasoning(const graph::InstructionGraph& g,

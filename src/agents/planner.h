@@ -38,6 +38,12 @@ Result<PlannerResult> ConstructGraph(AgentContext& context, const TaskInputs& in
 Result<PlannerResult> ReviseGraph(AgentContext& context, const TaskInputs& inputs,
                                   const graph::InstructionGraph& last,
                                   std::string_view symbolic_constraint, ReasoningMode mode);
+// The "w/o Constraint agent" ablation's revision: the same task as ReviseGraph, but the
+// planner reads the check's raw feedback (prompts/roles/planner_revise_feedback.md) instead
+// of a diagnosis and symbolic constraints.
+Result<PlannerResult> ReviseGraphFromFeedback(AgentContext& context, const TaskInputs& inputs,
+                                              const graph::InstructionGraph& last,
+                                              std::string_view feedback, ReasoningMode mode);
 
 // Replaces the outputs of spatial-relation and density nodes by the exact values for `scene`
 // (marking them "source": "computed"); the ids replaced are appended to `replaced`.
