@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+
 #include "graph/graph_dot.h"
 #include "graph/graph_json.h"
 
@@ -51,6 +53,13 @@ std::string EpisodeFileName(std::string_view method, std::string_view task, std:
   return fmt::format("{}-{}-seed{}.json", method, task, seed);
 }
 
+bool HasPlanner(std::string_view method) {
+  // The methods without an instruction graph (docs/methods.md); every other one has one.
+  static constexpr std::string_view kGraphless[] = {"proc3s", "llm3", "cap", "cap-gaussian",
+                                                    "instructflow-no-planner"};
+  return std::find(std::begin(kGraphless), std::end(kGraphless), method) == std::end(kGraphless);
+}
+
 std::vector<std::string> MissingRecordFields(const Json& r) {
   std::vector<std::string> missing;
   auto need = [&](const Json& j, std::string_view key, Json::value_t type, std::string path) {
@@ -82,6 +91,9 @@ std::vector<std::string> MissingRecordFields(const Json& r) {
     need(r["result"], "feedback_rounds", T::number_unsigned, "result.");
     need(r["result"], "reason", T::string, "result.");
   }
+  const std::string method = r.contains("method") && r["method"].is_string()
+                                 ? r["method"].get<std::string>()
+                                 : std::string();
   if (need(r, "rounds", T::array, "")) {
     for (std::size_t i = 0; i < r["rounds"].size(); ++i) {
       const Json& round = r["rounds"][i];
@@ -90,7 +102,9 @@ std::vector<std::string> MissingRecordFields(const Json& r) {
       need(round, "timings", T::object, p);
       // A round stopped by an agent error holds what was produced before it.
       const bool stopped = round.contains("error");
-      if (!stopped || round.contains("graph")) need(round, "graph", T::object, p);
+      if ((!stopped && HasPlanner(method)) || round.contains("graph")) {
+        need(round, "graph", T::object, p);
+      }
       if (!stopped || round.contains("program")) {
         if (need(round, "program", T::object, p)) {
           need(round["program"], "code", T::string, p + "program.");

@@ -25,6 +25,10 @@ Json ToJson(const graph::GraphDiff& diff);
 // "<method>-<task>-seed<seed>.json"
 std::string EpisodeFileName(std::string_view method, std::string_view task, std::uint64_t seed);
 
+// Whether the method's rounds record an instruction graph (InstructFlow and its
+// no-constraints ablation; not PRoC3S, LLM³, CaP or the no-planner ablation).
+bool HasPlanner(std::string_view method);
+
 // The JSON paths of required fields that are missing or of the wrong type ("rounds[1].program").
 std::vector<std::string> MissingRecordFields(const Json& record);
 
