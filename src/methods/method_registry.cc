@@ -4,19 +4,58 @@
 
 #include <cstdlib>
 
+#include "methods/cap_method.h"
+#include "methods/llm3_method.h"
+#include "methods/no_constraints_method.h"
+#include "methods/no_planner_method.h"
+#include "methods/proc3s_method.h"
+
 namespace ifl::methods {
 
-std::vector<std::string> MethodNames() { return {"instructflow"}; }
+BaselineOptions ToBaselineOptions(const MethodOptions& options) {
+  const InstructFlowOptions& common = options.instructflow;
+  BaselineOptions b;
+  b.max_feedback_rounds = common.max_feedback_rounds;
+  b.budget = common.budget;
+  b.threads = common.threads;
+  b.ground_batch = common.ground_batch;
+  b.temperature = common.temperature;
+  b.reasoning = common.reasoning;
+  b.gaussian_max_relative_noise = options.gaussian_max_relative_noise;
+  return b;
+}
+
+std::vector<std::string> MethodNames() {
+  return {"instructflow",
+          "instructflow-no-planner",
+          "instructflow-no-constraints",
+          "proc3s",
+          "llm3",
+          "cap",
+          "cap-gaussian"};
+}
 
 Result<std::unique_ptr<Method>> MakeMethod(std::string_view name, const MethodOptions& options) {
+  const BaselineOptions baseline = ToBaselineOptions(options);
+  std::unique_ptr<Method> method;
   if (name == "instructflow") {
-    return std::unique_ptr<Method>(std::make_unique<InstructFlowMethod>(options.instructflow));
+    method = std::make_unique<InstructFlowMethod>(options.instructflow);
+  } else if (name == "instructflow-no-planner") {
+    method = std::make_unique<NoPlannerMethod>(baseline);
+  } else if (name == "instructflow-no-constraints") {
+    method = std::make_unique<NoConstraintsMethod>(baseline);
+  } else if (name == "proc3s") {
+    method = std::make_unique<Proc3sMethod>(baseline);
+  } else if (name == "llm3") {
+    method = std::make_unique<Llm3Method>(baseline);
+  } else if (name == "cap" || name == "cap-gaussian") {
+    method = std::make_unique<CapMethod>(baseline, /*gaussian=*/name == "cap-gaussian");
   }
+  if (method) return method;
   std::string known;
   for (const auto& n : MethodNames()) known += (known.empty() ? "" : ", ") + n;
-  return MakeError(
-      ErrorCode::kNotFound,
-      fmt::format("unknown or not yet implemented method \"{}\" (available: {})", name, known));
+  return MakeError(ErrorCode::kNotFound,
+                   fmt::format("unknown method \"{}\" (available: {})", name, known));
 }
 
 std::vector<std::string> DataDirectories() {

@@ -1,6 +1,6 @@
-// Methods by name, for the CLI's --method: "instructflow" now; the baselines and ablations of
-// issue 7 (proc3s, llm3, cap, cap-gaussian, instructflow-no-planner,
-// instructflow-no-constraints) register here as they are implemented.
+// Methods by name, for the CLI's --method and the benchmark: InstructFlow, its two ablations
+// of the paper's Table 2 (instructflow-no-planner, instructflow-no-constraints) and the
+// baselines of Table 1 (proc3s, llm3, cap, cap-gaussian); docs/methods.md.
 #pragma once
 
 #include <memory>
@@ -9,18 +9,26 @@
 #include <vector>
 
 #include "core/error.h"
+#include "methods/baseline_options.h"
 #include "methods/instructflow_method.h"
 #include "methods/method.h"
 
 namespace ifl::methods {
 
-// Options every method understands; a method ignores what does not apply to it.
+// Options every method understands; a method ignores what does not apply to it. The
+// InstructFlow options double as the common settings of every method (feedback rounds, CCSP
+// budget, threads, grounding batch, temperature, reasoning mode).
 struct MethodOptions {
   InstructFlowOptions instructflow;
+  double gaussian_max_relative_noise = 0.25;  // cap-gaussian (ccsp/gaussian_strategy.h)
 };
 
+// The baselines' and ablations' options taken from `options`.
+BaselineOptions ToBaselineOptions(const MethodOptions& options);
+
+// The seven names, InstructFlow first.
 std::vector<std::string> MethodNames();
-// An unknown or not yet implemented name is an error listing the available ones.
+// An unknown name is an error listing the available ones.
 Result<std::unique_ptr<Method>> MakeMethod(std::string_view name, const MethodOptions& options);
 
 // Where shipped data lives (data/transcripts/...): $IFL_DATA_DIR, ./data, the source tree.
