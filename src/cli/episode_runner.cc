@@ -11,7 +11,10 @@
 namespace ifl::cli {
 
 void EpisodeArgs::AddOptions(CLI::App& c) {
-  c.add_option("--method", method, "planning method (instructflow)")->capture_default_str();
+  c.add_option("--method", method,
+               "planning method: instructflow, instructflow-no-planner, "
+               "instructflow-no-constraints, proc3s, llm3, cap, cap-gaussian (docs/methods.md)")
+      ->capture_default_str();
   c.add_option("--max-rounds", max_rounds, "feedback rounds after round 0")->capture_default_str();
   c.add_option("--reasoning", reasoning,
                "spatial/density reasoning nodes: computed from the state, or llm")
