@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 #include "ccsp/ccsp_solver.h"
@@ -173,6 +174,43 @@ def gen_domain(initial):
   ASSERT_TRUE(hx->passing.numeric);
   EXPECT_GE(hx->passing.numeric->min, -0.04);
   EXPECT_LE(hx->passing.numeric->max, 0.04);
+}
+
+TEST(YcbCcspTest, PosesComposeAsTheHostsPosesAndGraspsRoundTripExactly) {
+  // multiply() in the API against core/pose.h, and a host grasp through gen_plan and back.
+  const std::string code = R"(
+def gen_plan(initial, g):
+    o = initial.objects["object_1"]
+    offset = RavenPose(0.01, -0.02, 0.03, 0.1, -0.2, 0.3)
+    lifted = RavenPose(z=0.05).multiply(o.pose)
+    return [Action("pick", ["object_1", g]),
+            Action("place", ["object_1", g, o.pose.multiply(offset)]),
+            Action("place", ["object_1", g, lifted])]
+
+def gen_domain(initial):
+    return {"g": GraspSampler("object_1")}
+)";
+  YcbProblem p("ycb-stacking", 2, code);
+  auto loaded = p.runtime->LoadCode(code, p.api);
+  ASSERT_TRUE(loaded.has_value()) << loaded.error().ToError().ToString();
+  const Pose grasp = Pose::FromXyzRpy(0.0123456789012345, -0.0098765432109876, 0.005, 0.0,
+                                      std::numbers::pi, 1.2345678901234567);
+  auto plan = (*loaded)->Ground({grasp}, 1);
+  ASSERT_TRUE(plan.has_value()) << plan.error().ToString();
+  ASSERT_EQ(plan->size(), 3u);
+  const Pose& back = std::get<Pose>((*plan)[0].params[1]);
+  EXPECT_LT((back.position - grasp.position).norm(), 1e-15);
+  EXPECT_LT(back.orientation.angularDistance(grasp.orientation), 1e-12);
+  const Json& o = p.api.initial_state["objects"][1];
+  const auto v = o["pose"].get<std::vector<double>>();
+  const Pose obj = Pose::FromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]);
+  const Pose want = obj * Pose::FromXyzRpy(0.01, -0.02, 0.03, 0.1, -0.2, 0.3);
+  const Pose& got = std::get<Pose>((*plan)[1].params[2]);
+  EXPECT_LT((got.position - want.position).norm(), 1e-12);
+  EXPECT_LT(got.orientation.angularDistance(want.orientation), 1e-12);
+  const Pose& lifted = std::get<Pose>((*plan)[2].params[2]);
+  EXPECT_NEAR(lifted.position.z(), obj.position.z() + 0.05, 1e-12);
+  EXPECT_LT(lifted.orientation.angularDistance(obj.orientation), 1e-12);
 }
 
 TEST(YcbCcspTest, UnknownGraspObjectIsALocatedProgramError) {
