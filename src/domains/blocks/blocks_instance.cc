@@ -37,6 +37,7 @@ class TabletopInstance final : public domains::TaskInstance {
 
   std::string StateText() const override { return BeliefText(observed_); }
   domains::ProgramApi MakeProgramApi() const override { return task_->program_api(observed_); }
+  const sim::Scene* ObservedTabletopScene() const override { return &observed_; }
   OrderedJson SceneJson() const override { return domains::SceneToJson(truth_); }
   OrderedJson ObservedSceneJson() const override { return domains::SceneToJson(observed_); }
 
@@ -69,6 +70,7 @@ class TabletopInstance final : public domains::TaskInstance {
     out.executed_actions = int(run_plan.size());
     out.final_state = WorldStateToJson(run.final_state);
     out.goal = task_->check(truth_, run.final_state);
+    out.world_state = run.final_state;
     return out;
   }
 
