@@ -52,12 +52,16 @@ void BM_GraspDrawThroughCcsp(benchmark::State& state) {
   const program::ParameterDomain domain{
       {"g", program::GraspSampler{fmt::format("object_{}", state.range(0))}}};
   std::uint64_t i = 0;
+  std::int64_t failed = 0;
   for (auto _ : state) {
     Rng rng = Rng::Derive({1, 0, i++});
     DrawnParameters d = DrawParameters(domain, rng, sim->grasp_source());
-    IFL_CHECK(d.grasp_failures.empty(), "a grasp draw failed");
+    failed += static_cast<std::int64_t>(d.grasp_failures.size());
     benchmark::DoNotOptimize(d.values.data());
   }
+  // Draws that found no holding grasp in 400 tries (reported as "Infeasible grasp").
+  state.counters["failed_fraction"] =
+      static_cast<double>(failed) / static_cast<double>(std::max<std::uint64_t>(1, i));
 }
 BENCHMARK(BM_GraspDrawThroughCcsp)
     ->ArgName("object")
