@@ -46,11 +46,10 @@ DrawnParameters DrawParameters(const program::ParameterDomain& domain, Rng& rng,
         continue;
       }
       out.values.emplace_back(DrawTopDownGrasp(stream));
-      out.grasp_failures.push_back(GraspDrawFailure{
-          i, Violation{ViolationKind::kInfeasibleGrasp,
-                       "Infeasible grasp",
-                       {g.object, grasp.error().message},
-                       {}}});
+      out.grasp_failures.push_back(GraspDrawFailure{i, Violation{ViolationKind::kInfeasibleGrasp,
+                                                                 "Infeasible grasp",
+                                                                 {g.object, grasp.error().message},
+                                                                 {}}});
     }
   }
   return out;

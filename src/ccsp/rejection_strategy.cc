@@ -20,8 +20,7 @@ RejectionStrategy::RejectionStrategy(program::ParameterDomain domain) : domain_(
 }
 
 std::vector<Proposal> RejectionStrategy::Propose(std::int64_t first, std::int64_t count,
-                                                 const SeedBase& seeds,
-                                                 program::Grounder* grounder,
+                                                 const SeedBase& seeds, program::Grounder* grounder,
                                                  sim::GraspSource* grasps) const {
   IFL_CHECK(grounder != nullptr, "the rejection strategy needs a grounder");
   IFL_CHECK(grasps != nullptr || !needs_grasp_source_,
