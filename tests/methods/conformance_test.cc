@@ -265,7 +265,8 @@ TEST_P(Conformance, FeedbackIsPerturbedBeforeTheModelSeesIt) {
   options.perturb = [&calls](std::string_view text, int round) {
     ++calls;
     EXPECT_EQ(round, 0);
-    return std::string(text) + "\n[perturbed feedback marker]";
+    // A prefix: InstructFlow perturbs its feedback and diagnostics in one call (feedback first).
+    return "[perturbed feedback marker]\n" + std::string(text);
   };
   const Episode e = Play(method, "infeasible", options);
   if (!HasFeedback(method)) {

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Replays every shipped transcript (data/transcripts/*.jsonl, recorded from a model) through the
-# live twin with `instructflow demo` and checks that the episode ends as it did when recorded
-# (data/transcripts/expected-outcomes.tsv): same status, same number of feedback rounds.
+# Replays every shipped transcript (data/transcripts/*.jsonl of InstructFlow, and
+# data/transcripts/methods/<method>--<task>-seed<N>.jsonl of the other methods; all recorded
+# from a model) through the live twin with `instructflow demo` and checks that the episode ends
+# as it did when recorded (data/transcripts/expected-outcomes.tsv): same status, same number of
+# feedback rounds. The method comes from the options file beside each transcript.
 set -euo pipefail
 bin="$1"
 expected=data/transcripts/expected-outcomes.tsv
@@ -9,9 +11,13 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 fail=0
 checked=0
-for t in data/transcripts/*.jsonl; do
-  name=$(basename "$t" .jsonl)
-  task=${name%-seed*}
+for t in data/transcripts/*.jsonl data/transcripts/methods/*.jsonl; do
+  [[ -e "$t" ]] || continue
+  name=${t#data/transcripts/}
+  name=${name%.jsonl}
+  task=$(basename "$name")
+  task=${task#*--}
+  task=${task%-seed*}
   seed=${name##*-seed}
   line=$(grep -P "^${name}\t" "$expected" || true)
   if [[ -z "$line" ]]; then
@@ -19,13 +25,14 @@ for t in data/transcripts/*.jsonl; do
   fi
   want_status=$(cut -f2 <<<"$line")
   want_rounds=$(cut -f3 <<<"$line")
-  if ! "$bin" demo --task "$task" --seed "$seed" --out "$out" > "$out/$name.log" 2>&1; then
-    echo "FAIL $name: demo exited non-zero"; tail -20 "$out/$name.log"; fail=1; continue
+  log="$out/${name//\//_}.log"
+  if ! "$bin" demo --task "$task" --seed "$seed" --transcript "$t" --out "$out" > "$log" 2>&1; then
+    echo "FAIL $name: demo exited non-zero"; tail -20 "$log"; fail=1; continue
   fi
-  result=$(grep "^== Result:" "$out/$name.log" || true)
+  result=$(grep "^== Result:" "$log" || true)
   if [[ "$result" != "== Result: ${want_status} "*"after ${want_rounds} feedback rounds"* ]]; then
     echo "FAIL $name: expected ${want_status} after ${want_rounds} rounds, got: ${result:-no result line}"
-    tail -20 "$out/$name.log"; fail=1; continue
+    tail -20 "$log"; fail=1; continue
   fi
   echo "ok   $name: $result"
   checked=$((checked + 1))
