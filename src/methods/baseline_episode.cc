@@ -151,6 +151,18 @@ std::string ComputeRoundDiagnostics(const agents::TaskInputs& inputs, const Plan
   return agents::ComputeDiagnostics(inputs.scene, failure);
 }
 
+ConstraintInputs ShownFailureTexts(const agents::TaskInputs& inputs, const PlanCheck& check,
+                                   const MethodServices& services, int round, Json& round_json) {
+  ConstraintInputs shown{check.feedback, ComputeRoundDiagnostics(inputs, check)};
+  round_json["diagnostics"] = shown.diagnostics;
+  services.PerturbFeedbackAndDiagnostics(shown.feedback, shown.diagnostics, round);
+  if (shown.feedback != check.feedback) round_json["feedback_shown"] = shown.feedback;
+  if (shown.diagnostics != round_json["diagnostics"].get<std::string>()) {
+    round_json["diagnostics_shown"] = shown.diagnostics;
+  }
+  return shown;
+}
+
 Json ProgramRecord(const agents::GeneratedProgram& program) {
   Json j = {{"code", program.code}, {"warnings", program.warnings}};
   if (program.diff) {

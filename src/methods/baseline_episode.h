@@ -94,6 +94,17 @@ Json ConstraintRecord(const agents::InducedConstraint& constraint);
 // failing examples, goal reason, final state) and the scene the agents saw.
 std::string ComputeRoundDiagnostics(const agents::TaskInputs& inputs, const PlanCheck& check);
 
+// What a constraint generator reads after a failed check: the feedback and the computed
+// diagnostics, perturbed together by services.perturb_feedback (Table 4: the same wrong ids in
+// both). `round_json` gets "diagnostics" (the true text) and, when perturbed,
+// "feedback_shown" / "diagnostics_shown".
+struct ConstraintInputs {
+  std::string feedback;
+  std::string diagnostics;
+};
+ConstraintInputs ShownFailureTexts(const agents::TaskInputs& inputs, const PlanCheck& check,
+                                   const MethodServices& services, int round, Json& round_json);
+
 // {"code", "warnings"} plus, when the program has a diff against the previous round, "diff"
 // and "lines_changed".
 Json ProgramRecord(const agents::GeneratedProgram& program);

@@ -12,6 +12,7 @@
 #include "core/check.h"
 #include "constraints/vocabulary.h"
 #include "graph/graph_diff.h"
+#include "methods/baseline_episode.h"
 #include "methods/episode_observer.h"
 #include "methods/episode_record.h"
 #include "methods/episode_recorder.h"
@@ -25,19 +26,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-Json ConstraintRecord(const agents::InducedConstraint& c) {
-  Json categories = Json::array();
-  for (const auto& a : constraints::Classify(c.reply.constraint)) {
-    categories.push_back({{"atom", constraints::Print(c.reply.constraint.atoms[a.atom_index])},
-                          {"category", constraints::ToString(a.category)},
-                          {"relational", a.relational}});
-  }
-  return {{"as_written", c.reply.text},
-          {"printed", c.printed},
-          {"diagnosis", c.reply.explanation},
-          {"atoms", categories}};
 }
 
 }  // namespace
@@ -155,26 +143,10 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
     }
 
     // Constraint generator.
-    agents::FailureContext failure;
-    failure.kind = check.failure_kind();
-    failure.statistics = check.ccsp ? &check.ccsp->statistics : nullptr;
-    failure.examples = check.examples;
-    if (check.goal) failure.goal_reason = check.goal->reason;
-    if (check.execution && check.execution->world_state) {
-      failure.final_state = &*check.execution->world_state;
-    }
-    std::string diagnostics = agents::ComputeDiagnostics(inputs.scene, failure);
-    round_json["diagnostics"] = diagnostics;
-    // What the model reads: Table 4's noisy feedback perturbs the feedback and the diagnostics
-    // together (the same wrong ids in both); the record keeps the true and the shown texts.
-    std::string feedback = check.feedback;
-    services.PerturbFeedbackAndDiagnostics(feedback, diagnostics, round);
-    if (feedback != check.feedback) round_json["feedback_shown"] = feedback;
-    if (diagnostics != round_json["diagnostics"].get<std::string>()) {
-      round_json["diagnostics_shown"] = diagnostics;
-    }
+    const ConstraintInputs shown = ShownFailureTexts(inputs, check, services, round, round_json);
     t0 = Clock::now();
-    auto constraint = agents::InduceConstraint(context, inputs, {code, feedback, diagnostics});
+    auto constraint =
+        agents::InduceConstraint(context, inputs, {code, shown.feedback, shown.diagnostics});
     timings["constraints_seconds"] = Since(t0);
     round_json["timings"] = timings;
     if (!constraint) return agent_failure(round_json, round, constraint.error());

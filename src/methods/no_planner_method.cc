@@ -34,11 +34,10 @@ Result<EpisodeOutcome> NoPlannerMethod::RunEpisode(const EpisodeSpec& spec,
     }
 
     // The constraint generator as in InstructFlow; its answer goes to the code generator.
-    const std::string diagnostics = ComputeRoundDiagnostics(inputs, check);
-    round_json["diagnostics"] = diagnostics;
-    const std::string feedback = episode->Feedback(round_json, check, round);
-    auto constraint =
-        agents::InduceConstraint(episode->context(), inputs, {code, feedback, diagnostics});
+    const ConstraintInputs shown =
+        ShownFailureTexts(inputs, check, episode->services(), round, round_json);
+    auto constraint = agents::InduceConstraint(episode->context(), inputs,
+                                               {code, shown.feedback, shown.diagnostics});
     episode->Lap(round_json, "constraints_seconds");
     if (!constraint) return episode->AgentFailure(std::move(round_json), round, constraint.error());
     round_json["constraint"] = ConstraintRecord(*constraint);
