@@ -15,27 +15,16 @@
 #include "domains/task_catalog.h"
 #include "domains/task_registry.h"
 
+#include "program_fixtures.h"
+
 namespace ifl::ccsp {
 namespace {
 
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 
-std::string Fixture(const std::string& name) {
-  const std::filesystem::path p =
-      std::filesystem::path(IFL_SOURCE_DIR) / "tests" / "data" / "programs" / name;
-  auto text = ReadFile(p.string());
-  IFL_CHECK(text.has_value(), "cannot read {}", p.string());
-  return *text;
-}
-
-program::RuntimeOptions LoadedMachineOptions() {
-  program::RuntimeOptions o;
-  o.limits.start_timeout = std::chrono::milliseconds(60'000);
-  o.limits.load_timeout = std::chrono::milliseconds(20'000);
-  o.limits.call_timeout = std::chrono::milliseconds(10'000);
-  return o;
-}
+std::string Fixture(const std::string& name) { return testing::ProgramFixture(name); }
+using testing::LoadedMachineOptions;
 
 std::unique_ptr<TaskProblem> Make(const std::string& task, std::uint64_t seed,
                                   const std::string& program) {
