@@ -124,6 +124,11 @@ std::shared_ptr<WorkerZygote> ProgramRuntime::zygote() const {
   return zygote_;
 }
 
+pid_t ProgramRuntime::spare_pid() const {
+  std::lock_guard lock(mutex_);
+  return spare_ != nullptr ? spare_->pid() : -1;
+}
+
 ProgramResult<std::unique_ptr<WorkerProcess>> ProgramRuntime::TakeWorker() {
   std::lock_guard lock(mutex_);
   if (options_.worker.empty()) {

@@ -104,6 +104,8 @@ class ProgramRuntime {
   const SandboxLimits& limits() const { return options_.limits; }
   // The fork server (kZygote; null before the first Load or with kExec).
   std::shared_ptr<WorkerZygote> zygote() const;
+  // The pid of the spare worker started for the next Load (-1: none), for diagnostics.
+  pid_t spare_pid() const;
 
  private:
   ProgramResult<std::unique_ptr<WorkerProcess>> TakeWorker();

@@ -1,5 +1,4 @@
 #include "program/worker_process.h"
-#include "program/process_memory.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -15,7 +14,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <thread>
 #include <vector>
+
+#include "program/process_memory.h"
 
 #ifndef IFL_WORKER_BUILD_PATH
 #define IFL_WORKER_BUILD_PATH ""
@@ -151,23 +153,53 @@ Status WorkerProcess::SpawnExec(int sv[2], int memfd) {
 
 Status WorkerProcess::WaitReady() {
   if (ready_) return {};
-  if (!alive()) IFL_TRY(Spawn());
-  auto line = ReadLine(spawned_at_ + limits_.start_timeout, /*per_item=*/false);
-  if (!line) {
-    return MakeError(line.error().what == WorkerFailure::What::kTimeout ? ErrorCode::kTimeout
-                                                                        : ErrorCode::kUnavailable,
-                     "worker did not start: " + line.error().message);
+  // The deadline counts from now, when the host starts waiting: a spare worker may have been
+  // spawned long ago (before a model answer that took minutes) and be ready since. A worker
+  // that died while idle, or did not start in time, is replaced, with a short backoff.
+  std::string last;
+  ErrorCode code = ErrorCode::kUnavailable;
+  for (int attempt = 0; attempt < kStartAttempts; ++attempt) {
+    if (attempt > 0) {
+      std::this_thread::sleep_for(kStartBackoff * (1 << (attempt - 1)));
+      Kill();
+    }
+    if (!alive()) {
+      if (Status s = Spawn(); !s) {
+        last = s.error().message;
+        continue;
+      }
+    }
+    ++start_attempts_;
+    const auto waiting_since = std::chrono::steady_clock::now();
+    auto line = ReadLine(waiting_since + limits_.start_timeout, /*per_item=*/false);
+    if (!line) {
+      code = line.error().what == WorkerFailure::What::kTimeout ? ErrorCode::kTimeout
+                                                                : ErrorCode::kUnavailable;
+      last = line.error().message;
+      continue;
+    }
+    Json j = Json::parse(*line, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.value("ready", false)) {
+      // The worker itself refused to start (e.g. the sandbox could not be set up): trying
+      // again would fail the same way.
+      const std::string why = j.is_object() ? j.value("error", *line) : *line;
+      Kill();
+      return MakeError(ErrorCode::kUnavailable, "worker did not start: " + why);
+    }
+    // A ready line sent long ago by a worker that has died since (a spare killed while idle).
+    if (int status = 0; waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      Kill();
+      last = "the worker died while idle";
+      continue;
+    }
+    ready_ = true;
+    start_time_ = std::chrono::duration_cast<std::chrono::microseconds>(
+        std::chrono::steady_clock::now() - spawned_at_);
+    return {};
   }
-  Json j = Json::parse(*line, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.value("ready", false)) {
-    const std::string why = j.is_object() ? j.value("error", *line) : *line;
-    Kill();
-    return MakeError(ErrorCode::kUnavailable, "worker did not start: " + why);
-  }
-  ready_ = true;
-  start_time_ = std::chrono::duration_cast<std::chrono::microseconds>(
-      std::chrono::steady_clock::now() - spawned_at_);
-  return {};
+  return MakeError(code, fmt::format("worker did not start after {} attempts: {}", kStartAttempts,
+                                     last.empty() ? "no ready line" : last));
 }
 
 std::expected<Json, WorkerFailure> WorkerProcess::Request(Json request,
@@ -222,11 +254,12 @@ std::expected<std::string, WorkerFailure> WorkerProcess::ReadLine(
       }
       deadline = item_started + limits_.call_timeout;
     }
-    if (now >= deadline) {
-      return std::unexpected(Reap(WorkerFailure::What::kTimeout, "timed out", per_item));
-    }
-    auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now) +
-                std::chrono::milliseconds(1);
+    // Past the deadline, whatever the worker has already sent is still read (one poll that
+    // does not wait) before it counts as timed out.
+    const bool expired = now >= deadline;
+    auto wait = expired ? std::chrono::milliseconds(0)
+                        : std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now) +
+                              std::chrono::milliseconds(1);
     if (per_item) wait = std::min(wait, std::chrono::milliseconds(20));
     pollfd p{fd_, POLLIN, 0};
     const int rc = poll(&p, 1, static_cast<int>(wait.count()));
@@ -234,7 +267,12 @@ std::expected<std::string, WorkerFailure> WorkerProcess::ReadLine(
       if (errno == EINTR) continue;
       return std::unexpected(Reap(WorkerFailure::What::kDied, Errno("poll"), per_item));
     }
-    if (rc == 0) continue;
+    if (rc == 0) {
+      if (expired) {
+        return std::unexpected(Reap(WorkerFailure::What::kTimeout, "timed out", per_item));
+      }
+      continue;
+    }
     char chunk[1 << 16];
     const ssize_t n = read(fd_, chunk, sizeof chunk);
     if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;

@@ -46,8 +46,16 @@ class WorkerProcess {
 
   // Starts the worker; does not wait for it to be ready.
   Status Spawn();
-  // Waits for the worker's ready line (at most limits.start_timeout after Spawn()).
+  // Waits for the worker's ready line, at most limits.start_timeout from this call (however
+  // long ago the worker was spawned: a ready line already sent is always read). A worker that
+  // died before it was ready, or did not answer in time, is replaced up to kStartAttempts
+  // times in all, with a doubling backoff from kStartBackoff; a worker that answers that it
+  // cannot start is not retried.
   Status WaitReady();
+  static constexpr int kStartAttempts = 3;
+  static constexpr std::chrono::milliseconds kStartBackoff{50};
+  // How many workers this handle has waited on for a ready line (1 per start without retries).
+  int start_attempts() const { return start_attempts_; }
   bool ready() const { return ready_; }
 
   // Sends `request` (given an "id") and waits for the response with the same id. A `ground`
@@ -82,6 +90,7 @@ class WorkerProcess {
   std::string buffer_;
   std::uint64_t next_id_ = 1;
   bool ready_ = false;
+  int start_attempts_ = 0;
   std::chrono::steady_clock::time_point spawned_at_{};
   std::chrono::microseconds start_time_{0};
 };

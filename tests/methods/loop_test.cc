@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "domains/blocks/blocks_instance.h"
 #include "domains/task_registry.h"
@@ -198,8 +200,8 @@ TEST(InstructFlowLoop, FeedbackBudgetIsRespected) {
 // Table 4's noisy feedback: the perturbation reaches the constraint generator's prompt and
 // the record keeps both texts.
 TEST(InstructFlowLoop, PerturbedFeedbackIsWhatTheModelReads) {
-  auto loaded = testing::ScriptedProvider::Load(
-      testing::FixturePath("collision_repair.fixture.jsonl"));
+  auto loaded =
+      testing::ScriptedProvider::Load(testing::FixturePath("collision_repair.fixture.jsonl"));
   ASSERT_TRUE(loaded) << loaded.error().ToString();
   testing::ScriptedProvider provider(std::move(*loaded));
   InstructFlowOptions options;
@@ -224,7 +226,8 @@ TEST(InstructFlowLoop, PerturbedFeedbackIsWhatTheModelReads) {
   bool seen = false;
   for (const auto& call : provider.calls()) {
     if (call.role != "constraints") continue;
-    for (const auto& m : call.messages) seen |= m.text.find("PERTURBED(round 0)") != std::string::npos;
+    for (const auto& m : call.messages)
+      seen |= m.text.find("PERTURBED(round 0)") != std::string::npos;
   }
   EXPECT_TRUE(seen) << "the constraint generator never read the perturbed feedback";
   const Json& r0 = outcome->record["rounds"][0];
@@ -255,6 +258,48 @@ TEST(InstructFlowLoop, WorkerStartFailureIsAnErrorNotFeedback) {
   ASSERT_FALSE(outcome) << "expected an infrastructure error, got status " << outcome->status;
   EXPECT_THAT(outcome.error().ToString(), HasSubstr("sandbox worker"));
   EXPECT_EQ(Roles(provider), (std::vector<std::string>{"planner", "codegen"}));
+}
+
+// A provider that thinks for `delay` before answering the calls of one role.
+class SlowRoleProvider final : public llm::Provider {
+ public:
+  SlowRoleProvider(llm::Provider& inner, std::string role, std::chrono::milliseconds delay)
+      : inner_(inner), role_(std::move(role)), delay_(delay) {}
+  Result<llm::ChatResponse> Chat(const std::vector<llm::Message>& messages,
+                                 const llm::ChatOptions& options) override {
+    if (options.role == role_) std::this_thread::sleep_for(delay_);
+    return inner_.Chat(messages, options);
+  }
+  std::string Model() const override { return inner_.Model(); }
+  std::string Describe() const override { return "slow:" + inner_.Describe(); }
+
+ private:
+  llm::Provider& inner_;
+  std::string role_;
+  std::chrono::milliseconds delay_;
+};
+
+// The repair round starts although the model answered the constraint call long after the spare
+// worker for the next program was spawned: longer than the whole start timeout.
+TEST(InstructFlowLoop, RepairRoundStartsWhenTheModelIsSlowerThanTheWorkerStartTimeout) {
+  auto loaded =
+      testing::ScriptedProvider::Load(testing::FixturePath("collision_repair.fixture.jsonl"));
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  testing::ScriptedProvider scripted(std::move(*loaded));
+  SlowRoleProvider provider(scripted, "constraints", std::chrono::milliseconds(3'500));
+  program::RuntimeOptions options = TestRuntimeOptions();
+  options.limits.start_timeout = std::chrono::milliseconds(1'500);
+  program::ProgramRuntime runtime(options);
+  InstructFlowMethod method(InstructFlowOptions{.budget = 40});
+  const auto instance = StackedInstance(/*covered=*/true);
+  EpisodeSpec spec{instance.get(), 7, "fixture:collision_repair"};
+  MethodServices services{&provider, &runtime, nullptr, {}};
+  auto outcome = method.RunEpisode(spec, services);
+  ASSERT_TRUE(outcome) << outcome.error().ToString();
+  EXPECT_TRUE(outcome->success) << outcome->reason;
+  EXPECT_EQ(outcome->feedback_rounds, 1);
+  EXPECT_EQ(Roles(scripted),
+            (std::vector<std::string>{"planner", "codegen", "constraints", "planner", "codegen"}));
 }
 
 TEST(InstructFlowLoop, RecordHasTheDocumentedFields) {
