@@ -5,7 +5,7 @@
 namespace ifl::agents {
 
 namespace {
-ReplyParser<ActionListReply> Parser() {
+ReplyParser<ActionListReply> ActionListParser() {
   return [](std::string_view reply) { return ParseActionListReply(reply); };
 }
 }  // namespace
@@ -17,13 +17,13 @@ Result<ActionListReply> ActionListWriter::Write(AgentContext& context) {
   IFL_ASSIGN_OR_RETURN(std::string user,
                        RenderPrompt("roles/llm3_plan", {{"task_goal", inputs_.goal},
                                                         {"initial_state", inputs_.state_text}}));
-  return chat_.Ask(context, "write", std::move(user), Parser());
+  return chat_.Ask(context, "write", std::move(user), ActionListParser());
 }
 
 Result<ActionListReply> ActionListWriter::Revise(AgentContext& context, std::string_view feedback) {
   IFL_ASSIGN_OR_RETURN(std::string user,
                        RenderPrompt("roles/llm3_feedback", {{"feedback", std::string(feedback)}}));
-  return chat_.Ask(context, "revise", std::move(user), Parser());
+  return chat_.Ask(context, "revise", std::move(user), ActionListParser());
 }
 
 }  // namespace ifl::agents

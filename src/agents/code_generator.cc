@@ -23,11 +23,12 @@ std::string Numbers(const std::vector<int>& ks) {
   return out;
 }
 
-std::vector<llm::Message> Chat(const TaskInputs& inputs, std::string user) {
-  return {llm::Message::System(inputs.preamble), llm::Message::User(std::move(user))};
-}
-
 }  // namespace
+
+ReplyParser<GeneratedProgram> ProgramReplyParser(int subgoal_count) {
+  return
+      [subgoal_count](std::string_view reply) { return ParseProgramReply(reply, subgoal_count); };
+}
 
 Result<GeneratedProgram> ParseProgramReply(std::string_view reply, int subgoal_count) {
   IFL_ASSIGN_OR_RETURN(program::ExtractedCode extracted, program::ExtractProgramCode(reply));
@@ -67,7 +68,7 @@ Result<GeneratedProgram> GenerateProgram(AgentContext& context, const TaskInputs
   ReplyParser<GeneratedProgram> parse = [count](std::string_view reply) {
     return ParseProgramReply(reply, count);
   };
-  return AskParsed(context, "codegen", "generate", Chat(inputs, std::move(user)), parse);
+  return AskParsed(context, "codegen", "generate", TaskChat(inputs, std::move(user)), parse);
 }
 
 Result<GeneratedProgram> RepairProgram(AgentContext& context, const TaskInputs& inputs,
@@ -95,7 +96,7 @@ Result<GeneratedProgram> RepairProgram(AgentContext& context, const TaskInputs& 
     return ParseProgramReply(reply, count);
   };
   IFL_ASSIGN_OR_RETURN(GeneratedProgram out, AskParsed(context, "codegen", "repair",
-                                                       Chat(inputs, std::move(user)), parse));
+                                                       TaskChat(inputs, std::move(user)), parse));
   out.diff = DiffPrograms(previous_code, out.code);
   out.requested_blocks = changed;
   for (int k : out.diff->blocks_changed) {

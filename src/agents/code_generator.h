@@ -28,6 +28,9 @@ struct GeneratedProgram {
 
 // Checks a reply: a code block exists and defines gen_plan and gen_domain.
 Result<GeneratedProgram> ParseProgramReply(std::string_view reply, int subgoal_count);
+// ParseProgramReply as a reply parser for ChatSession / Ask (for programs without subgoal
+// markers: subgoal_count 0).
+ReplyParser<GeneratedProgram> ProgramReplyParser(int subgoal_count = 0);
 
 Result<GeneratedProgram> GenerateProgram(AgentContext& context, const TaskInputs& inputs,
                                          const graph::InstructionGraph& graph);

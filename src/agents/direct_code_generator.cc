@@ -5,23 +5,12 @@
 
 namespace ifl::agents {
 
-namespace {
-
-std::vector<llm::Message> Chat(const TaskInputs& inputs, std::string user) {
-  return {llm::Message::System(inputs.preamble), llm::Message::User(std::move(user))};
-}
-
-ReplyParser<GeneratedProgram> Parser() {
-  return [](std::string_view reply) { return ParseProgramReply(reply, 0); };
-}
-
-}  // namespace
-
 Result<GeneratedProgram> GenerateProgramDirect(AgentContext& context, const TaskInputs& inputs) {
   IFL_ASSIGN_OR_RETURN(std::string user, RenderPrompt("roles/code_generator_direct",
                                                       {{"task_goal", inputs.goal},
                                                        {"initial_state", inputs.state_text}}));
-  return AskParsed(context, "codegen", "generate", Chat(inputs, std::move(user)), Parser());
+  return AskParsed(context, "codegen", "generate", TaskChat(inputs, std::move(user)),
+                   ProgramReplyParser());
 }
 
 Result<GeneratedProgram> RepairProgramFromConstraint(AgentContext& context,
@@ -36,8 +25,9 @@ Result<GeneratedProgram> RepairProgramFromConstraint(AgentContext& context,
                                      {"initial_state", inputs.state_text},
                                      {"previous_program", previous},
                                      {"symbolic_constraint", std::string(constraint)}}));
-  IFL_ASSIGN_OR_RETURN(GeneratedProgram out, AskParsed(context, "codegen", "repair",
-                                                       Chat(inputs, std::move(user)), Parser()));
+  IFL_ASSIGN_OR_RETURN(GeneratedProgram out,
+                       AskParsed(context, "codegen", "repair", TaskChat(inputs, std::move(user)),
+                                 ProgramReplyParser()));
   out.diff = DiffPrograms(previous_code, out.code);
   for (int k : out.diff->blocks_changed) {
     if (k != 0) out.unrequested_changes.push_back(k);

@@ -46,11 +46,11 @@ Result<PlannerResult> ParsePlanningReply(std::string_view reply, bool planning_o
   return PlannerResult{std::move(built.graph), std::move(built.warnings), {}};
 }
 
-std::vector<llm::Message> Chat(const TaskInputs& inputs, std::string user) {
+}  // namespace
+
+std::vector<llm::Message> TaskChat(const TaskInputs& inputs, std::string user) {
   return {llm::Message::System(inputs.preamble), llm::Message::User(std::move(user))};
 }
-
-}  // namespace
 
 Result<PlannerResult> ConstructGraph(AgentContext& context, const TaskInputs& inputs) {
   IFL_ASSIGN_OR_RETURN(std::string user, RenderPrompt("roles/planner_construct",
@@ -59,7 +59,7 @@ Result<PlannerResult> ConstructGraph(AgentContext& context, const TaskInputs& in
   ReplyParser<PlannerResult> parse = [](std::string_view reply) {
     return ParsePlanningReply(reply, /*planning_only=*/true);
   };
-  return AskParsed(context, "planner", "construct", Chat(inputs, std::move(user)), parse);
+  return AskParsed(context, "planner", "construct", TaskChat(inputs, std::move(user)), parse);
 }
 
 namespace {
@@ -90,7 +90,7 @@ Result<PlannerResult> Revise(AgentContext& context, const TaskInputs& inputs,
     return ParsePlanningReply(reply, /*planning_only=*/false);
   };
   IFL_ASSIGN_OR_RETURN(PlannerResult result, AskParsed(context, "planner", "revise",
-                                                       Chat(inputs, std::move(user)), parse));
+                                                       TaskChat(inputs, std::move(user)), parse));
   if (mode == ReasoningMode::kComputed && inputs.scene != nullptr) {
     IFL_ASSIGN_OR_RETURN(
         result.graph, InjectComputedReasoning(result.graph, *inputs.scene, &result.computed_nodes));

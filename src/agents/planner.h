@@ -28,6 +28,10 @@ struct TaskInputs {
   std::string preamble;               // the shared system message (prompt_library.h SharedPreamble)
 };
 
+// The messages of a one-question exchange: the shared preamble as the system message, then
+// `user`.
+std::vector<llm::Message> TaskChat(const TaskInputs& inputs, std::string user);
+
 struct PlannerResult {
   graph::InstructionGraph graph;
   std::vector<graph::Diagnostic> warnings;

@@ -8,18 +8,12 @@ namespace ifl::agents {
 ProgramWriter::ProgramWriter(const TaskInputs& inputs)
     : inputs_(inputs), chat_(std::string(kRole), inputs.preamble) {}
 
-namespace {
-ReplyParser<GeneratedProgram> Parser() {
-  return [](std::string_view reply) { return ParseProgramReply(reply, 0); };
-}
-}  // namespace
-
 Result<GeneratedProgram> ProgramWriter::Write(AgentContext& context) {
   IFL_ASSIGN_OR_RETURN(std::string user, RenderPrompt("roles/proc3s_program",
                                                       {{"task_goal", inputs_.goal},
                                                        {"initial_state", inputs_.state_text}}));
   IFL_ASSIGN_OR_RETURN(GeneratedProgram out,
-                       chat_.Ask(context, "write", std::move(user), Parser()));
+                       chat_.Ask(context, "write", std::move(user), ProgramReplyParser()));
   last_code_ = out.code;
   return out;
 }
@@ -28,7 +22,7 @@ Result<GeneratedProgram> ProgramWriter::Revise(AgentContext& context, std::strin
   IFL_ASSIGN_OR_RETURN(std::string user, RenderPrompt("roles/proc3s_feedback",
                                                       {{"feedback", std::string(feedback)}}));
   IFL_ASSIGN_OR_RETURN(GeneratedProgram out,
-                       chat_.Ask(context, "revise", std::move(user), Parser()));
+                       chat_.Ask(context, "revise", std::move(user), ProgramReplyParser()));
   out.diff = DiffPrograms(last_code_, out.code);
   last_code_ = out.code;
   return out;

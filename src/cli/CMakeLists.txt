@@ -15,6 +15,7 @@ add_executable(instructflow
 )
 target_include_directories(instructflow PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(instructflow PRIVATE ifl_build_flags CLI11::CLI11 spdlog::spdlog)
+ifl_use_pch(instructflow cli)
 # The CLI sits on top: it may use every module that exists.
 foreach(module IN LISTS IFL_MODULE_ORDER)
   if(TARGET ifl_${module})

@@ -1,18 +1,36 @@
 #include "core/error.h"
 
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+
 namespace ifl {
+
+std::string ErrnoMessage(const char* what) {
+  return fmt::format("{}: {}", what, std::strerror(errno));
+}
 
 std::string_view ToString(ErrorCode code) {
   switch (code) {
-    case ErrorCode::kInvalidArgument: return "invalid argument";
-    case ErrorCode::kParse: return "parse error";
-    case ErrorCode::kNotFound: return "not found";
-    case ErrorCode::kIo: return "i/o error";
-    case ErrorCode::kTimeout: return "timeout";
-    case ErrorCode::kUnavailable: return "unavailable";
-    case ErrorCode::kSandbox: return "sandbox";
-    case ErrorCode::kRejected: return "rejected";
-    case ErrorCode::kInternal: return "internal";
+    case ErrorCode::kInvalidArgument:
+      return "invalid argument";
+    case ErrorCode::kParse:
+      return "parse error";
+    case ErrorCode::kNotFound:
+      return "not found";
+    case ErrorCode::kIo:
+      return "i/o error";
+    case ErrorCode::kTimeout:
+      return "timeout";
+    case ErrorCode::kUnavailable:
+      return "unavailable";
+    case ErrorCode::kSandbox:
+      return "sandbox";
+    case ErrorCode::kRejected:
+      return "rejected";
+    case ErrorCode::kInternal:
+      return "internal";
   }
   return "unknown";
 }

@@ -44,6 +44,9 @@ using Result = std::expected<T, Error>;
 // Status-only result.
 using Status = std::expected<void, Error>;
 
+// "<what>: <strerror(errno)>", for a failed system call.
+std::string ErrnoMessage(const char* what);
+
 inline std::unexpected<Error> MakeError(ErrorCode code, std::string message,
                                         std::string where = {}) {
   return std::unexpected<Error>(Error{code, std::move(message), std::move(where)});
@@ -52,12 +55,12 @@ inline std::unexpected<Error> MakeError(ErrorCode code, std::string message,
 }  // namespace ifl
 
 // Returns the error of `expr` (a Result or Status) from the enclosing function.
-#define IFL_TRY(expr)                                      \
-  do {                                                     \
-    auto ifl_try_result_ = (expr);                         \
-    if (!ifl_try_result_) {                                \
+#define IFL_TRY(expr)                                             \
+  do {                                                            \
+    auto ifl_try_result_ = (expr);                                \
+    if (!ifl_try_result_) {                                       \
       return std::unexpected(std::move(ifl_try_result_).error()); \
-    }                                                      \
+    }                                                             \
   } while (false)
 
 #define IFL_CONCAT_INNER_(a, b) a##b
@@ -66,9 +69,9 @@ inline std::unexpected<Error> MakeError(ErrorCode code, std::string message,
 // `IFL_ASSIGN_OR_RETURN(auto x, MakeX());` declares x from the value, or returns the error.
 #define IFL_ASSIGN_OR_RETURN(lhs, expr) \
   IFL_ASSIGN_OR_RETURN_IMPL_(IFL_CONCAT_(ifl_result_, __LINE__), lhs, expr)
-#define IFL_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr)    \
-  auto tmp = (expr);                                  \
-  if (!tmp) {                                         \
-    return std::unexpected(std::move(tmp).error());   \
-  }                                                   \
+#define IFL_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr)  \
+  auto tmp = (expr);                                \
+  if (!tmp) {                                       \
+    return std::unexpected(std::move(tmp).error()); \
+  }                                                 \
   lhs = std::move(*tmp)

@@ -15,9 +15,6 @@ namespace ifl::methods {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // Loads the policy and calls gen_plan(initial) once. Returns nothing (and fills `check` as a
 // program error) when the program fails; an Error is infrastructure.
@@ -31,7 +28,7 @@ Result<std::optional<Plan>> GroundPolicy(const agents::PolicyProgram& policy,
     check.program_error = e;
     check.feedback =
         fmt::format("The program {} ({}):\n{}", what, program::ToString(e.kind), e.FeedbackText());
-    check.load_seconds = Since(t0);
+    check.load_seconds = SecondsSince(t0);
   };
   auto loaded = runtime.LoadCode(policy.runnable_code, instance.MakeProgramApi());
   if (!loaded) {
@@ -43,7 +40,7 @@ Result<std::optional<Plan>> GroundPolicy(const agents::PolicyProgram& policy,
   }
   check.domain = (*loaded)->domain();
   auto plan = (*loaded)->GroundDetailed({}, seed);
-  check.load_seconds = Since(t0);
+  check.load_seconds = SecondsSince(t0);
   if (!plan) {
     if (plan.error().kind == program::ProgramErrorKind::kInternal) {
       return std::unexpected(plan.error().ToError().WithContext("sandbox worker"));
@@ -107,7 +104,7 @@ Result<EpisodeOutcome> CapMethod::RunEpisode(const EpisodeSpec& spec, MethodServ
       copt.gaussian.include_unperturbed = true;  // sample 0 replays the plan as written
       const auto t0 = Clock::now();
       auto solved = ccsp::SolveCcsp(problem, copt);
-      check.ccsp_seconds = Since(t0);
+      check.ccsp_seconds = SecondsSince(t0);
       if (!solved) return std::unexpected(solved.error().WithContext("Gaussian resampling"));
       check.ccsp = std::move(*solved);
       if (check.ccsp->feasible) {

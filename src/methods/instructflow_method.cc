@@ -9,8 +9,8 @@
 #include "agents/failure_diagnostics.h"
 #include "agents/prompt_library.h"
 #include "constraints/printer.h"
-#include "core/check.h"
 #include "constraints/vocabulary.h"
+#include "core/check.h"
 #include "graph/graph_diff.h"
 #include "methods/baseline_episode.h"
 #include "methods/episode_observer.h"
@@ -24,16 +24,12 @@ namespace ifl::methods {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 }  // namespace
 
 Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
                                                       MethodServices& services) {
-  IFL_CHECK(spec.instance != nullptr && services.provider != nullptr &&
-                services.runtime != nullptr,
+  IFL_CHECK(spec.instance != nullptr && services.provider != nullptr && services.runtime != nullptr,
             "RunEpisode needs a task instance, a provider and a runtime");
   const domains::TaskInstance& instance = *spec.instance;
   EpisodeObserver* observer = services.observer;
@@ -76,7 +72,7 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
         round == 0
             ? agents::ConstructGraph(context, inputs)
             : agents::ReviseGraph(context, inputs, graph, constraint_text, options_.reasoning);
-    timings["planner_seconds"] = Since(t0);
+    timings["planner_seconds"] = SecondsSince(t0);
     round_json["timings"] = timings;
     if (!planned) return agent_failure(round_json, round, planned.error());
     std::optional<graph::GraphDiff> diff;
@@ -95,7 +91,7 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
         round == 0 ? agents::GenerateProgram(context, inputs, graph)
                    : agents::RepairProgram(context, inputs, graph, code,
                                            diff ? diff->rewritten_subgoals : std::vector<int>{});
-    timings["codegen_seconds"] = Since(t0);
+    timings["codegen_seconds"] = SecondsSince(t0);
     round_json["timings"] = timings;
     if (!program) return agent_failure(round_json, round, program.error());
     code = program->code;
@@ -124,7 +120,7 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
     t0 = Clock::now();
     IFL_ASSIGN_OR_RETURN(PlanCheck check,
                          CheckProgram(code, instance, *services.runtime, check_options));
-    timings["check_seconds"] = Since(t0);
+    timings["check_seconds"] = SecondsSince(t0);
     round_json["check"] = ToJson(check);
     round_json["timings"] = timings;
     if (observer != nullptr) observer->OnCheck(round, check);
@@ -147,7 +143,7 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
     t0 = Clock::now();
     auto constraint =
         agents::InduceConstraint(context, inputs, {code, shown.feedback, shown.diagnostics});
-    timings["constraints_seconds"] = Since(t0);
+    timings["constraints_seconds"] = SecondsSince(t0);
     round_json["timings"] = timings;
     if (!constraint) return agent_failure(round_json, round, constraint.error());
     round_json["constraint"] = ConstraintRecord(*constraint);

@@ -41,9 +41,6 @@ agents::FailureKind PlanCheck::failure_kind() const {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // Draws fresh samples (their own stream) until each of the top violation modes has one
 // failing plan that shows it, or the attempts run out.
@@ -96,6 +93,10 @@ std::string PlanText(const Plan& plan) {
 
 }  // namespace
 
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 Result<PlanCheck> CheckProgram(std::string_view code, const domains::TaskInstance& instance,
                                program::ProgramRuntime& runtime, const PlanCheckOptions& options) {
   PlanCheck check;
@@ -111,7 +112,7 @@ Result<PlanCheck> CheckProgram(std::string_view code, const domains::TaskInstanc
       if (loaded.error().kind == program::ProgramErrorKind::kInternal) {
         return std::unexpected(loaded.error().ToError().WithContext("sandbox worker"));
       }
-      check.load_seconds = Since(t0);
+      check.load_seconds = SecondsSince(t0);
       check.outcome = CheckOutcome::kProgramError;
       check.program_error = loaded.error();
       check.feedback =
@@ -121,7 +122,7 @@ Result<PlanCheck> CheckProgram(std::string_view code, const domains::TaskInstanc
     }
     programs->push_back(std::move(*loaded));
   }
-  check.load_seconds = Since(t0);
+  check.load_seconds = SecondsSince(t0);
   check.domain = programs->front()->domain();
   // Kept for the example search after CCSP (the workers' grounders are consumed).
   std::unique_ptr<program::PythonProgram> probe;
@@ -146,7 +147,7 @@ Result<PlanCheck> CheckProgram(std::string_view code, const domains::TaskInstanc
   copt.on_progress = options.on_progress;
   t0 = Clock::now();
   auto solved = ccsp::SolveCcsp(problem, copt);
-  check.ccsp_seconds = Since(t0);
+  check.ccsp_seconds = SecondsSince(t0);
   if (!solved) {
     check.outcome = CheckOutcome::kProgramError;
     check.feedback =
@@ -184,7 +185,7 @@ Status ExecuteAndJudge(const Plan& plan, const domains::TaskInstance& instance,
   domains::ExecutionRequest request;
   request.seed = Rng::Derive({options.episode_seed, options.round}).NextU64();
   auto executed = instance.Execute(check.executed_plan, request);
-  check.execute_seconds = Since(t0);
+  check.execute_seconds = SecondsSince(t0);
   if (!executed) return std::unexpected(executed.error().WithContext("executing the found plan"));
   check.execution = std::move(*executed);
   check.goal = check.execution->goal;

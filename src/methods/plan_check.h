@@ -5,6 +5,7 @@
 // model-facing feedback text.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -20,6 +21,9 @@
 #include "program/python_program.h"
 
 namespace ifl::methods {
+
+// Seconds of the steady clock since `t0` (the record's timings).
+double SecondsSince(std::chrono::steady_clock::time_point t0);
 
 struct PlanCheckOptions {
   std::int64_t budget = 1000;

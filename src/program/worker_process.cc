@@ -30,8 +30,6 @@ namespace {
 constexpr std::size_t kMaxResponseBytes = 512u << 20;
 constexpr const char* kWorkerName = "instructflow-worker";
 
-std::string Errno(const char* what) { return fmt::format("{}: {}", what, std::strerror(errno)); }
-
 }  // namespace
 
 Result<std::filesystem::path> FindWorkerExecutable() {
@@ -67,14 +65,14 @@ Status WorkerProcess::Spawn() {
   buffer_.clear();
   int sv[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
-    return MakeError(ErrorCode::kUnavailable, Errno("socketpair"));
+    return MakeError(ErrorCode::kUnavailable, ErrnoMessage("socketpair"));
   }
   const int memfd = memfd_create("ifl-worker-progress", MFD_CLOEXEC);
   if (memfd < 0 || ftruncate(memfd, sizeof(WorkerProgress)) != 0) {
     close(sv[0]);
     close(sv[1]);
     if (memfd >= 0) close(memfd);
-    return MakeError(ErrorCode::kUnavailable, Errno("memfd_create"));
+    return MakeError(ErrorCode::kUnavailable, ErrnoMessage("memfd_create"));
   }
   if (progress_ != nullptr) munmap(progress_, sizeof(WorkerProgress));
   void* page = mmap(nullptr, sizeof(WorkerProgress), PROT_READ | PROT_WRITE, MAP_SHARED, memfd, 0);
@@ -121,7 +119,7 @@ Status WorkerProcess::SpawnExec(int sv[2], int memfd) {
     close(sv[1]);
     close(memfd);
     if (devnull >= 0) close(devnull);
-    return MakeError(ErrorCode::kUnavailable, Errno("fork"));
+    return MakeError(ErrorCode::kUnavailable, ErrnoMessage("fork"));
   }
   if (pid == 0) {
     // Child: only async-signal-safe calls until execve.
@@ -218,7 +216,8 @@ std::expected<Json, WorkerFailure> WorkerProcess::Request(Json request,
   while (!rest.empty()) {
     const ssize_t n = send(fd_, rest.data(), rest.size(), MSG_NOSIGNAL);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return std::unexpected(Reap(WorkerFailure::What::kDied, Errno("send"), false));
+    if (n <= 0)
+      return std::unexpected(Reap(WorkerFailure::What::kDied, ErrnoMessage("send"), false));
     rest.remove_prefix(static_cast<std::size_t>(n));
   }
   const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -265,7 +264,7 @@ std::expected<std::string, WorkerFailure> WorkerProcess::ReadLine(
     const int rc = poll(&p, 1, static_cast<int>(wait.count()));
     if (rc < 0) {
       if (errno == EINTR) continue;
-      return std::unexpected(Reap(WorkerFailure::What::kDied, Errno("poll"), per_item));
+      return std::unexpected(Reap(WorkerFailure::What::kDied, ErrnoMessage("poll"), per_item));
     }
     if (rc == 0) {
       if (expired) {

@@ -22,8 +22,6 @@ namespace ifl::program {
 
 namespace {
 
-std::string Errno(const char* what) { return fmt::format("{}: {}", what, std::strerror(errno)); }
-
 // One packet from `fd` within `timeout`; empty with `error` set on timeout, EOF or failure.
 std::string ReceivePacket(int fd, std::chrono::milliseconds timeout, std::string* error) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -38,7 +36,7 @@ std::string ReceivePacket(int fd, std::chrono::milliseconds timeout, std::string
     const int rc = poll(&p, 1, static_cast<int>(left.count()) + 1);
     if (rc < 0 && errno == EINTR) continue;
     if (rc < 0) {
-      *error = Errno("poll");
+      *error = ErrnoMessage("poll");
       return {};
     }
     if (rc == 0) continue;
@@ -46,7 +44,7 @@ std::string ReceivePacket(int fd, std::chrono::milliseconds timeout, std::string
     const ssize_t n = recv(fd, buf, sizeof buf, 0);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      *error = n == 0 ? "the zygote closed its socket" : Errno("recv");
+      *error = n == 0 ? "the zygote closed its socket" : ErrnoMessage("recv");
       return {};
     }
     return std::string(buf, static_cast<std::size_t>(n));
@@ -101,11 +99,11 @@ Status WorkerZygote::StartLocked() {
   // Workers are forked by the zygote's short-lived intermediate child; as a subreaper this
   // process adopts them, so it can reap them and their PR_SET_PDEATHSIG follows the host.
   if (prctl(PR_SET_CHILD_SUBREAPER, 1) != 0) {
-    return MakeError(ErrorCode::kUnavailable, Errno("prctl(PR_SET_CHILD_SUBREAPER)"));
+    return MakeError(ErrorCode::kUnavailable, ErrnoMessage("prctl(PR_SET_CHILD_SUBREAPER)"));
   }
   int sv[2];
   if (socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0, sv) != 0) {
-    return MakeError(ErrorCode::kUnavailable, Errno("socketpair"));
+    return MakeError(ErrorCode::kUnavailable, ErrnoMessage("socketpair"));
   }
   const std::string exe = executable_.string();
   std::string flag = "--zygote";
@@ -118,7 +116,7 @@ Status WorkerZygote::StartLocked() {
     close(sv[0]);
     close(sv[1]);
     if (devnull >= 0) close(devnull);
-    return MakeError(ErrorCode::kUnavailable, Errno("fork"));
+    return MakeError(ErrorCode::kUnavailable, ErrnoMessage("fork"));
   }
   if (pid == 0) {
     // Child: only async-signal-safe calls until execve.
@@ -191,7 +189,7 @@ Result<pid_t> WorkerZygote::ForkLocked(int worker_socket, int progress_memfd,
   while ((sent = sendmsg(control_, &msg, MSG_NOSIGNAL)) < 0 && errno == EINTR) {
   }
   if (sent != static_cast<ssize_t>(request.size())) {
-    return MakeError(ErrorCode::kUnavailable, Errno("sending to the worker zygote"));
+    return MakeError(ErrorCode::kUnavailable, ErrnoMessage("sending to the worker zygote"));
   }
   std::string error;
   const std::string reply = ReceivePacket(control_, start_timeout_, &error);
