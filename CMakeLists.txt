@@ -14,6 +14,7 @@ option(IFL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(IflWarnings)
 include(IflDependencies)
+include(IflPch)
 include(IflModules)
 
 if(IFL_BUILD_TESTS)
@@ -31,6 +32,10 @@ foreach(module IN LISTS IFL_MODULE_ORDER)
   endif()
 endforeach()
 add_subdirectory(src/cli)
+# Test helpers shared by several test binaries (and the fake world the CCSP benchmarks use).
+if(IFL_BUILD_TESTS OR IFL_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
 
 # tests/<module>/ and bench/<module>/ mirror src/.
 foreach(module IN LISTS IFL_MODULE_ORDER ITEMS cli)

@@ -4,6 +4,8 @@
 # MODULES lists the project modules this one may use; they are linked publicly and recorded,
 # so that the layering test can reject an #include of any other module.
 set_property(GLOBAL PROPERTY IFL_MODULES "")
+option(IFL_UNITY "Compile each module library as unity batches" ON)
+set(IFL_UNITY_BATCH 6 CACHE STRING "Source files per unity batch of a module library")
 
 function(ifl_add_module)
   cmake_parse_arguments(ARG "" "NAME" "SRCS;MODULES;LIBS" ${ARGN})
@@ -19,6 +21,14 @@ function(ifl_add_module)
   target_include_directories(${target} ${scope} ${PROJECT_SOURCE_DIR}/src)
   if(ARG_SRCS)
     target_link_libraries(${target} PRIVATE ifl_build_flags)
+    ifl_use_pch(${target} lib)
+    # Unity build: most of a translation unit's time is instantiating and optimising the same
+    # json/fmt/Eigen templates, so the module's files are compiled IFL_UNITY_BATCH at a time.
+    # Names in a file's anonymous namespace must therefore be unique within its module.
+    if(IFL_UNITY)
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON
+                                                 UNITY_BUILD_BATCH_SIZE ${IFL_UNITY_BATCH})
+    endif()
   endif()
   foreach(dep IN LISTS ARG_MODULES)
     target_link_libraries(${target} ${scope} ifl::${dep})
@@ -30,19 +40,33 @@ function(ifl_add_module)
   set_property(GLOBAL PROPERTY IFL_MODULE_DEPS_${ARG_NAME} "${ARG_MODULES}")
 endfunction()
 
-# ifl_add_test(NAME <name> SRCS ... DEPS ... [LABELS ...])
-# A GoogleTest executable; every TEST becomes one CTest test, run from the source tree root
-# so that tests can read tests/data and data/ by relative path.
+# ifl_add_test(NAME <name> SRCS ... DEPS ... [LABELS ...] [INCLUDES dirs] [DEFINES defs]
+#              [NEEDS targets] [PROPERTIES ...])
+# One GoogleTest executable per module (tests/<module>/); every TEST becomes one CTest test,
+# run from the source tree root so that tests can read tests/data and data/ by relative path.
+# NEEDS: targets the tests run (instructflow, instructflow-worker), built first. The test list
+# is read when ctest runs (PRE_TEST), so linking a test binary does not also run it.
 function(ifl_add_test)
-  cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS;LABELS;INCLUDES;DEFINES;NEEDS;PROPERTIES"
+                        ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SRCS})
   target_link_libraries(${ARG_NAME} PRIVATE ifl_build_flags ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${ARG_INCLUDES})
+  if(ARG_DEFINES)
+    target_compile_definitions(${ARG_NAME} PRIVATE ${ARG_DEFINES})
+  endif()
+  foreach(needed IN LISTS ARG_NEEDS)
+    add_dependencies(${ARG_NAME} ${needed})
+  endforeach()
+  ifl_use_pch(${ARG_NAME} test)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
   gtest_discover_tests(${ARG_NAME}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "IFL_BUILD_DIR=${PROJECT_BINARY_DIR}"
+               ${ARG_PROPERTIES}
+    DISCOVERY_MODE PRE_TEST
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -51,6 +75,7 @@ function(ifl_add_bench)
   cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SRCS})
   target_link_libraries(${ARG_NAME} PRIVATE ifl_build_flags ${ARG_DEPS} benchmark::benchmark)
+  ifl_use_pch(${ARG_NAME} lib)
 endfunction()
 
 # Writes the module dependency table and registers the test that checks every #include.

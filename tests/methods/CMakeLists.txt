@@ -1,14 +1,7 @@
-ifl_add_test(NAME methods_loop_test
-  SRCS loop_test.cc ${PROJECT_SOURCE_DIR}/tests/support/scripted_provider.cc
-  DEPS ifl::methods)
-target_include_directories(methods_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-add_dependencies(methods_loop_test instructflow-worker)
-
-ifl_add_test(NAME methods_conformance_test
-  SRCS conformance_test.cc ${PROJECT_SOURCE_DIR}/tests/support/scripted_provider.cc
-  DEPS ifl::methods)
-target_include_directories(methods_conformance_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-add_dependencies(methods_conformance_test instructflow-worker)
+ifl_add_test(NAME methods_test
+  SRCS loop_test.cc conformance_test.cc
+  DEPS ifl::methods ifl_test_support
+  NEEDS instructflow-worker)
 
 add_test(NAME cli.run_record_demo_roundtrip
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/methods/cli_roundtrip.sh $<TARGET_FILE:instructflow>

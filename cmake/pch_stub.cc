@@ -1,0 +1,1 @@
+// Compiled only to produce the precompiled header (cmake/IflPch.cmake).
