@@ -286,9 +286,10 @@ TEST(InstructFlowLoop, RepairRoundStartsWhenTheModelIsSlowerThanTheWorkerStartTi
       testing::ScriptedProvider::Load(testing::FixturePath("collision_repair.fixture.jsonl"));
   ASSERT_TRUE(loaded) << loaded.error().ToString();
   testing::ScriptedProvider scripted(std::move(*loaded));
-  SlowRoleProvider provider(scripted, "constraints", std::chrono::milliseconds(3'500));
+  // A start timeout long enough for a first start on a loaded machine, and a model slower.
+  SlowRoleProvider provider(scripted, "constraints", std::chrono::milliseconds(6'000));
   program::RuntimeOptions options = TestRuntimeOptions();
-  options.limits.start_timeout = std::chrono::milliseconds(1'500);
+  options.limits.start_timeout = std::chrono::milliseconds(5'000);
   program::ProgramRuntime runtime(options);
   InstructFlowMethod method(InstructFlowOptions{.budget = 40});
   const auto instance = StackedInstance(/*covered=*/true);

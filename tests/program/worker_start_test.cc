@@ -26,10 +26,13 @@ def gen_domain(initial):
     return {"x": ContinuousSampler(-0.2, 0.2)}
 )";
 
-// A start timeout far shorter than the idle time between two loads.
+// A start timeout shorter than the idle time between two loads, yet long enough for a first
+// start on a loaded machine (each start is tried up to 3 times).
+constexpr std::chrono::milliseconds kStartTimeout{5'000};
+
 RuntimeOptions ShortStartTimeout(WorkerStart start) {
   RuntimeOptions options = testing::TestOptions();
-  options.limits.start_timeout = std::chrono::milliseconds(1'500);
+  options.limits.start_timeout = kStartTimeout;
   options.keep_spare_worker = true;
   options.start = start;
   return options;
@@ -58,8 +61,8 @@ TEST_P(WorkerStartTest, ASpareIdleLongerThanTheStartTimeoutIsStillUsed) {
   ExpectGrounds(**first);
   const pid_t spare = runtime.spare_pid();
   ASSERT_GT(spare, 0);
-  // The model thinks for twice the start timeout before the next program arrives.
-  std::this_thread::sleep_for(std::chrono::milliseconds(3'000));
+  // The model thinks for longer than the whole start timeout before the next program arrives.
+  std::this_thread::sleep_for(kStartTimeout + std::chrono::milliseconds(1'000));
   auto second = runtime.LoadCode(kProgram, testing::UnstackApi());
   ASSERT_TRUE(second.has_value()) << second.error().FeedbackText();
   EXPECT_EQ((*second)->WorkerPid(), spare) << "the spare worker was not the one used";
