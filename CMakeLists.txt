@@ -31,9 +31,17 @@ foreach(module IN LISTS IFL_MODULE_ORDER)
   endif()
 endforeach()
 add_subdirectory(src/cli)
+# The Python API on top of the stack, like the CLI (docs/python.md).
+option(IFL_BUILD_PYTHON "Build the Python extension module (build/python/instructflow)" ON)
+if(IFL_SANITIZE)
+  set(IFL_BUILD_PYTHON OFF)
+endif()
+if(IFL_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 # tests/<module>/ and bench/<module>/ mirror src/.
-foreach(module IN LISTS IFL_MODULE_ORDER ITEMS cli)
+foreach(module IN LISTS IFL_MODULE_ORDER ITEMS cli python)
   if(IFL_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/${module}/CMakeLists.txt)
     add_subdirectory(tests/${module})
   endif()

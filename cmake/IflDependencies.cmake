@@ -15,8 +15,8 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # Pin Debian's interpreter: the pyenv shims on PATH would otherwise be found first.
 set(PYBIND11_FINDPYTHON ON)
-set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the policy worker embeds")
-find_package(Python 3.11 EXACT REQUIRED COMPONENTS Interpreter Development.Embed)
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the policy worker embeds and the extension module targets")
+find_package(Python 3.11 EXACT REQUIRED COMPONENTS Interpreter Development.Embed Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
 if(IFL_BUILD_TESTS)

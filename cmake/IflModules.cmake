@@ -16,6 +16,8 @@ function(ifl_add_module)
     set(scope INTERFACE)
   endif()
   add_library(ifl::${ARG_NAME} ALIAS ${target})
+  # Position-independent, so that the Python extension (src/python) can link the modules.
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${target} ${scope} ${PROJECT_SOURCE_DIR}/src)
   if(ARG_SRCS)
     target_link_libraries(${target} PRIVATE ifl_build_flags)
