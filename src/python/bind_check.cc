@@ -25,15 +25,14 @@ py::object Check(const SceneHandle& scene, py::handle plan_value, double noise,
   const domains::TaskInstance& task = *scene.instance;
   const domains::TaskInfo& info = task.info();
   if (noise < 0) {
-    Raise(Error{ErrorCode::kInvalidArgument, fmt::format("noise must be >= 0, got {}", noise)});
+    RaiseInvalid(fmt::format("noise must be >= 0, got {}", noise));
   }
   Json plan_json = Unwrap(FromPython(plan_value, "plan"));
   Plan plan = Unwrap(PlanFromJson(plan_json, "plan"));
   Unwrap(task.ValidatePlan(plan, "plan"));
   if (int(plan.size()) > info.budget.max_env_steps) {
-    Raise(Error{ErrorCode::kInvalidArgument,
-                fmt::format("plan: the plan has {} actions; task {} executes at most {}",
-                            plan.size(), info.name, info.budget.max_env_steps)});
+    RaiseInvalid(fmt::format("plan: the plan has {} actions; task {} executes at most {}",
+                             plan.size(), info.name, info.budget.max_env_steps));
   }
 
   Json twin = Json::array();

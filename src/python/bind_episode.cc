@@ -37,15 +37,13 @@ methods::MethodOptions ToMethodOptions(const EpisodeArgs& args) {
   methods::MethodOptions o;
   o.instructflow.reasoning = Unwrap(agents::ParseReasoningMode(args.reasoning));
   if (args.max_rounds < 0) {
-    Raise(Error{ErrorCode::kInvalidArgument, "max_rounds must be 0 or more"});
+    RaiseInvalid("max_rounds must be 0 or more");
   }
   if (args.threads < 1) {
-    Raise(Error{ErrorCode::kInvalidArgument,
-                fmt::format("threads must be >= 1, got {}", args.threads)});
+    RaiseInvalid(fmt::format("threads must be >= 1, got {}", args.threads));
   }
   if (args.budget < 0) {
-    Raise(Error{ErrorCode::kInvalidArgument,
-                fmt::format("budget must be >= 0, got {}", args.budget)});
+    RaiseInvalid(fmt::format("budget must be >= 0, got {}", args.budget));
   }
   o.instructflow.max_feedback_rounds = args.max_rounds;
   o.instructflow.budget = args.budget;
@@ -74,10 +72,10 @@ py::object RunEpisode(const SceneHandle& scene, py::object model, const std::str
     spec = callable->Describe();
     provider = std::make_shared<llm::AccountedProvider>(callable, nullptr);
   } else {
-    Raise(Error{ErrorCode::kInvalidArgument,
-                "model must be a callable model(messages, options) -> str or a provider spec "
-                "string (openai:MODEL[@URL], replay:FILE, record:FILE=SPEC, exchange:DIR, "
-                "command:CMD)"});
+    RaiseInvalid(
+        "model must be a callable model(messages, options) -> str or a provider spec "
+        "string (openai:MODEL[@URL], replay:FILE, record:FILE=SPEC, exchange:DIR, "
+        "command:CMD)");
   }
 
   Result<methods::EpisodeOutcome> outcome;

@@ -102,7 +102,7 @@ instructflow.scene_from_json(task, data); pass it to check, solve and run_episod
           [](const SceneHandle& s) { return ToPython(s.instance->MakeProgramApi().initial_state); },
           "The initial state handed to gen_plan, as a dict.")
       .def("__repr__", [](const SceneHandle& s) {
-        return fmt::format("<instructflow.Scene task={!r} seed={}>", s.instance->info().name,
+        return fmt::format("<instructflow.Scene task='{}' seed={}>", s.instance->info().name,
                            s.instance->seed());
       });
 

@@ -30,15 +30,13 @@ struct SolveArgs {
 py::object Solve(const SceneHandle& scene, const std::string& program, const SolveArgs& args,
                  py::object progress) {
   if (args.threads < 1) {
-    Raise(Error{ErrorCode::kInvalidArgument,
-                fmt::format("threads must be >= 1, got {}", args.threads)});
+    RaiseInvalid(fmt::format("threads must be >= 1, got {}", args.threads));
   }
   if (args.budget < 0) {
-    Raise(Error{ErrorCode::kInvalidArgument,
-                fmt::format("budget must be >= 0, got {}", args.budget)});
+    RaiseInvalid(fmt::format("budget must be >= 0, got {}", args.budget));
   }
   if (args.top_k < 1 || args.batch < 1 || args.noise < 0) {
-    Raise(Error{ErrorCode::kInvalidArgument, "top_k and batch must be >= 1 and noise >= 0"});
+    RaiseInvalid("top_k and batch must be >= 1 and noise >= 0");
   }
   std::optional<py::error_already_set> progress_error;
   std::mutex progress_mutex;

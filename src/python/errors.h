@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "core/error.h"
@@ -30,6 +31,10 @@ class ErrorException : public std::runtime_error {
 void RegisterErrors(py::module_& m);
 
 [[noreturn]] inline void Raise(Error error) { throw ErrorException(std::move(error)); }
+// Bad input from the caller: raises InputError.
+[[noreturn]] inline void RaiseInvalid(std::string message) {
+  Raise(Error{ErrorCode::kInvalidArgument, std::move(message), {}});
+}
 
 template <typename T>
 T Unwrap(Result<T> result) {

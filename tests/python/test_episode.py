@@ -30,7 +30,8 @@ def test_collision_repair_through_a_whole_episode(covered, tmp_path):
     assert r.model == "python:FixtureModel" and r.method == "instructflow"
     record = r.record
     assert ifl.missing_record_fields(record) == []
-    assert record["success"] is True and len(record["rounds"]) == 2
+    assert record["result"]["success"] is True and len(record["rounds"]) == 2
+    assert record["llm"] == "python:FixtureModel" and record["task"] == "unstack"
     assert r.record_path and ifl.read_record(r.record_path) == record
 
 
@@ -84,7 +85,7 @@ def test_bad_arguments_are_input_errors(covered):
 
 def _comparable(record):
     # Timings and the accounting's latencies are the only machine-dependent fields.
-    drop = {"metrics", "timing", "accounting", "wall_seconds", "latency_ms", "seconds"}
+    drop = {"metrics", "timing", "timings", "tokens", "latency_ms"}
 
     def strip(x):
         if isinstance(x, dict):

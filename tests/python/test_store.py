@@ -31,7 +31,7 @@ def test_report_tables_from_a_store_and_from_records(tmp_path, episode):
     store = tmp_path / "results.sqlite"
     ifl.store_insert(store, episode)
     from_store = ifl.report_tables(store, tables="1")
-    assert "unstack" in from_store and "|" in from_store
+    assert "Unstack" in from_store and "InstructFlow | 100% (1/1)" in from_store
     assert ifl.report_tables([episode], tables="1") == from_store
     assert ifl.report_tables([episode.record], tables="6", format="csv")
     with pytest.raises(ifl.InputError):
