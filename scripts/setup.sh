@@ -14,6 +14,7 @@ packages=(
   python3 python3-dev python3-numpy pybind11-dev libseccomp-dev
   libcurl4-openssl-dev libsqlite3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  slurm-wlm munge
 )
 
 missing=()

@@ -10,7 +10,12 @@ add_executable(instructflow
   command_run.cc
   command_demo.cc
   command_solve.cc
+  bench_grid.cc
   command_bench.cc
+  subprocess.cc
+  slurm_client.cc
+  bench_slurm_run.cc
+  command_bench_slurm.cc
   command_report.cc
 )
 target_include_directories(instructflow PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -16,6 +16,8 @@
 // same episode are conflicts: the record whose JSON text is smallest is kept (the same
 // whatever the input order) and each conflict is printed. Exit code 0 (conflicts included),
 // 2 on bad input.
+// `instructflow bench submit --slurm` and `bench status DIR` (a grid as a Slurm array job):
+// command_bench_slurm.cc.
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 #include <unistd.h>
@@ -27,6 +29,8 @@
 #include <vector>
 
 #include "agents/planner.h"
+#include "cli/bench_grid.h"
+#include "cli/bench_slurm.h"
 #include "cli/commands.h"
 #include "core/json.h"
 #include "core/rng.h"
@@ -133,27 +137,6 @@ int RunImport() {
 constexpr std::uint64_t kPoseNoiseStream = 0x9053;
 constexpr std::uint64_t kFeedbackNoiseStream = 0xFEED;
 
-// --tasks: "all", a suite of the catalogue (paper, hard, blocks, drawing, ycb) or a list.
-Result<std::vector<std::string>> SelectBenchTasks(std::string_view spec) {
-  if (spec == "all") return domains::CatalogNames();
-  for (const auto& suite : domains::SuiteNames()) {
-    if (suite != spec) continue;
-    IFL_ASSIGN_OR_RETURN(auto entries, domains::EntriesInSuite(spec));
-    std::vector<std::string> names;
-    for (const auto* e : entries) names.push_back(e->info.name);
-    return names;
-  }
-  IFL_ASSIGN_OR_RETURN(auto names, eval::ParseNameList(spec, "task"));
-  for (const auto& name : names) {
-    if (auto found = domains::LookupEntry(name); !found) {
-      return MakeError(ErrorCode::kNotFound,
-                       fmt::format("--tasks: {} (or a suite: {})", found.error().message,
-                                   fmt::join(domains::SuiteNames(), ", ")));
-    }
-  }
-  return names;
-}
-
 // One program runtime (and so one worker zygote) per job: an episode borrows a free one.
 class RuntimePool {
  public:
@@ -233,21 +216,12 @@ int RunBench() {
   auto spec = llm::ResolveSpec(args.llm, "");
   if (!spec) return Fail(spec.error().ToString());
 
-  eval::Grid grid;
-  auto tasks = SelectBenchTasks(args.tasks);
-  if (!tasks) return Fail(tasks.error().ToString());
-  grid.tasks = std::move(*tasks);
-  auto methods = eval::ParseNameList(args.methods, "method");
-  if (!methods) return Fail(methods.error().ToString());
-  grid.methods = std::move(*methods);
-  auto seeds = eval::ParseSeeds(args.seeds);
-  if (!seeds) return Fail(seeds.error().ToString());
-  grid.seeds = std::move(*seeds);
-  auto sigmas = eval::ParsePoseNoise(args.pose_noise);
-  if (!sigmas) return Fail(sigmas.error().ToString());
-  auto kinds = eval::ParseFeedbackNoiseList(args.feedback_noise);
-  if (!kinds) return Fail(kinds.error().ToString());
-  grid.conditions = eval::NoiseConditions(*sigmas, *kinds);
+  auto grid = MakeBenchGrid({.tasks = args.tasks,
+                             .methods = args.methods,
+                             .seeds = args.seeds,
+                             .pose_noise = args.pose_noise,
+                             .feedback_noise = args.feedback_noise});
+  if (!grid) return Fail(grid.error().ToString());
   eval::Shard shard;
   if (!args.shard.empty()) {
     auto parsed = eval::ParseShard(args.shard);
@@ -262,7 +236,7 @@ int RunBench() {
   method_options.instructflow.max_feedback_rounds = args.max_rounds;
   method_options.instructflow.budget = args.budget;
   method_options.instructflow.threads = 1;  // episodes run in parallel instead
-  for (const auto& name : grid.methods) {
+  for (const auto& name : grid->methods) {
     // An unknown method is an error before anything runs.
     if (auto method = methods::MakeMethod(name, method_options); !method) {
       return Fail(method.error().ToString());
@@ -280,7 +254,7 @@ int RunBench() {
 
   auto store = eval::ResultsStore::Open(args.run_store);
   if (!store) return Fail(store.error().ToString());
-  const auto keys = grid.Keys(shard);
+  const auto keys = grid->Keys(shard);
 
   RuntimePool runtimes;
   llm::ProviderOptions provider_options;
@@ -333,7 +307,7 @@ int RunBench() {
              "seeds {}), store {}\n",
              keys.size(), keys.size() == 1 ? "" : "s",
              args.shard.empty() ? "" : fmt::format(" shard {}/{}", shard.index, shard.count),
-             grid.tasks.size(), grid.methods.size(), grid.conditions.size(), grid.seeds.size(),
+             grid->tasks.size(), grid->methods.size(), grid->conditions.size(), grid->seeds.size(),
              args.run_store);
   eval::RunnerOptions runner_options{.jobs = args.jobs,
                                      .llm_concurrency = args.llm_concurrency,
@@ -431,10 +405,12 @@ Command BenchCommand() {
         args.import->add_option("RECORD", args.records, "Episode record JSON files")
             ->required()
             ->check(CLI::ExistingFile);
+        AddBenchSlurmCommands(*bench);
       },
       [] {
         if (Args().merge->parsed()) return RunMerge();
         if (Args().import->parsed()) return RunImport();
+        if (auto code = RunBenchSlurmCommands()) return *code;
         return RunBench();
       }};
 }

@@ -22,3 +22,10 @@ add_dependencies(cli_bench_run_test instructflow instructflow-worker)
 foreach(t cli_scene_check_test cli_solve_test cli_bench_report_test cli_bench_run_test)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endforeach()
+# `bench submit --slurm` / `bench status` against a private Slurm cluster the test starts
+# (skipped where slurm-wlm and munge are not installed).
+ifl_add_test(NAME cli_bench_slurm_test
+  SRCS cli_bench_slurm_test.cc
+  DEPS ifl::eval)
+add_dependencies(cli_bench_slurm_test instructflow instructflow-worker)
+target_include_directories(cli_bench_slurm_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
