@@ -15,6 +15,7 @@ packages=(
   python3-pytest python3-setuptools python3-wheel python3-pip
   libcurl4-openssl-dev libsqlite3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  slurm-wlm munge
 )
 
 missing=()
