@@ -36,9 +36,17 @@ add_subdirectory(src/cli)
 if(IFL_BUILD_TESTS OR IFL_BUILD_BENCH)
   add_subdirectory(tests/support)
 endif()
+# The Python API on top of the stack, like the CLI (docs/python.md).
+option(IFL_BUILD_PYTHON "Build the Python extension module (build/python/instructflow)" ON)
+if(IFL_SANITIZE)
+  set(IFL_BUILD_PYTHON OFF)
+endif()
+if(IFL_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 # tests/<module>/ and bench/<module>/ mirror src/.
-foreach(module IN LISTS IFL_MODULE_ORDER ITEMS cli)
+foreach(module IN LISTS IFL_MODULE_ORDER ITEMS cli python)
   if(IFL_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/${module}/CMakeLists.txt)
     add_subdirectory(tests/${module})
   endif()

@@ -13,14 +13,21 @@ set(IFL_PCH_STD
   <vector>)
 set(IFL_PCH_LIB ${IFL_PCH_STD} <fmt/core.h> <fmt/format.h> <nlohmann/json.hpp> <Eigen/Geometry>)
 
-# ifl_pch_flavour(<name> LIBS <targets> HEADERS <headers>): the target ifl_pch_<name> that
-# compiles the precompiled header once with the project's flags.
+# ifl_pch_flavour(<name> LIBS <targets> HEADERS <headers>): the targets ifl_pch_<name> and
+# ifl_pch_<name>_pic that compile the precompiled header once with the project's flags, for
+# executables and for (position-independent) libraries: GCC refuses a header compiled with
+# other -fPIC/-fPIE flags.
 function(ifl_pch_flavour name)
   cmake_parse_arguments(ARG "" "" "LIBS;HEADERS" ${ARGN})
-  set(target ifl_pch_${name})
-  add_library(${target} OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch_stub.cc)
-  target_link_libraries(${target} PRIVATE ifl_build_flags ${ARG_LIBS})
-  target_precompile_headers(${target} PRIVATE ${ARG_HEADERS})
+  foreach(variant IN ITEMS "" _pic)
+    set(target ifl_pch_${name}${variant})
+    add_library(${target} OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch_stub.cc)
+    target_link_libraries(${target} PRIVATE ifl_build_flags ${ARG_LIBS})
+    target_precompile_headers(${target} PRIVATE ${ARG_HEADERS})
+    if(variant STREQUAL "_pic")
+      set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    endif()
+  endforeach()
 endfunction()
 
 if(IFL_PCH)
@@ -36,7 +43,14 @@ if(IFL_PCH)
 endif()
 
 # ifl_use_pch(<target> <flavour>): compile `target` with the precompiled header of `flavour`.
+# Libraries are position-independent (the Python extension links the modules), executables
+# are not.
 function(ifl_use_pch target flavour)
+  get_target_property(type ${target} TYPE)
+  if(NOT type STREQUAL "EXECUTABLE")
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    set(flavour ${flavour}_pic)
+  endif()
   if(IFL_PCH)
     target_precompile_headers(${target} REUSE_FROM ifl_pch_${flavour})
   endif()

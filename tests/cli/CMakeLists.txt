@@ -1,12 +1,15 @@
 # Runs the built instructflow binary (found through IFL_BUILD_DIR, set by ifl_add_test):
 # scene/check, `solve` end to end (the binary starts instructflow-worker processes), bench
-# report, and `bench` running real episodes (sandbox workers) against a fixture model.
+# report, `bench` running real episodes (sandbox workers) against a fixture model, and
+# `bench submit --slurm` / `bench status` against a private Slurm cluster the test starts
+# (skipped where slurm-wlm and munge are not installed).
 ifl_add_test(NAME cli_test
   SRCS
     cli_scene_check_test.cc
     cli_solve_test.cc
     cli_bench_report_test.cc
     cli_bench_run_test.cc
+    cli_bench_slurm_test.cc
   DEPS ifl::eval ifl::domains
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NEEDS instructflow instructflow-worker)
