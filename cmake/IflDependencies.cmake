@@ -8,6 +8,8 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(CURL REQUIRED)
 find_package(SQLite3 REQUIRED)
+# Task files (TOML); Debian ships a compiled toml++.
+find_package(tomlplusplus REQUIRED)
 # libmujoco-dev's exported target lists /usr/include/libqhull_r; libqhull-dev provides it.
 find_package(mujoco REQUIRED)
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)

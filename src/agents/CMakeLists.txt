@@ -24,6 +24,7 @@ set(IFL_PROMPT_FILES
   roles/code_generator_direct.md
   roles/code_repair_constraint.md
   roles/planner_revise_feedback.md
+  roles/goal_judge.md
 )
 set(IFL_PROMPT_SRCS "")
 set(IFL_PROMPT_TABLE "")
@@ -52,6 +53,7 @@ ifl_add_module(NAME agents
     action_list_writer.cc
     program_writer.cc
     policy_writer.cc
+    goal_judge.cc
     ${IFL_PROMPT_SRCS}
     ${CMAKE_CURRENT_BINARY_DIR}/prompt_table.cc
   MODULES core graph constraints llm program ccsp domains sim)

@@ -18,10 +18,12 @@
 // 2 on bad input.
 #include <fmt/core.h>
 #include <fmt/ranges.h>
+#include <glob.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -38,6 +40,7 @@
 #include "eval/runner.h"
 #include "llm/provider_factory.h"
 #include "methods/method_registry.h"
+#include "methods/task_file.h"
 #include "program/python_program.h"
 
 namespace ifl::cli {
@@ -133,8 +136,67 @@ int RunImport() {
 constexpr std::uint64_t kPoseNoiseStream = 0x9053;
 constexpr std::uint64_t kFeedbackNoiseStream = 0xFEED;
 
-// --tasks: "all", a suite of the catalogue (paper, hard, blocks, drawing, ycb) or a list.
-Result<std::vector<std::string>> SelectBenchTasks(std::string_view spec) {
+// Own task files named in --tasks, by task name (methods/task_file.h).
+std::map<std::string, methods::TaskFile>& BenchTaskFiles() {
+  static std::map<std::string, methods::TaskFile> files;
+  return files;
+}
+
+// The --tasks items that are task files ("examples/tasks/*.toml", globbed here because the
+// shell does not expand a pattern inside a comma list) are loaded into BenchTaskFiles() and
+// replaced by their task names; the rest is returned as the comma list of catalog names.
+Result<std::vector<std::string>> TakeTaskFiles(std::string_view spec, std::string& rest) {
+  std::vector<std::string> names;
+  std::vector<std::string> others;
+  std::size_t start = 0;
+  while (start <= spec.size()) {
+    std::size_t comma = spec.find(',', start);
+    if (comma == std::string_view::npos) comma = spec.size();
+    const std::string item(spec.substr(start, comma - start));
+    start = comma + 1;
+    if (!item.ends_with(".toml")) {
+      if (!item.empty()) others.push_back(item);
+      continue;
+    }
+    std::vector<std::string> paths;
+    glob_t g{};
+    if (::glob(item.c_str(), 0, nullptr, &g) == 0) {
+      for (std::size_t i = 0; i < g.gl_pathc; ++i) paths.emplace_back(g.gl_pathv[i]);
+    }
+    ::globfree(&g);
+    if (paths.empty()) {
+      return MakeError(ErrorCode::kNotFound,
+                       fmt::format("--tasks: no task file matches '{}'", item));
+    }
+    for (const std::string& path : paths) {
+      IFL_ASSIGN_OR_RETURN(methods::TaskFile file, methods::LoadTaskFile(path));
+      if (BenchTaskFiles().contains(file.name) && BenchTaskFiles()[file.name].path != path) {
+        return MakeError(ErrorCode::kInvalidArgument,
+                         fmt::format("--tasks: task files {} and {} are both named '{}'",
+                                     BenchTaskFiles()[file.name].path, path, file.name));
+      }
+      names.push_back(file.name);
+      BenchTaskFiles()[file.name] = std::move(file);
+    }
+  }
+  rest = fmt::format("{}", fmt::join(others, ","));
+  return names;
+}
+
+// --tasks: "all", a suite of the catalogue (paper, hard, blocks, drawing, ycb) or a list of
+// catalog tasks and task files.
+Result<std::vector<std::string>> SelectBenchTasks(std::string_view full_spec) {
+  std::string rest;
+  IFL_ASSIGN_OR_RETURN(std::vector<std::string> file_tasks, TakeTaskFiles(full_spec, rest));
+  if (!file_tasks.empty()) {
+    std::vector<std::string> names;
+    if (!rest.empty()) {
+      IFL_ASSIGN_OR_RETURN(names, SelectBenchTasks(rest));
+    }
+    names.insert(names.end(), file_tasks.begin(), file_tasks.end());
+    return names;
+  }
+  const std::string_view spec = full_spec;
   if (spec == "all") return domains::CatalogNames();
   for (const auto& suite : domains::SuiteNames()) {
     if (suite != spec) continue;
@@ -289,7 +351,16 @@ int RunBench() {
 
   auto run = [&](const eval::EpisodeKey& key, const eval::EpisodeEnv& env) -> Result<Json> {
     const auto seed = static_cast<std::uint64_t>(key.seed);
-    IFL_ASSIGN_OR_RETURN(auto truth, domains::MakeInstance(key.task, seed, instance_options));
+    std::unique_ptr<domains::TaskInstance> truth;
+    if (auto file = BenchTaskFiles().find(key.task); file != BenchTaskFiles().end()) {
+      // An own task: judged by its predicates, else by the planning model as judge.
+      IFL_ASSIGN_OR_RETURN(auto judge, llm::MakeProvider(llm_spec, provider_options));
+      IFL_ASSIGN_OR_RETURN(truth,
+                           methods::MakeTaskFileInstance(file->second, seed, instance_options,
+                                                         std::move(judge), llm_spec));
+    } else {
+      IFL_ASSIGN_OR_RETURN(truth, domains::MakeInstance(key.task, seed, instance_options));
+    }
     std::unique_ptr<domains::TaskInstance> noisy;
     if (key.noise.pose_sigma > 0.0) {
       Rng rng = Rng::Derive({seed, kPoseNoiseStream});
@@ -378,7 +449,7 @@ Command BenchCommand() {
         bench
             ->add_option("--tasks", args.tasks,
                          "all, a suite (paper, hard, blocks, drawing, ycb) or a "
-                         "comma list of tasks")
+                         "comma list of tasks and task files (examples/tasks/*.toml)")
             ->capture_default_str();
         bench->add_option("--methods", args.methods,
                           "comma list of methods (e.g. instructflow,proc3s)");

@@ -76,7 +76,13 @@ int Run() {
     }
   }
   const domains::GoalResult& goal = run->goal;
-  fmt::print("Goal ({}): {}: {}\n", info.name, goal.met ? "met" : "not met", goal.reason);
+  fmt::print("Goal ({}): {}: {}\n", info.name,
+             goal.judged_by == "none" ? "not judged"
+             : goal.met               ? "met"
+                                      : "not met",
+             goal.reason);
+  if (goal.judged_by != "check") fmt::print("Judged by: {}\n", goal.judged_by);
+  if (goal.judged_by == "none") fmt::print("Final state: {}\n", run->final_state.dump());
   if (violations > 0) {
     fmt::print("Verdict: infeasible: {} twin violation{}\n", violations,
                violations == 1 ? "" : "s");
@@ -94,6 +100,7 @@ Command CheckCommand() {
             CLI::App* c = app.add_subcommand(
                 "check", "step a plan through the twin, execute it and check the goal");
             Args().source.AddOptions(*c);
+            Args().source.AddGoalOptions(*c);
             c->add_option(
                  "--plan", Args().plan_file,
                  "JSON list of actions: [{\"name\": \"pick\", \"params\": [x, y, z]}, ...] or "

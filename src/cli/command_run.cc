@@ -29,15 +29,18 @@ RunArgs& Args() {
 
 int Run() {
   RunArgs& args = Args();
-  auto instance = args.source.ResolveInstance(args.episode.ToInstanceOptions());
-  if (!instance) return Fail(instance.error().ToString());
   auto spec = llm::ResolveSpec(args.llm, "");
   if (!spec) return Fail(spec.error().ToString());
+  args.source.default_judge = *spec;  // the judge of an own goal: the planning model
+  auto instance = args.source.ResolveInstance(args.episode.ToInstanceOptions());
+  if (!instance) return Fail(instance.error().ToString());
   std::string provider_spec = *spec;
   if (!args.record.empty()) {
     provider_spec = fmt::format("record:{}={}", args.record, *spec);
     Json side = args.episode.ToJson();
-    side["task"] = (*instance)->info().name;
+    side["task"] = args.source.task;
+    if (!args.source.goal.empty()) side["goal"] = args.source.goal;
+    if (!args.source.predicates.empty()) side["predicates"] = args.source.predicates;
     side["seed"] = args.source.seed;
     side["llm"] = *spec;
     // The scene itself, so a replay does not depend on the scene generator staying the same.
@@ -58,6 +61,7 @@ Command RunCommand() {
           [](CLI::App& app) {
             CLI::App* c = app.add_subcommand("run", "run one planning episode with a model");
             Args().source.AddOptions(*c);
+            Args().source.AddGoalOptions(*c);
             Args().episode.AddOptions(*c);
             c->add_option("--llm", Args().llm,
                           "provider spec: openai:MODEL[@URL], replay:FILE, record:FILE=SPEC, "

@@ -19,6 +19,7 @@
 
 #include "ccsp/task_problem.h"
 #include "cli/commands.h"
+#include "cli/scene_source.h"
 #include "core/json.h"
 #include "domains/task_catalog.h"
 
@@ -40,6 +41,7 @@ struct SolveArgs {
   bool embodied = false;
   std::string ycb_dir;
   double noise = 0.0;
+  SceneSource own;  // --goal, --predicate, --judge (the task and scene come from the fields above)
 };
 
 SolveArgs& Args() {
@@ -87,6 +89,19 @@ int Run() {
   auto instance = args.scene_file.empty()
                       ? domains::MakeInstance(args.task, args.seed, instance_options)
                       : domains::LoadInstance(args.task, args.scene_file, instance_options);
+  if (!instance) return Fail(instance.error().ToString());
+  if (!args.own.task_file.empty()) {
+    return Fail(
+        "solve: --task-file is not supported yet; use --task with --goal/--predicate, or "
+        "`run`/`check --task-file`");
+  }
+  SceneSource own = args.own;
+  own.seed = args.seed;
+  own.scene_file = args.scene_file;
+  if (!own.scene_file.empty() && (!own.goal.empty() || !own.predicates.empty())) {
+    if (auto ok = own.ValidateLoadedScene(**instance); !ok) return Fail(ok.error().ToString());
+  }
+  instance = own.ApplyGoal(std::move(*instance));
   if (!instance) return Fail(instance.error().ToString());
   auto text = ReadFile(args.program);
   if (!text) return Fail(text.error().ToString());
@@ -210,6 +225,7 @@ Command SolveCommand() {
             ->capture_default_str();
         c->add_option("--scene", Args().scene_file,
                       "load the task's scene from this JSON file instead of generating it");
+        Args().own.AddGoalOptions(*c);
         c->add_option("--program", Args().program,
                       "a model reply with a ```python block, or a .py file")
             ->required();

@@ -15,11 +15,12 @@ Command DemoCommand();    // command_demo.cc
 Command BenchCommand();   // command_bench.cc
 Command ReportCommand();  // command_report.cc
 Command LlmCommand();     // command_llm.cc
+Command TasksCommand();   // command_tasks.cc
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       SceneCommand(), CheckCommand(), SolveCommand(), RunCommand(),
-      DemoCommand(),  BenchCommand(), ReportCommand(), LlmCommand(),
+      DemoCommand(),  BenchCommand(), ReportCommand(), LlmCommand(), TasksCommand(),
   };
   return commands;
 }

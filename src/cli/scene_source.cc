@@ -3,9 +3,14 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "domains/drawing/turtle_state.h"
 #include "domains/scene_json.h"
+#include "domains/scene_validation.h"
 #include "domains/task_catalog.h"
 #include "domains/task_registry.h"
+#include "llm/provider_factory.h"
+#include "methods/goal_instance.h"
+#include "methods/task_file.h"
 
 namespace ifl::cli {
 
@@ -14,6 +19,49 @@ void SceneSource::AddOptions(CLI::App& command) {
                      fmt::format("task name ({})", fmt::join(domains::CatalogNames(), ", ")));
   command.add_option("--seed", seed, "episode seed of the generated scene")->capture_default_str();
   command.add_option("--scene", scene_file, "load the scene from this JSON file instead");
+}
+
+Status SceneSource::ValidateLoadedScene(const domains::TaskInstance& instance) const {
+  if (const sim::Scene* scene = instance.ObservedTabletopScene()) {
+    return domains::ValidateTabletopScene(*scene, scene_file);
+  }
+  IFL_ASSIGN_OR_RETURN(
+      drawing::TurtleState state,
+      drawing::TurtleStateFromJson(Json::parse(instance.SceneJson().dump()), scene_file));
+  return domains::ValidateDrawingScene(state, scene_file);
+}
+
+void SceneSource::AddGoalOptions(CLI::App& command) {
+  command.add_option(
+      "--goal", goal,
+      "your own goal in words; replaces the task's goal sentence (docs/own-tasks.md)");
+  command.add_option("--predicate", predicates,
+                     "a goal predicate in the constraint notation, e.g. \"On(object_3, object_7)\" "
+                     "or \"forall b in blocks(red): Inside(b, object_0)\" (repeatable)");
+  command.add_option("--task-file", task_file,
+                     "an own task in TOML: goal, scene, budget, predicates (docs/own-tasks.md)");
+  command.add_option(
+      "--judge", judge,
+      "judge model of a goal the predicates cannot decide: a provider spec, or none");
+}
+
+Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ApplyGoal(
+    std::unique_ptr<domains::TaskInstance> instance) const {
+  methods::GoalOptions options;
+  options.goal = goal;
+  for (std::size_t i = 0; i < predicates.size(); ++i) {
+    IFL_ASSIGN_OR_RETURN(
+        constraints::Formula f,
+        constraints::ParseFormula(predicates[i], fmt::format("--predicate[{}]", i)));
+    options.predicates.push_back(std::move(f));
+  }
+  if (!methods::ChangesGoal(options)) return instance;
+  options.judge_spec = judge.empty() ? default_judge : judge;
+  if (options.judge_spec != "none") {
+    IFL_ASSIGN_OR_RETURN(options.judge, llm::MakeProvider(options.judge_spec));
+  }
+  options.judge_seed = seed;
+  return methods::WithGoal(std::move(instance), std::move(options));
 }
 
 Result<const domains::Task*> SceneSource::ResolveTask(bool require_task) const {
@@ -29,15 +77,60 @@ Result<const domains::Task*> SceneSource::ResolveTask(bool require_task) const {
                    fmt::format("task {} is not a tabletop task (it has no sim::Scene)", task));
 }
 
+namespace {
+
+// The catalog task whose skills a bare --scene file with an own goal uses: its domain's first.
+Result<std::string> BaseTaskOfScene(const std::string& scene_file) {
+  IFL_ASSIGN_OR_RETURN(Json j, ReadJsonFile(scene_file));
+  if (j.is_object() && j.value("domain", "") == "drawing") return std::string("star");
+  if (j.is_object() && j.contains("objects") && j["objects"].is_array()) {
+    for (const Json& o : j["objects"]) {
+      const std::string category = o.is_object() ? o.value("category", "") : "";
+      if (auto kind = sim::ObjectKindFromName(category); kind && sim::IsYcb(*kind)) {
+        return std::string("ycb-packing");
+      }
+    }
+  }
+  return std::string("unstack");
+}
+
+}  // namespace
+
 Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ResolveInstance(
     const domains::InstanceOptions& options) const {
+  if (!task_file.empty()) {
+    if (!task.empty() || !scene_file.empty() || !goal.empty() || !predicates.empty()) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "--task-file gives the task, scene, goal and predicates: drop --task, "
+                       "--scene, --goal and --predicate");
+    }
+    IFL_ASSIGN_OR_RETURN(methods::TaskFile file, methods::LoadTaskFile(task_file));
+    const std::string spec = judge.empty() ? default_judge : judge;
+    std::shared_ptr<llm::Provider> judge_provider;
+    if (spec != "none") {
+      IFL_ASSIGN_OR_RETURN(judge_provider, llm::MakeProvider(spec));
+    }
+    return methods::MakeTaskFileInstance(file, seed, options, std::move(judge_provider), spec);
+  }
+  if (task.empty() && !scene_file.empty() && (!goal.empty() || !predicates.empty())) {
+    IFL_ASSIGN_OR_RETURN(std::string base, BaseTaskOfScene(scene_file));
+    IFL_ASSIGN_OR_RETURN(auto instance, domains::LoadInstance(base, scene_file, options));
+    IFL_TRY(ValidateLoadedScene(*instance));
+    return ApplyGoal(std::move(instance));
+  }
   if (task.empty()) {
     return MakeError(ErrorCode::kInvalidArgument,
                      fmt::format("--task is required (valid tasks: {})",
                                  fmt::join(domains::CatalogNames(), ", ")));
   }
-  if (!scene_file.empty()) return domains::LoadInstance(task, scene_file, options);
-  return domains::MakeInstance(task, seed, options);
+  std::unique_ptr<domains::TaskInstance> instance;
+  if (!scene_file.empty()) {
+    IFL_ASSIGN_OR_RETURN(instance, domains::LoadInstance(task, scene_file, options));
+    if (!goal.empty() || !predicates.empty()) IFL_TRY(ValidateLoadedScene(*instance));
+  } else {
+    IFL_ASSIGN_OR_RETURN(instance, domains::MakeInstance(task, seed, options));
+  }
+  return ApplyGoal(std::move(instance));
 }
 
 Result<sim::Scene> SceneSource::Resolve(const domains::Task* t) const {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "domains/task.h"
@@ -19,18 +20,34 @@ struct SceneSource {
   std::string task;
   std::uint64_t seed = 1;
   std::string scene_file;
+  // Own goals (docs/own-tasks.md): --goal TEXT, --predicate FORMULA (repeatable), --judge
+  // SPEC|none. `default_judge` is the judge when --judge is not given (run: the planning
+  // model's spec; check: none).
+  std::string goal;
+  std::vector<std::string> predicates;
+  std::string judge;
+  std::string default_judge = "none";
+  std::string task_file;  // --task-file FILE: an own task in TOML (methods/task_file.h)
 
   // Adds --task, --seed and --scene to `command`.
   void AddOptions(CLI::App& command);
+  // Adds --goal, --predicate, --judge and --task-file.
+  void AddGoalOptions(CLI::App& command);
   // The named task (an unknown name is an error listing the valid ones); nullptr when
   // `require_task` is false and no --task was given.
   Result<const domains::Task*> ResolveTask(bool require_task) const;
   // The scene from --scene if given, else the task's scene for --seed (tabletop tasks only).
   Result<sim::Scene> Resolve(const domains::Task* task) const;
   // The instance of --task (any domain, domains/task_catalog.h) on the --scene file if given,
-  // else for --seed. --task is required.
+  // else for --seed. --task is required. With --goal or --predicate the instance carries the
+  // own goal and its judging (methods/goal_instance.h).
   Result<std::unique_ptr<domains::TaskInstance>> ResolveInstance(
       const domains::InstanceOptions& options = {}) const;
+  // `instance` with the own goal of --goal/--predicate/--judge (unchanged without them).
+  Result<std::unique_ptr<domains::TaskInstance>> ApplyGoal(
+      std::unique_ptr<domains::TaskInstance> instance) const;
+  // Scene validation (domains/scene_validation.h) of a --scene file given with an own goal.
+  Status ValidateLoadedScene(const domains::TaskInstance& instance) const;
 };
 
 }  // namespace ifl::cli

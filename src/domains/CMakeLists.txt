@@ -13,6 +13,8 @@ set(IFL_DOMAINS_SRCS
   task_registry.cc
   task_catalog.cc
   scene_json.cc
+  object_box.cc
+  scene_validation.cc
   blocks/colors.cc
   blocks/belief_text.cc
   blocks/scene_generators.cc

@@ -10,6 +10,7 @@
 
 #include "core/action.h"
 #include "core/error.h"
+#include "core/json.h"
 #include "core/rng.h"
 #include "domains/program_api.h"
 #include "sim/scene.h"
@@ -26,9 +27,17 @@ struct Budget {
 };
 
 // The outcome of a goal check: pass/fail and one line naming objects and measured values.
+// `judged_by` says what decided: "check" (the catalog task's programmatic check),
+// "predicates" (the goal predicates, evaluated exactly), "judge" (a judge model), "none" (no
+// verdict: `--judge none`, or a free goal nothing could judge). `judge_error` is set when the
+// judge model gave no usable verdict (never a success). `details` keeps the deciding output
+// (per-atom verdicts, the judge's exchanges and verdict), null for the catalog check.
 struct GoalResult {
   bool met = false;
   std::string reason;
+  std::string judged_by = "check";
+  bool judge_error = false;
+  Json details = nullptr;
 };
 
 struct Task {

@@ -7,6 +7,8 @@ ifl_add_module(NAME methods
     episode_record.cc
     episode_recorder.cc
     task_inputs.cc
+    goal_instance.cc
+    task_file.cc
     text_trace.cc
     instructflow_method.cc
     baseline_episode.cc
@@ -16,5 +18,6 @@ ifl_add_module(NAME methods
     no_planner_method.cc
     no_constraints_method.cc
     method_registry.cc
-  MODULES core graph constraints llm program ccsp domains sim agents)
+  MODULES core graph constraints llm program ccsp domains sim agents
+  LIBS tomlplusplus::tomlplusplus)
 target_compile_definitions(ifl_methods PRIVATE IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -248,7 +248,14 @@ Json ToJson(const PlanCheck& c) {
   } else {
     j["execution"] = nullptr;
   }
-  j["goal"] = c.goal ? Json{{"met", c.goal->met}, {"reason", c.goal->reason}} : Json(nullptr);
+  if (c.goal) {
+    j["goal"] = {
+        {"met", c.goal->met}, {"reason", c.goal->reason}, {"judged_by", c.goal->judged_by}};
+    if (c.goal->judge_error) j["goal"]["judge_error"] = true;
+    if (!c.goal->details.is_null()) j["goal"]["details"] = c.goal->details;
+  } else {
+    j["goal"] = nullptr;
+  }
   Json examples = Json::array();
   for (const auto& e : c.examples) {
     Json vs = Json::array();

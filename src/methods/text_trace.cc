@@ -99,8 +99,13 @@ void TextTrace::OnCheck(int /*round*/, const PlanCheck& c) {
                c.ccsp_seconds);
   }
   if (c.goal) {
-    fmt::print(out_, "Executed {} actions; goal {}: {}\n", c.executed_plan.size(),
-               c.goal->met ? "met" : "not met", c.goal->reason);
+    fmt::print(
+        out_, "Executed {} actions; goal {}{}: {}\n", c.executed_plan.size(),
+        c.goal->judged_by == "none" ? "not judged"
+        : c.goal->met               ? "met"
+                                    : "not met",
+        c.goal->judged_by == "check" ? "" : fmt::format(" (judged by {})", c.goal->judged_by),
+        c.goal->reason);
   }
   fmt::print(out_, "Check: {}\n", ToString(c.outcome));
   if (!c.feedback.empty()) fmt::print(out_, "Feedback:\n{}", Indent(c.feedback, "  "));

@@ -22,3 +22,9 @@ add_dependencies(cli_bench_run_test instructflow instructflow-worker)
 foreach(t cli_scene_check_test cli_solve_test cli_bench_report_test cli_bench_run_test)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endforeach()
+# Own goals and task files end to end (docs/own-tasks.md).
+ifl_add_test(NAME cli_goals_test
+  SRCS cli_goals_test.cc
+  DEPS ifl::core)
+add_dependencies(cli_goals_test instructflow instructflow-worker)
+target_include_directories(cli_goals_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

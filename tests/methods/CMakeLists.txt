@@ -20,3 +20,9 @@ add_test(NAME methods.shipped_transcripts_replay
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/methods/shipped_transcripts.sh $<TARGET_FILE:instructflow>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(methods.shipped_transcripts_replay PROPERTIES LABELS integration)
+
+# Own goals, task files and the goal judge (docs/own-tasks.md).
+ifl_add_test(NAME methods_goal_test
+  SRCS goal_test.cc ${PROJECT_SOURCE_DIR}/tests/support/scripted_provider.cc
+  DEPS ifl::methods)
+target_include_directories(methods_goal_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

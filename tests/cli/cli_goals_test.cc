@@ -1,0 +1,139 @@
+// `instructflow tasks`, `check --task-file`, `check --goal/--predicate` and `run --goal` end to
+// end: the example task files validate and their hand-written plans pass or fail with the
+// reason; malformed task files are one located line on stderr with exit 2; a free goal on a
+// catalog scene runs through the InstructFlow loop with fixture replies (the `command:` server
+// tests/data/fixtures/serve_fixture.py; hand-written replies, not model output) and gives the
+// same record twice.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_runner.h"
+#include "core/json.h"
+
+namespace ifl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing_support::RunResult;
+
+fs::path Dir() { return testing_support::ScratchDir("cli_goals"); }
+RunResult Cli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
+
+TEST(CliGoals, ExampleTaskFilesValidate) {
+  RunResult r = Cli("tasks validate examples/tasks");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out,
+              HasSubstr("sort-into-bowls.toml: ok: task sort-into-bowls (blocks), 3 predicates"));
+  EXPECT_THAT(r.out, HasSubstr("square-around-smallest.toml: ok"));
+  r = Cli("tasks list");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("two-towers"));
+  EXPECT_THAT(r.out, HasSubstr("unstack"));
+  r = Cli("tasks show examples/tasks/two-towers.toml --seed 1");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("RavenBelief("));
+}
+
+TEST(CliGoals, CheckJudgesTaskFilePlansByTheirPredicates) {
+  RunResult r =
+      Cli("check --task-file examples/tasks/sort-into-bowls.toml --plan "
+          "examples/tasks/sort-into-bowls.plan.json");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Judged by: predicates"));
+  EXPECT_THAT(r.out, HasSubstr("Verdict: feasible, goal met"));
+  r =
+      Cli("check --task-file examples/tasks/line-without-blue.toml --plan "
+          "examples/tasks/line-without-blue.wrong.plan.json");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Unmoved(object_3) is false: object_3 moved"));
+}
+
+TEST(CliGoals, MalformedTaskFileIsOneLocatedLineAndExit2) {
+  const fs::path p = Dir() / "bad.toml";
+  std::ofstream(p) << "name = \"t\"\ndomain = \"blocks\"\ngoal = \"g\"\n[[scene.objects]]\n"
+                      "name = \"object_0\"\ncategory = \"block\"\ncolor = \"red\"\n"
+                      "position = [0.9, -0.5, 0.02]\n";
+  for (const std::string& cmd :
+       {"tasks validate " + p.string(),
+        "check --task-file " + p.string() + " --plan examples/tasks/sort-into-bowls.plan.json"}) {
+    RunResult r = Cli(cmd);
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_THAT(r.err, HasSubstr(p.string() + ":"));
+    EXPECT_THAT(r.err, HasSubstr(".objects[0]: object_0 at (0.900, -0.500) is off the table"));
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  RunResult r =
+      Cli("check --task unstack --seed 1 --predicate \"On(object_4,\" --plan "
+          "tests/data/plans/unstack_seed1.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--predicate[0]:1:"));
+}
+
+TEST(CliGoals, CheckWithAFreeGoalOnACatalogScene) {
+  // The catalog plan puts the green block in the green bowl; the own goal asks for that too,
+  // stated by a predicate, and for the teal block to stay where it is (it is moved: false).
+  RunResult r =
+      Cli("check --task unstack --seed 1 --plan tests/data/plans/unstack_seed1.json "
+          "--goal \"Put the green block in the green bowl without moving the orange one\" "
+          "--predicate \"Inside(object_1, object_2)\" --predicate \"Unmoved(object_5)\"");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Unmoved(object_5) is false"));
+  r =
+      Cli("check --task unstack --seed 1 --plan tests/data/plans/unstack_seed1.json "
+          "--goal \"Put the green block in the green bowl\" --predicate \"Inside(object_1, "
+          "object_2)\"");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  r =
+      Cli("check --task unstack --seed 1 --plan tests/data/plans/unstack_seed1.json "
+          "--goal \"Tidy up\" --judge none");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("not judged"));
+  EXPECT_THAT(r.out, HasSubstr("Final state: {"));
+}
+
+Json ReadRecord(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() == ".json") return *ReadJsonFile(e.path());
+  }
+  ADD_FAILURE() << "no record in " << dir;
+  return {};
+}
+
+TEST(CliGoals, RunWithAFreeGoalEndToEnd) {
+  const std::string fixture = "tests/data/fixtures/goal_pink.fixture.jsonl";
+  Json records[2];
+  for (int i = 0; i < 2; ++i) {
+    const fs::path out = Dir() / ("runs" + std::to_string(i));
+    fs::remove_all(out);
+    const fs::path state = Dir() / ("state" + std::to_string(i));
+    fs::remove_all(state);
+    RunResult r =
+        Cli("run --task unstack --seed 1 --goal \"Put the pink block in the green bowl\" "
+            "--max-rounds 0 --budget 20 --no-cache --out " +
+            out.string() + " --llm \"command:python3 tests/data/fixtures/serve_fixture.py " +
+            fixture + " " + state.string() + "\"");
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_THAT(r.out, HasSubstr("(judged by judge)"));
+    records[i] = ReadRecord(out);
+  }
+  const Json& rec = records[0];
+  EXPECT_EQ(rec["goal"], "Put the pink block in the green bowl");
+  EXPECT_THAT(rec["task"].get<std::string>(), ::testing::StartsWith("unstack~goal-"));
+  const Json& goal = rec["rounds"].back()["check"]["goal"];
+  EXPECT_EQ(goal["judged_by"], "judge");
+  EXPECT_EQ(goal["met"], true);
+  EXPECT_EQ(goal["details"]["judge"]["verdict"]["objects"], Json::array({"object_4", "object_2"}));
+  // The same inputs give the same record (timings aside).
+  for (const char* key : {"task", "goal", "success"}) EXPECT_EQ(records[0][key], records[1][key]);
+  EXPECT_EQ(records[0]["rounds"].back()["check"]["goal"],
+            records[1]["rounds"].back()["check"]["goal"]);
+  EXPECT_EQ(records[0]["rounds"].back()["check"]["execution"]["plan"],
+            records[1]["rounds"].back()["check"]["execution"]["plan"]);
+}
+
+}  // namespace
+}  // namespace ifl
