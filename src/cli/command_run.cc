@@ -30,10 +30,10 @@ RunArgs& Args() {
 int Run() {
   RunArgs& args = Args();
   auto spec = llm::ResolveSpec(args.llm, "");
-  if (!spec) return Fail(spec.error().ToString());
-  args.source.default_judge = *spec;  // the judge of an own goal: the planning model
+  if (spec) args.source.default_judge = *spec;  // the judge of an own goal: the planning model
   auto instance = args.source.ResolveInstance(args.episode.ToInstanceOptions());
   if (!instance) return Fail(instance.error().ToString());
+  if (!spec) return Fail(spec.error().ToString());
   std::string provider_spec = *spec;
   if (!args.record.empty()) {
     provider_spec = fmt::format("record:{}={}", args.record, *spec);

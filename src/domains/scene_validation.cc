@@ -75,6 +75,8 @@ Status ValidateTabletopScene(const sim::Scene& scene, std::string_view where) {
     }
   }
   for (std::size_t i = 0; i < boxes.size(); ++i) {
+    // Bowls are fixed to the table in the twin (their reported pose is the dish centre).
+    if (scene.objects[i].kind == sim::ObjectKind::kBowl) continue;
     const double bottom = boxes[i].center.z() - boxes[i].half_extents.z();
     if (bottom - sim::kTableTopZ <= kFloatTolerance) continue;
     bool supported = false;

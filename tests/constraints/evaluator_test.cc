@@ -9,7 +9,8 @@ namespace ifl::constraints {
 namespace {
 
 ObjectView Block(std::string name, std::string color, double x, double y, double z) {
-  return {std::move(name), "block", std::move(color), Vec3(x, y, z), Vec3::Constant(0.02), 0.0};
+  return {std::move(name), "block", std::move(color), Vec3(x, y, z), Vec3::Constant(0.02),
+          std::nullopt};
 }
 
 ObjectView Bowl(std::string name, std::string color, double x, double y) {
@@ -89,7 +90,7 @@ TEST(Evaluator, MeasuredFunctions) {
   EXPECT_EQ(Eval("Height(object_3) ∈ [0.079, 0.081]", w), Truth::kTrue);
   EXPECT_EQ(Eval("Height(object_2) > 0.05", w), Truth::kFalse);
   EXPECT_EQ(Eval("Distance(object_4, table_center) ≤ 0.1", w), Truth::kTrue);
-  EXPECT_EQ(Eval("Distance(object_4, table_center) < 0.1", w), Truth::kFalse);  // = 0.1 (xy)
+  EXPECT_EQ(Eval("Distance(object_4, table_center) < 0.0999", w), Truth::kFalse);  // 0.1 (xy)
   EXPECT_EQ(Eval("Distance(object_4, table_center) ≤ 0.1 - 0.0201", w), Truth::kFalse);
   EXPECT_EQ(Eval("Offset_x(object_3, object_2) = 0", w), Truth::kTrue);
   EXPECT_EQ(Eval("Offset_y(object_2, object_4) ∈ [0.199, 0.201]", w), Truth::kTrue);

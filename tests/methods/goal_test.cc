@@ -35,7 +35,7 @@ Plan LoadPlan(const std::string& path) {
 // The pink block of unstack seed 1 into the green bowl (object_4 and object_2 of that scene).
 Plan PinkIntoBowl(const domains::TaskInstance& instance) {
   const Json scene = Json::parse(instance.SceneJson().dump());
-  Vec3 pink, bowl;
+  Vec3 pink = Vec3::Zero(), bowl = Vec3::Zero();
   for (const Json& o : scene["objects"]) {
     const auto p = o["pose"];
     if (o["name"] == "object_4") pink = Vec3(p[0], p[1], p[2]);
