@@ -16,9 +16,10 @@
 // same episode are conflicts: the record whose JSON text is smallest is kept (the same
 // whatever the input order) and each conflict is printed. Exit code 0 (conflicts included),
 // 2 on bad input.
+// `instructflow bench submit --slurm` and `bench status DIR` (a grid as a Slurm array job):
+// command_bench_slurm.cc.
 #include <fmt/core.h>
 #include <fmt/ranges.h>
-#include <glob.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -29,6 +30,8 @@
 #include <vector>
 
 #include "agents/planner.h"
+#include "cli/bench_grid.h"
+#include "cli/bench_slurm.h"
 #include "cli/commands.h"
 #include "core/json.h"
 #include "core/rng.h"
@@ -136,86 +139,6 @@ int RunImport() {
 constexpr std::uint64_t kPoseNoiseStream = 0x9053;
 constexpr std::uint64_t kFeedbackNoiseStream = 0xFEED;
 
-// Own task files named in --tasks, by task name (methods/task_file.h).
-std::map<std::string, methods::TaskFile>& BenchTaskFiles() {
-  static std::map<std::string, methods::TaskFile> files;
-  return files;
-}
-
-// The --tasks items that are task files ("examples/tasks/*.toml", globbed here because the
-// shell does not expand a pattern inside a comma list) are loaded into BenchTaskFiles() and
-// replaced by their task names; the rest is returned as the comma list of catalog names.
-Result<std::vector<std::string>> TakeTaskFiles(std::string_view spec, std::string& rest) {
-  std::vector<std::string> names;
-  std::vector<std::string> others;
-  std::size_t start = 0;
-  while (start <= spec.size()) {
-    std::size_t comma = spec.find(',', start);
-    if (comma == std::string_view::npos) comma = spec.size();
-    const std::string item(spec.substr(start, comma - start));
-    start = comma + 1;
-    if (!item.ends_with(".toml")) {
-      if (!item.empty()) others.push_back(item);
-      continue;
-    }
-    std::vector<std::string> paths;
-    glob_t g{};
-    if (::glob(item.c_str(), 0, nullptr, &g) == 0) {
-      for (std::size_t i = 0; i < g.gl_pathc; ++i) paths.emplace_back(g.gl_pathv[i]);
-    }
-    ::globfree(&g);
-    if (paths.empty()) {
-      return MakeError(ErrorCode::kNotFound,
-                       fmt::format("--tasks: no task file matches '{}'", item));
-    }
-    for (const std::string& path : paths) {
-      IFL_ASSIGN_OR_RETURN(methods::TaskFile file, methods::LoadTaskFile(path));
-      if (BenchTaskFiles().contains(file.name) && BenchTaskFiles()[file.name].path != path) {
-        return MakeError(ErrorCode::kInvalidArgument,
-                         fmt::format("--tasks: task files {} and {} are both named '{}'",
-                                     BenchTaskFiles()[file.name].path, path, file.name));
-      }
-      names.push_back(file.name);
-      BenchTaskFiles()[file.name] = std::move(file);
-    }
-  }
-  rest = fmt::format("{}", fmt::join(others, ","));
-  return names;
-}
-
-// --tasks: "all", a suite of the catalogue (paper, hard, blocks, drawing, ycb) or a list of
-// catalog tasks and task files.
-Result<std::vector<std::string>> SelectBenchTasks(std::string_view full_spec) {
-  std::string rest;
-  IFL_ASSIGN_OR_RETURN(std::vector<std::string> file_tasks, TakeTaskFiles(full_spec, rest));
-  if (!file_tasks.empty()) {
-    std::vector<std::string> names;
-    if (!rest.empty()) {
-      IFL_ASSIGN_OR_RETURN(names, SelectBenchTasks(rest));
-    }
-    names.insert(names.end(), file_tasks.begin(), file_tasks.end());
-    return names;
-  }
-  const std::string_view spec = full_spec;
-  if (spec == "all") return domains::CatalogNames();
-  for (const auto& suite : domains::SuiteNames()) {
-    if (suite != spec) continue;
-    IFL_ASSIGN_OR_RETURN(auto entries, domains::EntriesInSuite(spec));
-    std::vector<std::string> names;
-    for (const auto* e : entries) names.push_back(e->info.name);
-    return names;
-  }
-  IFL_ASSIGN_OR_RETURN(auto names, eval::ParseNameList(spec, "task"));
-  for (const auto& name : names) {
-    if (auto found = domains::LookupEntry(name); !found) {
-      return MakeError(ErrorCode::kNotFound,
-                       fmt::format("--tasks: {} (or a suite: {})", found.error().message,
-                                   fmt::join(domains::SuiteNames(), ", ")));
-    }
-  }
-  return names;
-}
-
 // One program runtime (and so one worker zygote) per job: an episode borrows a free one.
 class RuntimePool {
  public:
@@ -295,21 +218,12 @@ int RunBench() {
   auto spec = llm::ResolveSpec(args.llm, "");
   if (!spec) return Fail(spec.error().ToString());
 
-  eval::Grid grid;
-  auto tasks = SelectBenchTasks(args.tasks);
-  if (!tasks) return Fail(tasks.error().ToString());
-  grid.tasks = std::move(*tasks);
-  auto methods = eval::ParseNameList(args.methods, "method");
-  if (!methods) return Fail(methods.error().ToString());
-  grid.methods = std::move(*methods);
-  auto seeds = eval::ParseSeeds(args.seeds);
-  if (!seeds) return Fail(seeds.error().ToString());
-  grid.seeds = std::move(*seeds);
-  auto sigmas = eval::ParsePoseNoise(args.pose_noise);
-  if (!sigmas) return Fail(sigmas.error().ToString());
-  auto kinds = eval::ParseFeedbackNoiseList(args.feedback_noise);
-  if (!kinds) return Fail(kinds.error().ToString());
-  grid.conditions = eval::NoiseConditions(*sigmas, *kinds);
+  auto grid = MakeBenchGrid({.tasks = args.tasks,
+                             .methods = args.methods,
+                             .seeds = args.seeds,
+                             .pose_noise = args.pose_noise,
+                             .feedback_noise = args.feedback_noise});
+  if (!grid) return Fail(grid.error().ToString());
   eval::Shard shard;
   if (!args.shard.empty()) {
     auto parsed = eval::ParseShard(args.shard);
@@ -324,7 +238,7 @@ int RunBench() {
   method_options.instructflow.max_feedback_rounds = args.max_rounds;
   method_options.instructflow.budget = args.budget;
   method_options.instructflow.threads = 1;  // episodes run in parallel instead
-  for (const auto& name : grid.methods) {
+  for (const auto& name : grid->methods) {
     // An unknown method is an error before anything runs.
     if (auto method = methods::MakeMethod(name, method_options); !method) {
       return Fail(method.error().ToString());
@@ -342,7 +256,7 @@ int RunBench() {
 
   auto store = eval::ResultsStore::Open(args.run_store);
   if (!store) return Fail(store.error().ToString());
-  const auto keys = grid.Keys(shard);
+  const auto keys = grid->Keys(shard);
 
   RuntimePool runtimes;
   llm::ProviderOptions provider_options;
@@ -404,7 +318,7 @@ int RunBench() {
              "seeds {}), store {}\n",
              keys.size(), keys.size() == 1 ? "" : "s",
              args.shard.empty() ? "" : fmt::format(" shard {}/{}", shard.index, shard.count),
-             grid.tasks.size(), grid.methods.size(), grid.conditions.size(), grid.seeds.size(),
+             grid->tasks.size(), grid->methods.size(), grid->conditions.size(), grid->seeds.size(),
              args.run_store);
   eval::RunnerOptions runner_options{.jobs = args.jobs,
                                      .llm_concurrency = args.llm_concurrency,
@@ -502,10 +416,12 @@ Command BenchCommand() {
         args.import->add_option("RECORD", args.records, "Episode record JSON files")
             ->required()
             ->check(CLI::ExistingFile);
+        AddBenchSlurmCommands(*bench);
       },
       [] {
         if (Args().merge->parsed()) return RunMerge();
         if (Args().import->parsed()) return RunImport();
+        if (auto code = RunBenchSlurmCommands()) return *code;
         return RunBench();
       }};
 }

@@ -28,3 +28,10 @@ ifl_add_test(NAME cli_goals_test
   DEPS ifl::core)
 add_dependencies(cli_goals_test instructflow instructflow-worker)
 target_include_directories(cli_goals_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# `bench submit --slurm` / `bench status` against a private Slurm cluster the test starts
+# (skipped where slurm-wlm and munge are not installed).
+ifl_add_test(NAME cli_bench_slurm_test
+  SRCS cli_bench_slurm_test.cc
+  DEPS ifl::eval)
+add_dependencies(cli_bench_slurm_test instructflow instructflow-worker)
+target_include_directories(cli_bench_slurm_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
