@@ -366,7 +366,8 @@ Result<TaskFile> LoadTaskFile(const std::filesystem::path& file) {
   const toml::node* sn = root.get("scene");
   if (sn == nullptr) {
     if (t.domain != "drawing") {
-      return std::unexpected(FileError(path, "missing [scene] (objects, file or generate)"));
+      return std::unexpected(
+          FileError(At(path, &root), "missing [scene] (objects, file or generate)"));
     }
     return t;  // the catalog's seeded drawing scenes
   }
