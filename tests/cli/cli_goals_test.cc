@@ -130,8 +130,15 @@ TEST(CliGoals, RunWithAFreeGoalEndToEnd) {
   EXPECT_EQ(goal["details"]["judge"]["verdict"]["objects"], Json::array({"object_4", "object_2"}));
   // The same inputs give the same record (timings aside).
   for (const char* key : {"task", "goal", "success"}) EXPECT_EQ(records[0][key], records[1][key]);
-  EXPECT_EQ(records[0]["rounds"].back()["check"]["goal"],
-            records[1]["rounds"].back()["check"]["goal"]);
+  // The judge's verdict and replies (the malformed first reply was re-asked once).
+  for (int i = 0; i < 2; ++i) {
+    const Json& g = records[i]["rounds"].back()["check"]["goal"];
+    EXPECT_EQ(g["reason"], "object_4 (pink) rests in object_2 (the green bowl)");
+    ASSERT_EQ(g["details"]["judge"]["exchanges"].size(), 2u);
+    EXPECT_EQ(g["details"]["judge"]["exchanges"][0]["reply"],
+              "Yes, the pink block is in the bowl.");
+    EXPECT_EQ(g["details"]["judge"]["verdict"], goal["details"]["judge"]["verdict"]);
+  }
   EXPECT_EQ(records[0]["rounds"].back()["check"]["execution"]["plan"],
             records[1]["rounds"].back()["check"]["execution"]["plan"]);
 }
