@@ -81,7 +81,7 @@ py::object Solve(const SceneHandle& scene, const std::string& program, const Sol
     for (char& c : e.message) {
       if (c == '\n') c = ' ';
     }
-    Raise(e.WithContext("program"));
+    Raise(e);  // located as program[...]:LINE
   }
   if (!result) {
     Error e = result.error();
