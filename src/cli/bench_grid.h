@@ -3,12 +3,14 @@
 // `bench status`, which split it into Slurm array tasks and count what each shard has stored.
 #pragma once
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/error.h"
 #include "eval/grid.h"
+#include "methods/task_file.h"
 
 namespace ifl::cli {
 
@@ -20,8 +22,13 @@ struct BenchGridSpec {
   std::string feedback_noise = "none";
 };
 
-// --tasks: "all", a suite of the catalogue (paper, hard, blocks, drawing, ycb) or a list.
+// --tasks: "all", a suite of the catalogue (paper, hard, blocks, drawing, ycb) or a comma list
+// of catalog tasks and task files ("examples/tasks/*.toml": globbed here, since the shell does
+// not expand a pattern inside a comma list). Task files are loaded into BenchTaskFiles().
 Result<std::vector<std::string>> SelectBenchTasks(std::string_view spec);
+
+// The own task files SelectBenchTasks loaded, by task name (methods/task_file.h).
+std::map<std::string, methods::TaskFile>& BenchTaskFiles();
 
 // The grid, or the first option's one-line error (tasks, methods, seeds, pose noise,
 // feedback noise, in this order).

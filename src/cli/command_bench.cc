@@ -24,6 +24,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -42,6 +43,7 @@
 #include "eval/runner.h"
 #include "llm/provider_factory.h"
 #include "methods/method_registry.h"
+#include "methods/task_file.h"
 #include "program/python_program.h"
 
 namespace ifl::cli {
@@ -263,7 +265,16 @@ int RunBench() {
 
   auto run = [&](const eval::EpisodeKey& key, const eval::EpisodeEnv& env) -> Result<Json> {
     const auto seed = static_cast<std::uint64_t>(key.seed);
-    IFL_ASSIGN_OR_RETURN(auto truth, domains::MakeInstance(key.task, seed, instance_options));
+    std::unique_ptr<domains::TaskInstance> truth;
+    if (auto file = BenchTaskFiles().find(key.task); file != BenchTaskFiles().end()) {
+      // An own task: judged by its predicates, else by the planning model as judge.
+      IFL_ASSIGN_OR_RETURN(auto judge, llm::MakeProvider(llm_spec, provider_options));
+      IFL_ASSIGN_OR_RETURN(truth,
+                           methods::MakeTaskFileInstance(file->second, seed, instance_options,
+                                                         std::move(judge), llm_spec));
+    } else {
+      IFL_ASSIGN_OR_RETURN(truth, domains::MakeInstance(key.task, seed, instance_options));
+    }
     std::unique_ptr<domains::TaskInstance> noisy;
     if (key.noise.pose_sigma > 0.0) {
       Rng rng = Rng::Derive({seed, kPoseNoiseStream});
@@ -352,7 +363,7 @@ Command BenchCommand() {
         bench
             ->add_option("--tasks", args.tasks,
                          "all, a suite (paper, hard, blocks, drawing, ycb) or a "
-                         "comma list of tasks")
+                         "comma list of tasks and task files (examples/tasks/*.toml)")
             ->capture_default_str();
         bench->add_option("--methods", args.methods,
                           "comma list of methods (e.g. instructflow,proc3s)");

@@ -1,8 +1,9 @@
 # Runs the built instructflow binary (found through IFL_BUILD_DIR, set by ifl_add_test):
 # scene/check, `solve` end to end (the binary starts instructflow-worker processes), bench
-# report, `bench` running real episodes (sandbox workers) against a fixture model, and
+# report, `bench` running real episodes (sandbox workers) against a fixture model,
 # `bench submit --slurm` / `bench status` against a private Slurm cluster the test starts
-# (skipped where slurm-wlm and munge are not installed).
+# (skipped where slurm-wlm and munge are not installed), and own goals and task files end to
+# end (docs/own-tasks.md).
 ifl_add_test(NAME cli_test
   SRCS
     cli_scene_check_test.cc
@@ -10,6 +11,7 @@ ifl_add_test(NAME cli_test
     cli_bench_report_test.cc
     cli_bench_run_test.cc
     cli_bench_slurm_test.cc
+    cli_goals_test.cc
   DEPS ifl::eval ifl::domains
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NEEDS instructflow instructflow-worker)
