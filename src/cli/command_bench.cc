@@ -28,6 +28,7 @@
 
 #include "agents/planner.h"
 #include "cli/commands.h"
+#include "core/check.h"
 #include "core/json.h"
 #include "core/rng.h"
 #include "domains/task_catalog.h"
@@ -36,6 +37,7 @@
 #include "eval/grid.h"
 #include "eval/results_store.h"
 #include "eval/runner.h"
+#include "llm/limited_provider.h"
 #include "llm/provider_factory.h"
 #include "methods/method_registry.h"
 #include "program/python_program.h"
@@ -190,26 +192,6 @@ class RuntimePool {
   std::vector<std::unique_ptr<program::ProgramRuntime>> free_;
 };
 
-// The episode's provider: every call holds a slot of the runner's LLM limit, shared by all
-// episodes (--llm-concurrency; cache hits hold it for the lookup only).
-class LimitedProvider final : public llm::Provider {
- public:
-  LimitedProvider(std::shared_ptr<llm::Provider> inner, eval::ConcurrencyLimit* limit)
-      : inner_(std::move(inner)), limit_(limit) {}
-  Result<llm::ChatResponse> Chat(const std::vector<llm::Message>& messages,
-                                 const llm::ChatOptions& options) override {
-    if (limit_ == nullptr || limit_->limit() <= 0) return inner_->Chat(messages, options);
-    auto permit = limit_->Acquire();
-    return inner_->Chat(messages, options);
-  }
-  std::string Model() const override { return inner_->Model(); }
-  std::string Describe() const override { return inner_->Describe(); }
-
- private:
-  std::shared_ptr<llm::Provider> inner_;
-  eval::ConcurrencyLimit* limit_;
-};
-
 // The object ids of an instance's scene ("object_0", ...): the pool wrong ids are drawn from.
 std::vector<std::string> SceneIds(const domains::TaskInstance& instance) {
   std::vector<std::string> ids;
@@ -298,7 +280,10 @@ int RunBench() {
     const domains::TaskInstance& instance = noisy ? *noisy : *truth;
     IFL_ASSIGN_OR_RETURN(auto method, methods::MakeMethod(key.method, method_options));
     IFL_ASSIGN_OR_RETURN(auto base, llm::MakeProvider(llm_spec, provider_options));
-    LimitedProvider provider(std::move(base), env.llm_limit);
+    // Every call holds a slot of the runner's LLM limit, shared by all episodes
+    // (--llm-concurrency; cache hits hold it for the lookup only).
+    IFL_CHECK(env.llm_limit != nullptr, "the runner passes every episode its LLM limit");
+    llm::LimitedProvider provider(std::move(base), *env.llm_limit);
     auto runtime = runtimes.Acquire();
 
     methods::MethodServices services;

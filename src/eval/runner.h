@@ -8,9 +8,9 @@
 #include <functional>
 #include <vector>
 
+#include "core/concurrency_limit.h"
 #include "core/error.h"
 #include "core/json.h"
-#include "eval/concurrency_limit.h"
 #include "eval/episode_key.h"
 #include "eval/results_store.h"
 

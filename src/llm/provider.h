@@ -1,6 +1,6 @@
 // The one interface every model call goes through: Provider::Chat(messages, options).
 // Implementations: OpenAiProvider, ReplayProvider, ExchangeProvider, CommandProvider; and
-// the decorators RecordProvider, CachingProvider, ConcurrencyLimit, AccountedProvider.
+// the decorators RecordProvider, CachingProvider, LimitedProvider, AccountedProvider.
 // Every implementation is safe to call from several threads at once.
 #pragma once
 

@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-#include "llm/concurrency_limit.h"
+#include "llm/limited_provider.h"
 #include "llm/record_provider.h"
 #include "llm/replay_provider.h"
 #include "llm/response_cache.h"
@@ -46,7 +46,7 @@ Result<std::shared_ptr<Provider>> MakeChain(std::string_view text, const Provide
   bool cacheable = false;
   IFL_ASSIGN_OR_RETURN(auto provider, MakeBase(spec, options, cacheable));
   if (options.max_concurrency > 0 && spec.kind != "replay") {
-    provider = std::make_shared<ConcurrencyLimit>(provider, options.max_concurrency);
+    provider = std::make_shared<LimitedProvider>(provider, options.max_concurrency);
   }
   if (cacheable && shared_cache)
     provider = std::make_shared<CachingProvider>(provider, shared_cache);

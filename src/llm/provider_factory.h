@@ -4,7 +4,7 @@
 //   record:FILE=SPEC          SPEC's provider, appending every answer to FILE
 //   exchange:DIR              a human or agent answers through files (docs/llm-exchange.md)
 //   command:CMD               CMD reads the request JSON on stdin, prints the answer
-// The chain is  base -> ConcurrencyLimit -> CachingProvider -> RecordProvider ->
+// The chain is  base -> LimitedProvider -> CachingProvider -> RecordProvider ->
 // AccountedProvider, each layer present only when asked for; replay is never cached.
 #pragma once
 

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <set>
 #include <thread>
+#include <type_traits>
 
 #include "eval/grid.h"
 #include "test_records.h"
@@ -140,6 +141,7 @@ TEST(Runner, LlmLimitBoundsConcurrentModelCalls) {
     int seen = peak_episodes.load();
     while (e > seen && !peak_episodes.compare_exchange_weak(seen, e)) {
     }
+    EXPECT_EQ(env.llm_limit->limit(), 2);
     for (int call = 0; call < 3; ++call) {
       auto permit = env.llm_limit->Acquire();
       const int now = ++in_flight;
@@ -158,6 +160,31 @@ TEST(Runner, LlmLimitBoundsConcurrentModelCalls) {
   EXPECT_EQ(report->stored, 24);
   EXPECT_LE(peak.load(), 2);
   EXPECT_LE(peak_episodes.load(), 4);
+}
+
+// The runner's limit is core's one limiter, the type llm::LimitedProvider shares (the bench
+// command wraps each episode's provider on it), and all episodes get the same one.
+TEST(Runner, EveryEpisodeSharesOneCoreConcurrencyLimit) {
+  static_assert(std::is_same_v<decltype(EpisodeEnv::llm_limit), ifl::ConcurrencyLimit*>);
+  TempDir dir;
+  auto store = ResultsStore::Open(dir.path() / "r.sqlite");
+  ASSERT_TRUE(store);
+  std::mutex mutex;
+  std::set<const ConcurrencyLimit*> limits;
+  auto run = [&](const EpisodeKey& key, const EpisodeEnv& env) -> Result<Json> {
+    {
+      std::lock_guard lock(mutex);
+      limits.insert(env.llm_limit);
+    }
+    const auto permit = env.llm_limit->Acquire();
+    return SyntheticRecord(key);
+  };
+  auto report = RunGrid(kGrid.Keys(), *store, run,
+                        RunnerOptions{.jobs = 3, .llm_concurrency = 0, .progress = nullptr});
+  ASSERT_TRUE(report);
+  EXPECT_EQ(report->stored, 24);
+  ASSERT_EQ(limits.size(), 1u);
+  EXPECT_NE(*limits.begin(), nullptr);
 }
 
 }  // namespace

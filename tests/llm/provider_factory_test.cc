@@ -5,10 +5,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <thread>
 
+#include "core/concurrency_limit.h"
 #include "fake_openai_server.h"
-#include "llm/concurrency_limit.h"
+#include "llm/limited_provider.h"
 #include "llm/transcript.h"
 #include "test_util.h"
 
@@ -184,9 +186,9 @@ class GateProvider final : public Provider {
   bool open_ = false;
 };
 
-TEST(ConcurrencyLimit, NeverLetsMoreThanTheLimitIn) {
+TEST(LimitedProvider, NeverLetsMoreThanTheLimitIn) {
   auto gate = std::make_shared<GateProvider>();
-  ConcurrencyLimit limited(gate, 2);
+  LimitedProvider limited(gate, 2);
   std::vector<std::thread> threads;
   std::vector<std::string> answers(6);
   for (int i = 0; i < 6; ++i) {
@@ -197,8 +199,39 @@ TEST(ConcurrencyLimit, NeverLetsMoreThanTheLimitIn) {
   EXPECT_EQ(gate->inside(), 2);  // the other four wait at the limit
   gate->Open();
   for (auto& t : threads) t.join();
-  EXPECT_EQ(limited.peak_in_flight(), 2);
+  EXPECT_EQ(limited.limit().peak(), 2);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(answers[i], std::to_string(i));
+}
+
+// The bench runner's case: one core ConcurrencyLimit shared by the providers of all
+// episodes caps the calls in flight across all of them.
+TEST(LimitedProvider, ProvidersSharingOneLimitTogetherStayUnderIt) {
+  ConcurrencyLimit shared(2);
+  auto gate_a = std::make_shared<GateProvider>();
+  auto gate_b = std::make_shared<GateProvider>();
+  LimitedProvider a(gate_a, shared);
+  LimitedProvider b(gate_b, shared);
+  EXPECT_EQ(&a.limit(), &shared);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 6; ++i) {
+    LimitedProvider& provider = i % 2 == 0 ? a : b;
+    threads.emplace_back([&provider, i] {
+      EXPECT_TRUE(provider.Chat({Message::User(std::to_string(i))}, {}).has_value());
+    });
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while ((shared.waiting() < 4 || gate_a->inside() + gate_b->inside() < 2) &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // room for a wrong third entry
+  EXPECT_EQ(gate_a->inside() + gate_b->inside(), 2);
+  EXPECT_EQ(shared.waiting(), 4);
+  gate_a->Open();
+  gate_b->Open();
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(shared.peak(), 2);
+  EXPECT_EQ(shared.waiting(), 0);
 }
 
 }  // namespace
