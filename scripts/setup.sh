@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libcli11-dev
   libmujoco-dev libqhull-dev
   python3 python3-dev python3-numpy pybind11-dev libseccomp-dev
-  libcurl4-openssl-dev libsqlite3-dev libcpp-httplib-dev
+  libcurl4-openssl-dev libssl-dev libsqlite3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -3,4 +3,4 @@ ifl_add_module(NAME llm
        message.cc openai_provider.cc provider_factory.cc record_provider.cc replay_provider.cc
        response_cache.cc sha256.cc transcript.cc
   MODULES core
-  LIBS CURL::libcurl SQLite::SQLite3 Threads::Threads)
+  LIBS CURL::libcurl OpenSSL::Crypto SQLite::SQLite3 Threads::Threads)

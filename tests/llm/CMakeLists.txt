@@ -6,7 +6,7 @@ target_link_libraries(llm_test_support PUBLIC ifl::llm PkgConfig::HTTPLIB GTest:
 target_include_directories(llm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 ifl_add_test(NAME llm_test
-  SRCS openai_provider_test.cc transcript_test.cc response_cache_test.cc
+  SRCS openai_provider_test.cc transcript_test.cc response_cache_test.cc sha256_test.cc
        exchange_provider_test.cc provider_factory_test.cc
   DEPS ifl::llm llm_test_support)
 

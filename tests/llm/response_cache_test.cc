@@ -1,11 +1,10 @@
-// The SQLite cache: hit and miss, what is (not) cached, persistence across opens, and the
-// SHA-256 key hash.
+// The SQLite cache: hit and miss, what is (not) cached, persistence across opens, and keys
+// unchanged from existing caches.
 #include "llm/response_cache.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "llm/sha256.h"
 #include "test_util.h"
 
 namespace ifl::llm {
@@ -14,13 +13,22 @@ namespace {
 using testing::CountingProvider;
 using testing::FreshDir;
 
-TEST(Sha256, MatchesFipsVectors) {
-  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
-            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  EXPECT_EQ(Sha256Hex(std::string(1000000, 'a')),
-            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+// Keys written by earlier builds (the hand-written SHA-256, before OpenSSL) must stay the
+// same, or every existing cache misses: these two were computed by that implementation and
+// agree with coreutils' sha256sum of the key text.
+TEST(ResponseCache, KeysAreThoseOfExistingCaches) {
+  ChatOptions options;
+  options.seed = 7;
+  options.max_tokens = 256;
+  options.stop = {"```"};
+  options.role = "codegen";  // a tag: not part of the key
+  EXPECT_EQ(ResponseCache::Key("openai:gpt-4o@http://127.0.0.1:8000/v1", "gpt-4o",
+                               {Message::System("You write robot programs."),
+                                Message::User("Stack the red block on the blue block.")},
+                               options),
+            "f2562c33c5d3a8fe59457f01b33678888dd72e0a851810bfb4c7d550b89bb965");
+  EXPECT_EQ(ResponseCache::Key("replay:x.jsonl", "m", {Message::User("plan")}, {}),
+            "809b08e1d0912d5c38064a592f7e84914e2ff1f1228e9c131837dec3899e5e95");
 }
 
 TEST(CachingProvider, SecondIdenticalCallIsAHitAndDifferentOnesMiss) {
