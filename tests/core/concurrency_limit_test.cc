@@ -9,6 +9,7 @@
 #include <chrono>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -101,6 +102,29 @@ TEST(ConcurrencyLimit, ALaterArrivalDoesNotOvertakeAnEarlierWaiter) {
   a_leave = true;
   a.join();
   b.join();
+}
+
+TEST(ConcurrencyLimit, AReleasingHolderCannotBargePastAWaiter) {
+  // Without tickets the thread that just released usually wins the slot straight back
+  // (the waiter still has to be woken and scheduled); in FIFO order the waiter goes first.
+  ConcurrencyLimit limit(1);
+  std::optional<ConcurrencyLimit::Permit> held(limit.Acquire());
+  std::mutex mutex;
+  std::vector<std::string> order;
+  std::thread waiter([&] {
+    const auto permit = limit.Acquire();
+    std::lock_guard lock(mutex);
+    order.push_back("waiter");
+  });
+  ASSERT_TRUE(WaitFor([&] { return limit.waiting() == 1; }));
+  held.reset();
+  {
+    const auto again = limit.Acquire();
+    std::lock_guard lock(mutex);
+    order.push_back("releaser");
+  }
+  waiter.join();
+  EXPECT_EQ(order, (std::vector<std::string>{"waiter", "releaser"}));
 }
 
 TEST(ConcurrencyLimit, ZeroIsUnlimited) {
