@@ -13,7 +13,7 @@ packages=(
   libmujoco-dev libqhull-dev
   python3 python3-dev python3-numpy pybind11-dev libseccomp-dev
   python3-pytest python3-setuptools python3-wheel python3-pip
-  libcurl4-openssl-dev libssl-dev libsqlite3-dev libcpp-httplib-dev
+  libcurl4-openssl-dev libssl-dev libsqlite3-dev libcpp-httplib-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   slurm-wlm munge
 )
