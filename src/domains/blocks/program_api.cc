@@ -2,13 +2,9 @@
 
 #include <string>
 
+#include "domains/blocks/belief_text.h"
+
 namespace ifl::blocks {
-
-namespace {
-
-std::string_view CategoryName(sim::ObjectKind kind) { return sim::ObjectKindName(kind); }
-
-}  // namespace
 
 Json ProgramInitialState(const sim::Scene& scene) {
   Json objects = Json::array();
