@@ -110,7 +110,8 @@ bool IsTable(const Term& t, const Ctx& c) {
   return t.kind == TermKind::kSymbol && t.name == "table" && !c.bound.contains(t.name);
 }
 
-std::string Lower(std::string_view s) {
+// Lower case without underscores: how predicate and set names are matched.
+std::string FoldedName(std::string_view s) {
   std::string out;
   for (char ch : s) {
     if (ch != '_') out += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
@@ -178,7 +179,7 @@ Eval<double> CountWhere(const Term& call, Ctx& c, std::string_view relation) {
 }
 
 Eval<double> FunctionValue(const Term& call, Ctx& c) {
-  const std::string h = Lower(call.name);
+  const std::string h = FoldedName(call.name);
   const WorldView& s = *c.ec.state;
   if (h == "distance" || h == "dist" || h == "distancexy") {
     IFL_TRY(Arity(call, 2, 2));
@@ -293,7 +294,7 @@ Eval<Relation> OnRelation(const Term& call, Ctx& c, bool require_rest) {
 }
 
 Eval<Relation> RelationOf(std::string_view head, const Term& call, Ctx& c) {
-  const std::string h = Lower(head);
+  const std::string h = FoldedName(head);
   const WorldView& s = *c.ec.state;
   if (h == "on") return OnRelation(call, c, false);
   if (h == "stableon") return OnRelation(call, c, true);
@@ -635,7 +636,7 @@ Result<std::vector<std::string>> ResolveSet(const Term& set, const WorldView& st
                                  "objects(CATEGORY))",
                                  Print(set)));
   }
-  const std::string head = Lower(set.name);
+  const std::string head = FoldedName(set.name);
   const std::string arg = set.args.empty() ? "" : set.args[0].name;
   std::vector<std::string> out;
   for (const ObjectView& o : state.objects) {
