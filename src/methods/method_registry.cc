@@ -64,7 +64,7 @@ std::vector<std::string> DataDirectories() {
     dirs.emplace_back(env);
   }
   dirs.emplace_back("data");
-  dirs.emplace_back(std::string(IFL_SOURCE_DIR) + "/data");
+  dirs.emplace_back(IFL_SOURCE_DIR "/data");  // (a runtime concatenation trips GCC 12's -Warray-bounds)
   return dirs;
 }
 
