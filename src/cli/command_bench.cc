@@ -103,8 +103,9 @@ int RunImport() {
   auto store = eval::ResultsStore::Open(args.store);
   if (!store) return Fail(store.error().ToString());
   int inserted = 0, identical = 0, conflicts = 0;
-  for (const auto& [summary, record] : episodes) {
-    auto outcome = store->Insert(summary, record);
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    const auto& [summary, record] = episodes[i];
+    auto outcome = store->Insert(summary, record, eval::OnConflict::kKeepSmallest);
     if (!outcome) return Fail(outcome.error().ToString());
     switch (*outcome) {
       case eval::InsertOutcome::kInserted:
@@ -114,9 +115,13 @@ int RunImport() {
         ++identical;
         break;
       case eval::InsertOutcome::kConflict:
+      case eval::InsertOutcome::kReplaced:
         ++conflicts;
-        fmt::print(stderr, "conflict: {} is stored with another record; kept the stored one\n",
-                   summary.key.ToString());
+        fmt::print(stderr,
+                   "conflict: {} is stored with another record; kept {} (the smaller JSON text)\n",
+                   summary.key.ToString(),
+                   *outcome == eval::InsertOutcome::kReplaced ? args.records[i]
+                                                              : std::string("the stored one"));
         break;
     }
   }

@@ -325,15 +325,19 @@ ResultsStore::~ResultsStore() {
   if (db_) sqlite3_close_v2(db_);
 }
 
-Result<InsertOutcome> ResultsStore::Insert(const EpisodeSummary& summary, const Json& record) {
+Result<InsertOutcome> ResultsStore::Insert(const EpisodeSummary& summary, const Json& record,
+                                           OnConflict on_conflict) {
   const std::string text = record.dump();
   std::lock_guard lock(*mutex_);
   IFL_TRY(Exec("BEGIN IMMEDIATE"));
   auto outcome = [&]() -> Result<InsertOutcome> {
     IFL_ASSIGN_OR_RETURN(auto stored, StoredRecord(db_, summary.key));
-    if (stored) return *stored == text ? InsertOutcome::kIdentical : InsertOutcome::kConflict;
-    IFL_TRY(WriteRow(db_, summary, text, NowUtc(), /*replace=*/false));
-    return InsertOutcome::kInserted;
+    if (stored && *stored == text) return InsertOutcome::kIdentical;
+    if (stored && (on_conflict == OnConflict::kKeepStored || !(text < *stored))) {
+      return InsertOutcome::kConflict;
+    }
+    IFL_TRY(WriteRow(db_, summary, text, NowUtc(), /*replace=*/stored.has_value()));
+    return stored ? InsertOutcome::kReplaced : InsertOutcome::kInserted;
   }();
   if (!outcome) {
     (void)Exec("ROLLBACK");

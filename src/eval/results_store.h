@@ -38,6 +38,14 @@ enum class InsertOutcome {
   kInserted,   // a new row
   kIdentical,  // the key was stored already with the same record
   kConflict,   // the key was stored already with a different record; the stored one is kept
+  kReplaced,   // kKeepSmallest: the stored record was different and larger; the new one is kept
+};
+
+// What Insert does when the key is stored already with a different record.
+enum class OnConflict {
+  kKeepStored,    // keep the stored record (the grid runner: the first finished episode wins)
+  kKeepSmallest,  // keep the record whose JSON text is smallest byte-wise, as MergeStores
+                  // does: the kept records do not depend on the order of the inserts
 };
 
 class ResultsStore {
@@ -50,7 +58,8 @@ class ResultsStore {
   ~ResultsStore();
 
   // Stores a finished episode in one transaction. The key comes from `summary`.
-  Result<InsertOutcome> Insert(const EpisodeSummary& summary, const Json& record);
+  Result<InsertOutcome> Insert(const EpisodeSummary& summary, const Json& record,
+                               OnConflict on_conflict = OnConflict::kKeepStored);
   // Parses `record` and stores it (the record's own task/method/seed are the key).
   Result<InsertOutcome> InsertRecord(const Json& record);
 

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -109,10 +110,55 @@ TEST_F(CliBenchTest, MergeReportsConflicts) {
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_THAT(m.err, StartsWith("conflict: pyramid/proc3s/2: "));
   EXPECT_THAT(m.out, HasSubstr("1 new, 0 identical, 1 conflict\n"));
-  // Importing the other record into a store holding the first keeps the stored one.
-  RunResult i = RunCli("bench import " + Store("a.sqlite") + " " + other);
-  ASSERT_EQ(i.code, 0);
-  EXPECT_THAT(i.err, HasSubstr("kept the stored one"));
+}
+
+// A conflicting record is resolved as `merge` resolves it (the smaller JSON text is kept), so
+// importing A then B keeps the same record as B then A, in two runs or in one.
+TEST_F(CliBenchTest, ImportKeepsTheSameRecordWhateverTheOrder) {
+  const std::string a = kFixtures + "pyramid-proc3s-2.json";
+  const std::string b = (Dir() / "other.json").string();
+  auto record = ReadJsonFile(a);
+  ASSERT_TRUE(record);
+  (*record)["metrics"]["wall_seconds"] = 51.0;
+  std::ofstream(b) << record->dump();
+  auto kept = [&](const std::string& store) {
+    auto s = eval::ResultsStore::Open(store, /*read_only=*/true);
+    EXPECT_TRUE(s) << s.error().ToString();
+    auto all = s->All();
+    EXPECT_TRUE(all && all->size() == 1u);
+    return all && all->size() == 1u ? (*all)[0].record : std::string();
+  };
+  ASSERT_EQ(RunCli("bench import " + Store("ab.sqlite") + " " + a).code, 0);
+  const RunResult ab = RunCli("bench import " + Store("ab.sqlite") + " " + b);
+  ASSERT_EQ(ab.code, 0) << ab.err;
+  EXPECT_THAT(ab.err, StartsWith("conflict: pyramid/proc3s/2 is stored with another record; "));
+  EXPECT_THAT(ab.out, HasSubstr("0 new, 0 identical, 1 conflict\n"));
+  ASSERT_EQ(RunCli("bench import " + Store("ba.sqlite") + " " + b).code, 0);
+  const RunResult ba = RunCli("bench import " + Store("ba.sqlite") + " " + a);
+  ASSERT_EQ(ba.code, 0) << ba.err;
+  EXPECT_THAT(ba.err, StartsWith("conflict: pyramid/proc3s/2 is stored with another record; "));
+  ASSERT_EQ(RunCli("bench import " + Store("one_ab.sqlite") + " " + a + " " + b).code, 0);
+  ASSERT_EQ(RunCli("bench import " + Store("one_ba.sqlite") + " " + b + " " + a).code, 0);
+
+  // The two records differ, and the kept one is the smaller text in every order.
+  auto text_a = ReadJsonFile(a);
+  auto text_b = ReadJsonFile(b);
+  ASSERT_TRUE(text_a && text_b);
+  ASSERT_NE(text_a->dump(), text_b->dump());
+  const std::string smaller = std::min(text_a->dump(), text_b->dump());
+  EXPECT_EQ(kept(Store("ab.sqlite")), smaller);
+  EXPECT_EQ(kept(Store("ba.sqlite")), smaller);
+  EXPECT_EQ(kept(Store("one_ab.sqlite")), smaller);
+  EXPECT_EQ(kept(Store("one_ba.sqlite")), smaller);
+  // Exactly one of the two second imports replaced the stored record, and says so.
+  EXPECT_NE(ab.err.find("kept the stored one") == std::string::npos,
+            ba.err.find("kept the stored one") == std::string::npos);
+  // And merge agrees with import.
+  ASSERT_EQ(RunCli("bench merge " + Store("m.sqlite") + " " + Store("ba.sqlite") + " " +
+                   Store("ab.sqlite"))
+                .code,
+            0);
+  EXPECT_EQ(kept(Store("m.sqlite")), smaller);
 }
 
 TEST_F(CliBenchTest, BadInputIsAOneLineErrorAndStoresNothing) {
