@@ -257,17 +257,13 @@ TEST(CcspSolverTest, GroundErrorsAreCountedAsAModeWithoutAborting) {
 }
 
 TEST(CcspSolverTest, AnswerIsTheLowestFeasibleIndex) {
-  // replays the documented per-sample stream: Derive({seed, round, i}), call seed, then values
+  // "Lowest" is checked without the solver's own draw: the answer's values lie in the stable
+  // region, and a run whose budget stops just before the answer finds nothing (every earlier
+  // sample fails), at 4 threads and at 1.
   const fake::Rect region{0.0, 0.3, -0.3, -0.2};
   World w{Table(std::vector<fake::Rect>{region}, false)};
+  int rounds_with_earlier_failures = 0;
   for (const std::uint64_t round : {0u, 1u, 2u}) {
-    std::int64_t expected = -1;
-    for (std::int64_t i = 0; expected < 0; ++i) {
-      Rng rng = Rng::Derive({99, round, static_cast<std::uint64_t>(i)});
-      rng.NextU64();
-      const program::ParameterVector v = DrawParameters(w.domain, rng);
-      if (region.Contains(std::get<double>(v[0]), std::get<double>(v[1]))) expected = i;
-    }
     CcspOptions o;
     o.budget = 1000;
     o.threads = 4;
@@ -275,11 +271,34 @@ TEST(CcspSolverTest, AnswerIsTheLowestFeasibleIndex) {
     o.round = round;
     const CcspResult r = Solve(w, o);
     ASSERT_TRUE(r.feasible);
-    EXPECT_EQ(*r.solution_index, expected);
-    EXPECT_EQ(r.samples_used, expected + 1);
-    EXPECT_EQ(r.statistics.samples, expected + 1);
-    EXPECT_EQ(r.statistics.violating, expected);
+    const std::int64_t k = *r.solution_index;
+    ASSERT_EQ(r.values.size(), 2u);
+    EXPECT_TRUE(region.Contains(std::get<double>(r.values[0]), std::get<double>(r.values[1])));
+    EXPECT_EQ(r.samples_used, k + 1);
+    EXPECT_EQ(r.statistics.samples, k + 1);
+    EXPECT_EQ(r.statistics.violating, k);
+    if (k > 0) {
+      ++rounds_with_earlier_failures;
+      CcspOptions before = o;
+      before.budget = k;
+      const CcspResult b = Solve(w, before);
+      EXPECT_FALSE(b.feasible) << "a sample before " << k << " is feasible";
+      EXPECT_EQ(b.statistics.violating, k);
+    }
+    CcspOptions one = o;
+    one.threads = 1;
+    EXPECT_EQ(Solve(w, one).solution_index, r.solution_index);
+    // The answer's values are the draw of its own per-sample stream, as documented:
+    // Derive({seed, round, i}), the call seed, then the values.
+    Rng rng = Rng::Derive({99, round, static_cast<std::uint64_t>(k)});
+    rng.NextU64();
+    const program::ParameterVector v = DrawParameters(w.domain, rng);
+    EXPECT_EQ(std::get<double>(v[0]), std::get<double>(r.values[0]));
+    EXPECT_EQ(std::get<double>(v[1]), std::get<double>(r.values[1]));
   }
+  // The region holds 1/12 of the domain: some round must have failed samples before its
+  // answer, or the "before" check above never ran.
+  EXPECT_GT(rounds_with_earlier_failures, 0);
 }
 
 TEST(CcspSolverTest, ParameterSummariesSeparatePassingFromFailing) {
@@ -466,16 +485,21 @@ TEST(CcspGraspTest, AnEarlierViolationIsReportedFirstAndAnUnusedGraspIsHarmless)
   const ParameterDomain domain{{"g", program::GraspSampler{"stuck"}}};
   CcspOptions o;
   o.budget = 4;
-  const CcspResult bumped = SolveGrasp(domain, [](const program::ParameterVector& p,
-                                                  std::uint64_t) {
-    return Result<Plan>(Plan{Action{"bump", {}}, Action{"pick", {std::string("stuck"), p[0]}}});
-  }, o);
+  const CcspResult bumped = SolveGrasp(
+      domain,
+      [](const program::ParameterVector& p, std::uint64_t) {
+        return Result<Plan>(Plan{Action{"bump", {}}, Action{"pick", {std::string("stuck"), p[0]}}});
+      },
+      o);
   ASSERT_EQ(bumped.modes.size(), 1u);
   EXPECT_EQ(bumped.modes[0].Text(), "Step 0, Action bump, Violation: [Twin] bump");
   // The program computes its own grasp instead: the failed draw is not used, the plan runs.
-  const CcspResult own = SolveGrasp(domain, [](const program::ParameterVector&, std::uint64_t) {
-    return Result<Plan>(Plan{Action{"pick", {std::string("stuck"), Pose::Identity()}}});
-  }, o);
+  const CcspResult own = SolveGrasp(
+      domain,
+      [](const program::ParameterVector&, std::uint64_t) {
+        return Result<Plan>(Plan{Action{"pick", {std::string("stuck"), Pose::Identity()}}});
+      },
+      o);
   EXPECT_TRUE(own.feasible);
 }
 

@@ -70,6 +70,29 @@ struct Episode {
     }
     return out;
   }
+  // The text under every prompt heading that carries a check's feedback (prompts/roles/*.md:
+  // the constraint generator's "What happened:", the planner's and PRoC3S's "What the system
+  // observed:", LLM^3's "The checker reported:"), up to the next blank line, in calls
+  // [first, end).
+  std::string FeedbackSections(std::size_t first, std::size_t end) const {
+    static constexpr std::string_view kHeadings[] = {
+        "What happened:\n", "What the system observed:\n", "The checker reported:\n"};
+    std::string out;
+    for (std::size_t i = first; i < end && i < provider->calls().size(); ++i) {
+      for (const auto& m : provider->calls()[i].messages) {
+        for (const std::string_view heading : kHeadings) {
+          for (std::size_t at = m.text.find(heading); at != std::string::npos;
+               at = m.text.find(heading, at)) {
+            at += heading.size();
+            const std::size_t stop = m.text.find("\n\n", at);
+            out += m.text.substr(at, stop == std::string::npos ? std::string::npos : stop - at);
+            out += "\n";
+          }
+        }
+      }
+    }
+    return out;
+  }
   // The calls made before round 0's check: every round-0 exchange except the constraint
   // generator's (which reads that check's feedback). Later calls can only know the check's
   // outcome from the feedback.
@@ -184,8 +207,17 @@ TEST_P(Conformance, InfeasibleFirstProgramIsHandledAndRecorded) {
   EXPECT_THAT(r0["feedback"].get<std::string>(), HasSubstr("Step 0, Action pick"));
   EXPECT_THAT(r0["feedback"].get<std::string>(), HasSubstr("object_5"));
   EXPECT_TRUE(r0["execution"].is_null());
-  // Whatever the method does with it, the failure reached a later model call.
-  EXPECT_THAT(e.TextOfCalls(e.CallsBeforeFirstCheck()), HasSubstr("object_5"));
+  // Whatever the method does with it, the check's feedback reached a later model call, in the
+  // prompt section that carries feedback: every prompt's state text names object_5 as well,
+  // so only the feedback line itself under that heading shows the failure was passed on.
+  const std::string feedback = r0["feedback"].get<std::string>();
+  const std::size_t from = feedback.find("Step 0, Action pick");
+  ASSERT_NE(from, std::string::npos);
+  const std::string failing_line = feedback.substr(from, feedback.find('\n', from) - from);
+  EXPECT_THAT(failing_line, HasSubstr("object_5"));
+  const std::size_t first = e.CallsBeforeFirstCheck();
+  EXPECT_EQ(e.FeedbackSections(0, first), "") << "no call before the check carries feedback";
+  EXPECT_THAT(e.FeedbackSections(first, e.provider->calls().size()), HasSubstr(failing_line));
   EXPECT_EQ(e.round(1)["check"]["outcome"], "success");
 }
 
@@ -208,7 +240,7 @@ TEST_P(Conformance, ProgramErrorIsHandledAndRecorded) {
     return;
   }
   EXPECT_TRUE(e.outcome.success) << e.outcome.reason;
-  EXPECT_THAT(e.TextOfCalls(e.CallsBeforeFirstCheck()),
+  EXPECT_THAT(e.FeedbackSections(e.CallsBeforeFirstCheck(), e.provider->calls().size()),
               HasSubstr(method == "llm3" ? "pick takes 3 numbers" : "object_44"));
 }
 
@@ -226,7 +258,7 @@ TEST_P(Conformance, GoalMissIsFedBackOrEndsTheEpisode) {
   // The corrected protocol: a violation-free plan that misses the goal is not a success.
   EXPECT_TRUE(e.outcome.success) << e.outcome.reason;
   EXPECT_EQ(e.outcome.feedback_rounds, 1);
-  EXPECT_THAT(e.TextOfCalls(e.CallsBeforeFirstCheck()),
+  EXPECT_THAT(e.FeedbackSections(e.CallsBeforeFirstCheck(), e.provider->calls().size()),
               HasSubstr(r0["goal"]["reason"].get<std::string>()));
 }
 
