@@ -20,3 +20,10 @@ add_test(NAME methods.shipped_transcripts_replay
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/methods/shipped_transcripts.sh $<TARGET_FILE:instructflow>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(methods.shipped_transcripts_replay PROPERTIES LABELS integration)
+
+# Every shipped transcript is listed in data/transcripts/README.md (and has an expected
+# outcome), and every repository path the documents name exists.
+add_test(NAME docs.listings_and_references
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/methods/docs_listings.sh
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.listings_and_references PROPERTIES LABELS unit)
