@@ -3,6 +3,7 @@ add_executable(instructflow
   main.cc
   commands.cc
   scene_source.cc
+  twin_option.cc
   command_scene.cc
   command_check.cc
   command_llm.cc

@@ -3,7 +3,7 @@
 //   instructflow bench --tasks all|SUITE|LIST --methods LIST --seeds 1-10 --llm SPEC
 //                      [--jobs N] [--llm-concurrency N] [--store results.sqlite] [--shard i/N]
 //                      [--pose-noise SIGMA[,SIGMA...]] [--feedback-noise KIND[,KIND...]]
-//                      [--budget N] [--max-rounds K] [--no-cache] [--embodied] [--ycb-dir DIR]
+//                      [--budget N] [--max-rounds K] [--no-cache] [--planar] [--ycb-dir DIR]
 // Finished episodes are skipped; an episode that could not run (an infrastructure error or
 // a failing model provider) is not stored, is listed at the end, and is retried by the next
 // run. Exit code 0 when every episode of the grid is stored, 1 when some could not run, 2 on
@@ -28,6 +28,7 @@
 
 #include "agents/planner.h"
 #include "cli/commands.h"
+#include "cli/twin_option.h"
 #include "core/json.h"
 #include "core/rng.h"
 #include "domains/task_catalog.h"
@@ -66,7 +67,7 @@ struct BenchArgs {
   int max_rounds = 5;
   std::string reasoning = "computed";
   bool no_cache = false;
-  bool embodied = false;
+  bool planar = false;  // drawing: the planar twin instead of the embodied one
   std::string ycb_dir;
   int max_errors = 0;
   bool no_progress = false;
@@ -273,14 +274,14 @@ int RunBench() {
       return Fail(method.error().ToString());
     }
   }
-  const domains::InstanceOptions instance_options{.embodied = args.embodied,
-                                                  .ycb_mesh_dir = args.ycb_dir};
+  const domains::InstanceOptions instance_options =
+      WithTwin({.ycb_mesh_dir = args.ycb_dir}, args.planar);
   // What the record keeps of this run's configuration (not part of the key).
   const Json bench_options = {{"llm", *spec},
                               {"max_rounds", args.max_rounds},
                               {"budget", args.budget},
                               {"reasoning", args.reasoning},
-                              {"embodied", args.embodied},
+                              {"embodied", !args.planar},
                               {"ycb_dir", args.ycb_dir}};
 
   auto store = eval::ResultsStore::Open(args.run_store);
@@ -416,8 +417,7 @@ Command BenchCommand() {
             ->capture_default_str();
         bench->add_option("--reasoning", args.reasoning, "computed or llm")->capture_default_str();
         bench->add_flag("--no-cache", args.no_cache, "do not use the response cache");
-        bench->add_flag("--embodied", args.embodied,
-                        "drawing: check in the embodied twin (the paper's runs)");
+        AddPlanarFlag(*bench, args.planar);
         bench->add_option("--ycb-dir", args.ycb_dir,
                           "YCB objects from the real meshes under this folder");
         bench->add_option("--max-errors", args.max_errors,

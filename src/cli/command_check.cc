@@ -3,13 +3,14 @@
 // canvas) and prints the goal check. Works on every task of the catalog.
 //   instructflow check --task pyramid --seed 1 --plan plan.json [--noise 0.005]
 //                      [--ycb-dir DIR]  (YCB objects from the real meshes)
-//   instructflow check --task star --seed 1 --plan lines.json [--embodied]
+//   instructflow check --task star --seed 1 --plan lines.json [--planar]
 // Exit code: 0 when the plan is feasible in the twin and execution meets the goal, 1 when
 // either fails, 2 on bad input.
 #include <fmt/core.h>
 
 #include "cli/commands.h"
 #include "cli/scene_source.h"
+#include "cli/twin_option.h"
 #include "core/action.h"
 #include "core/json.h"
 #include "domains/task_instance.h"
@@ -22,7 +23,7 @@ struct CheckArgs {
   SceneSource source;
   std::string plan_file;
   double noise = 0.0;
-  bool embodied = false;
+  bool planar = false;  // drawing: the planar twin instead of the embodied one
   std::string ycb_dir;
 };
 
@@ -39,8 +40,8 @@ Result<Plan> LoadPlan(const std::string& path) {
 
 int Run() {
   const CheckArgs& args = Args();
-  auto instance = args.source.ResolveInstance(
-      domains::InstanceOptions{.embodied = args.embodied, .ycb_mesh_dir = args.ycb_dir});
+  auto instance =
+      args.source.ResolveInstance(WithTwin({.ycb_mesh_dir = args.ycb_dir}, args.planar));
   if (!instance) return Fail(instance.error().ToString());
   const domains::TaskInstance& task = **instance;
   const domains::TaskInfo& info = task.info();
@@ -53,6 +54,9 @@ int Run() {
   }
 
   // Planning check: every step in the twin, every violation printed.
+  if (const std::string twin = TwinLine(info, args.planar); !twin.empty()) {
+    fmt::print("{}\n", twin);
+  }
   std::unique_ptr<sim::PlanSimulator> twin = task.MakeSimulator();
   int violations = 0;
   for (std::size_t i = 0; i < plan->size(); ++i) {
@@ -102,8 +106,7 @@ Command CheckCommand() {
             c->add_option("--noise", Args().noise,
                           "std. dev. (m) of Gaussian noise on executed place x, y (blocks)")
                 ->capture_default_str();
-            c->add_flag("--embodied", Args().embodied,
-                        "drawing: check in the embodied twin (UR5e reachability of the pen)");
+            AddPlanarFlag(*c, Args().planar);
             c->add_option("--ycb-dir", Args().ycb_dir,
                           "YCB dataset folder: build YCB objects from "
                           "<id>_<name>/google_16k/nontextured.ply as convex pieces");

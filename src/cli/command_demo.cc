@@ -1,7 +1,10 @@
 // `instructflow demo`: replays a shipped model transcript (data/transcripts/<task>-seed<N>
 // .jsonl, recorded from a model with `run --llm-record`) through the live twin and prints the
 // same trace as `run`. Needs no model and no network. The options file beside the transcript
-// (written by `run --llm-record`) supplies the method options and the recorded scene.
+// (written by `run --llm-record`) supplies the method options and the recorded scene. A replay
+// must send the recorded prompts, so a method option (--method, --max-rounds, --reasoning,
+// --budget, --planar) that differs from the recorded one is refused (exit 2); the options used
+// are printed before the trace.
 //   instructflow demo [--task unstack --seed 0]
 #include <fmt/core.h>
 #include <fmt/ranges.h>
@@ -21,6 +24,7 @@ namespace ifl::cli {
 namespace {
 
 struct DemoArgs {
+  CLI::App* command = nullptr;
   SceneSource source;
   EpisodeArgs episode;
   std::string transcript;
@@ -42,6 +46,31 @@ std::vector<std::string> Shipped() {
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+// "--budget 3", "--planar" or "no --planar": how `value` of `flag` reads on a command line.
+std::string FlagText(const char* flag, const Json& value) {
+  if (value.is_boolean()) return value.get<bool>() ? flag : fmt::format("no {}", flag);
+  return fmt::format("{} {}", flag, value.is_string() ? value.get<std::string>() : value.dump());
+}
+
+// The recorded options of the transcript, checked against those given on the command line.
+Status UseRecordedOptions(const Json& side, const std::string& where, const std::string& path,
+                          const CLI::App& command, EpisodeArgs& episode) {
+  EpisodeArgs recorded = episode;
+  IFL_TRY(recorded.FromJson(side, where));
+  const Json given = episode.ToJson();
+  const Json used = recorded.ToJson();
+  for (const auto& [key, flag] : kRecordedOptions) {
+    if (command.count(flag) == 0 || given[key] == used[key]) continue;
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("demo: {} cannot be honoured: the transcript {} was recorded "
+                                 "with {}, and a replay must send the recorded prompts (drop the "
+                                 "option, or record a new transcript with run --llm-record)",
+                                 FlagText(flag, given[key]), path, FlagText(flag, used[key])));
+  }
+  episode = recorded;
+  return {};
 }
 
 int Run() {
@@ -71,12 +100,14 @@ int Run() {
   }
   // The recorded options and scene, so the replay sends the same prompts.
   std::optional<Json> recorded_scene;
-  if (std::filesystem::exists(path + ".options.json")) {
+  const bool has_options = std::filesystem::exists(path + ".options.json");
+  if (has_options) {
     auto text = ReadFile(path + ".options.json");
     if (!text) return Fail(text.error().ToString());
     auto j = ParseJson(*text, path + ".options.json");
     if (!j) return Fail(j.error().ToString());
-    if (auto ok = args.episode.FromJson(*j, path + ".options.json"); !ok) {
+    if (auto ok = UseRecordedOptions(*j, path + ".options.json", path, *args.command, args.episode);
+        !ok) {
       return Fail(ok.error().ToString());
     }
     if (j->contains("scene") && args.source.scene_file.empty()) recorded_scene = (*j)["scene"];
@@ -86,7 +117,9 @@ int Run() {
                                                   instance_options)
                                  : args.source.ResolveInstance(instance_options);
   if (!instance) return Fail(instance.error().ToString());
-  fmt::print("Replaying the recorded model transcript {}\n", path);
+  fmt::print("Replaying the recorded model transcript {} with {}: {}\n", path,
+             has_options ? "its recorded options" : "the options given (no options file beside it)",
+             args.episode.CommandLineText());
   return RunEpisodeCommand(args.episode, **instance, args.source.seed, "replay:" + path,
                            /*no_cache=*/true);
 }
@@ -98,6 +131,7 @@ Command DemoCommand() {
           [](CLI::App& app) {
             CLI::App* c = app.add_subcommand(
                 "demo", "replay a shipped model transcript through the live twin (no model)");
+            Args().command = c;
             Args().source.seed = 0;
             Args().source.AddOptions(*c);
             Args().episode.out_dir = "runs/demo";

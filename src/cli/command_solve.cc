@@ -4,7 +4,7 @@
 // drawing: the lines replayed on the canvas) and prints the goal check.
 //   instructflow solve --task unstack --seed 0 --program prog.py [--threads N] [--budget B]
 //                      [--top-k K] [--batch G] [--json] [--quiet] [--noise S]
-//   instructflow solve --task star --seed 1 --program star.py [--embodied]
+//   instructflow solve --task star --seed 1 --program star.py [--planar]
 //   instructflow solve --task star --scene scene.json --program star.py
 // Exit code: 0 when a plan is found and execution meets the goal, 1 when CCSP finds no plan,
 // the goal is not met or execution fails (printed after the CCSP result), 2 on bad input
@@ -19,6 +19,7 @@
 
 #include "ccsp/task_problem.h"
 #include "cli/commands.h"
+#include "cli/twin_option.h"
 #include "core/json.h"
 #include "domains/task_catalog.h"
 
@@ -37,7 +38,7 @@ struct SolveArgs {
   int batch = 8;  // the methods' default (methods/plan_check.h); results do not depend on it
   bool json = false;
   bool quiet = false;
-  bool embodied = false;
+  bool planar = false;  // drawing: the planar twin instead of the embodied one
   std::string ycb_dir;
   double noise = 0.0;
 };
@@ -82,8 +83,8 @@ int Run() {
   const SolveArgs& args = Args();
   if (args.threads < 1) return Fail(fmt::format("--threads must be >= 1, got {}", args.threads));
   if (args.noise < 0) return Fail(fmt::format("--noise must be >= 0, got {}", args.noise));
-  const domains::InstanceOptions instance_options{.embodied = args.embodied,
-                                                  .ycb_mesh_dir = args.ycb_dir};
+  const domains::InstanceOptions instance_options =
+      WithTwin({.ycb_mesh_dir = args.ycb_dir}, args.planar);
   auto instance = args.scene_file.empty()
                       ? domains::MakeInstance(args.task, args.seed, instance_options)
                       : domains::LoadInstance(args.task, args.scene_file, instance_options);
@@ -141,6 +142,7 @@ int Run() {
     Json j;
     j["task"] = info.name;
     j["domain"] = info.domain;
+    if (info.domain == "drawing") j["twin"] = args.planar ? "planar" : "embodied";
     j["seed"] = args.seed;
     j["ccsp"] = ccsp::ToJson(r);
     j["feedback"] = r.Feedback(feedback);
@@ -158,6 +160,9 @@ int Run() {
     fmt::print("Task {} seed {}: {} parameter{}, budget {}, {} thread{}\n", info.name, args.seed,
                r.parameters.size(), r.parameters.size() == 1 ? "" : "s", r.budget, t.threads,
                t.threads == 1 ? "" : "s");
+    if (const std::string twin = TwinLine(info, args.planar); !twin.empty()) {
+      fmt::print("{}\n", twin);
+    }
     if (r.feasible) {
       fmt::print("CCSP: feasible plan at sample {} ({} samples used)\n", *r.solution_index,
                  r.samples_used);
@@ -222,8 +227,7 @@ Command SolveCommand() {
             ->capture_default_str();
         c->add_flag("--json", Args().json, "print the result as JSON");
         c->add_flag("--quiet", Args().quiet, "no progress bar");
-        c->add_flag("--embodied", Args().embodied,
-                    "drawing: sample in the embodied twin (UR5e reachability of the pen)");
+        AddPlanarFlag(*c, Args().planar);
         c->add_option("--ycb-dir", Args().ycb_dir,
                       "YCB dataset folder: build YCB objects from "
                       "<id>_<name>/google_16k/nontextured.ply as convex pieces");

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "cli/commands.h"
+#include "cli/twin_option.h"
 #include "llm/provider_factory.h"
 #include "methods/episode_record.h"
 #include "methods/text_trace.h"
@@ -25,14 +26,13 @@ void EpisodeArgs::AddOptions(CLI::App& c) {
       ->capture_default_str();
   c.add_option("--out", out_dir, "directory of the episode record")->capture_default_str();
   c.add_flag("--no-record", no_record, "do not write the episode record");
-  c.add_flag("--planar", planar,
-             "drawing: check plans in the planar twin instead of the embodied (UR5e) one");
+  AddPlanarFlag(c, planar);
   c.add_option("--ycb-dir", ycb_dir,
                "YCB: build objects from the real meshes under this dataset folder");
 }
 
 domains::InstanceOptions EpisodeArgs::ToInstanceOptions() const {
-  return domains::InstanceOptions{.embodied = !planar, .ycb_mesh_dir = ycb_dir};
+  return WithTwin({.ycb_mesh_dir = ycb_dir}, planar);
 }
 
 Result<methods::MethodOptions> EpisodeArgs::ToMethodOptions() const {
@@ -48,8 +48,16 @@ Result<methods::MethodOptions> EpisodeArgs::ToMethodOptions() const {
 }
 
 Json EpisodeArgs::ToJson() const {
-  return {{"method", method},       {"max_rounds", max_rounds}, {"reasoning", reasoning},
-          {"budget", budget},       {"planar", planar}};
+  return {{"method", method},
+          {"max_rounds", max_rounds},
+          {"reasoning", reasoning},
+          {"budget", budget},
+          {"planar", planar}};
+}
+
+std::string EpisodeArgs::CommandLineText() const {
+  return fmt::format("--method {} --max-rounds {} --reasoning {} --budget {}{}", method, max_rounds,
+                     reasoning, budget, planar ? " --planar" : "");
 }
 
 Status EpisodeArgs::FromJson(const Json& j, std::string_view where) {
@@ -79,6 +87,9 @@ int RunEpisodeCommand(const EpisodeArgs& args, const domains::TaskInstance& inst
   methods::TextTrace trace(stdout, args.progress_bar && isatty(fileno(stdout)) != 0);
   methods::MethodServices services{provider->get(), &runtime, &trace, {}};
   methods::EpisodeSpec spec{&instance, seed, provider_spec};
+  if (const std::string twin = TwinLine(instance.info(), args.planar); !twin.empty()) {
+    fmt::print("{}\n", twin);
+  }
   auto outcome = (*method)->RunEpisode(spec, services);
   if (!outcome) return Fail(outcome.error().ToString());
   if (!args.no_record) {

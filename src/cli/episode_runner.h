@@ -30,7 +30,21 @@ struct EpisodeArgs {
   domains::InstanceOptions ToInstanceOptions() const;
   Json ToJson() const;  // the method options, for the transcript's side file
   Status FromJson(const Json& j, std::string_view where);
+  // The options ToJson records, as command-line text: "--method instructflow --max-rounds 5
+  // --reasoning computed --budget 0" (and " --planar" when set).
+  std::string CommandLineText() const;
 };
+
+// The options a transcript's side file records: each ToJson key and its command-line flag.
+struct RecordedOption {
+  const char* key;
+  const char* flag;
+};
+inline constexpr RecordedOption kRecordedOptions[] = {{"method", "--method"},
+                                                      {"max_rounds", "--max-rounds"},
+                                                      {"reasoning", "--reasoning"},
+                                                      {"budget", "--budget"},
+                                                      {"planar", "--planar"}};
 
 // Runs one episode with `provider_spec` and prints the trace; returns the exit code
 // (0 success, 1 goal not reached, 2 error).

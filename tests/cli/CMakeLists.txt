@@ -19,6 +19,12 @@ ifl_add_test(NAME cli_bench_run_test
   SRCS cli_bench_run_test.cc
   DEPS ifl::eval)
 add_dependencies(cli_bench_run_test instructflow instructflow-worker)
-foreach(t cli_scene_check_test cli_solve_test cli_bench_report_test cli_bench_run_test)
+# `demo` options against the recorded ones, the drawing twin default of every command.
+ifl_add_test(NAME cli_options_test
+  SRCS cli_options_test.cc
+  DEPS ifl::eval)
+add_dependencies(cli_options_test instructflow instructflow-worker)
+foreach(t cli_scene_check_test cli_solve_test cli_bench_report_test cli_bench_run_test
+          cli_options_test)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endforeach()

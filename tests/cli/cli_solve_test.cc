@@ -101,9 +101,10 @@ TEST(CliSolveTest, DrawingStarIsFoundExecutedAndChecked) {
   EXPECT_THAT(r.out, HasSubstr("Goal (star): met: "));
 }
 
-// --embodied samples in the UR5e twin; on a reachable canvas it rejects what the planar twin
-// rejects, so the JSON is the same apart from timing, for 1 and 2 threads.
-TEST(CliSolveTest, DrawingEmbodiedTwinGivesTheSameJson) {
+// Drawing plans are sampled in the embodied (UR5e) twin unless --planar is given, and the
+// JSON says which; on a reachable canvas the embodied twin rejects what the planar twin
+// rejects, so the JSON is otherwise the same, for 1 and 2 threads.
+TEST(CliSolveTest, DrawingDefaultsToTheEmbodiedTwinAndPlanarGivesTheSameJson) {
   auto run = [](const std::string& extra) {
     const RunResult r = RunCli("solve --task star --seed 2 --budget 150 --quiet --json " + extra +
                                " --program " + Program("star_free.py"));
@@ -115,15 +116,24 @@ TEST(CliSolveTest, DrawingEmbodiedTwinGivesTheSameJson) {
     if (out.contains("ccsp")) out["ccsp"].erase("timing");
     return out;
   };
-  const Json planar = run("");
-  EXPECT_EQ(planar["task"], "star");
-  EXPECT_EQ(planar["domain"], "drawing");
-  EXPECT_EQ(planar["execution"]["goal_met"], true);
-  EXPECT_EQ(planar["execution"]["violations"], 0);
-  EXPECT_EQ(planar["execution"]["executed_actions"], 5);
-  EXPECT_EQ(planar["ccsp"]["budget"], 150);
-  EXPECT_EQ(run("--embodied"), planar);
-  EXPECT_EQ(run("--embodied --threads 2"), planar);
+  Json embodied = run("");
+  EXPECT_EQ(embodied["task"], "star");
+  EXPECT_EQ(embodied["domain"], "drawing");
+  EXPECT_EQ(embodied["twin"], "embodied");
+  EXPECT_EQ(embodied["execution"]["goal_met"], true);
+  EXPECT_EQ(embodied["execution"]["violations"], 0);
+  EXPECT_EQ(embodied["execution"]["executed_actions"], 5);
+  EXPECT_EQ(embodied["ccsp"]["budget"], 150);
+  Json planar = run("--planar");
+  EXPECT_EQ(planar["twin"], "planar");
+  EXPECT_EQ(run("--planar --threads 2"), planar);
+  planar.erase("twin");
+  embodied.erase("twin");
+  EXPECT_EQ(embodied, planar);
+  // The text output names the twin too.
+  const RunResult text = RunCli("solve --task star --seed 2 --budget 150 --quiet --program " +
+                                Program("star_free.py"));
+  EXPECT_THAT(text.out, HasSubstr("\nDrawing twin: embodied (UR5e holding the pen)\n"));
 }
 
 // A scene file whose two obstacles leave no room for the sliding star: no plan, and the

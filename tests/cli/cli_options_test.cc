@@ -1,0 +1,125 @@
+// End-to-end tests of options that must do what they say: `demo` refuses a method option
+// that a replay cannot honour and prints the options it uses, and every command checks drawing
+// plans in the same twin by default (the embodied one, named in --help; --planar opts out).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "cli_runner.h"
+#include "core/json.h"
+#include "eval/results_store.h"
+
+namespace ifl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+using ::testing::StartsWith;
+
+using testing_support::ExpectOneLineError;
+using testing_support::RunResult;
+
+fs::path Dir() { return testing_support::ScratchDir("cli_options"); }
+
+RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
+
+const std::string kDemo = "demo --task unstack --seed 0 --no-record ";
+
+TEST(CliDemoTest, RefusesOptionsTheTranscriptWasNotRecordedWith) {
+  // data/transcripts/unstack-seed0.jsonl.options.json: instructflow, 5 rounds, computed
+  // reasoning, the paper's budget, the embodied twin.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--method proc3s", "--method proc3s cannot be honoured: the transcript "},
+      {"--budget 3", "--budget 3 cannot be honoured"},
+      {"--max-rounds 2", "--max-rounds 2 cannot be honoured"},
+      {"--reasoning llm", "--reasoning llm cannot be honoured"},
+      {"--planar", "--planar cannot be honoured"},
+  };
+  for (const auto& [option, fragment] : cases) {
+    SCOPED_TRACE(option);
+    const RunResult r = RunCli(kDemo + option);
+    ExpectOneLineError(r, "demo: " + fragment);
+    EXPECT_THAT(r.err, HasSubstr("unstack-seed0.jsonl was recorded with "));
+  }
+  const RunResult method = RunCli(kDemo + "--method proc3s");
+  EXPECT_THAT(method.err, HasSubstr("was recorded with --method instructflow"));
+  EXPECT_THAT(RunCli(kDemo + "--budget 3").err, HasSubstr("was recorded with --budget 0"));
+  EXPECT_THAT(RunCli(kDemo + "--planar").err, HasSubstr("was recorded with no --planar"));
+}
+
+TEST(CliDemoTest, PrintsTheRecordedOptionsAndAcceptsTheSameOnes) {
+  // Options equal to the recorded ones (and --threads, which changes no result) are honoured.
+  const RunResult r = RunCli(kDemo + "--method instructflow --budget 0 --max-rounds 5 --threads 2");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, StartsWith("Replaying the recorded model transcript "));
+  EXPECT_THAT(r.out, HasSubstr("unstack-seed0.jsonl with its recorded options: --method "
+                               "instructflow --max-rounds 5 --reasoning computed --budget 0\n"));
+  EXPECT_THAT(r.out, HasSubstr("\n== instructflow on unstack (seed 0)"));
+  EXPECT_THAT(r.out, HasSubstr("== Result: SUCCESS"));
+  EXPECT_THAT(r.out, Not(HasSubstr("Drawing twin")));  // a blocks task has one twin
+}
+
+// CLI11 wraps nothing, but collapse whitespace so the check does not depend on the layout.
+std::string Collapsed(std::string text) {
+  return std::regex_replace(text, std::regex("\\s+"), " ");
+}
+
+TEST(CliDrawingTwinTest, EveryCommandNamesTheSameDefaultInItsHelp) {
+  for (const std::string command : {"run", "demo", "bench", "solve", "check"}) {
+    SCOPED_TRACE(command);
+    const RunResult r = RunCli(command + " --help");
+    EXPECT_EQ(r.code, 0) << r.err;
+    const std::string help = Collapsed(r.out);
+    EXPECT_THAT(help, HasSubstr("--planar drawing: check plans in the planar twin instead of the "
+                                "default, the embodied (UR5e holding the pen) twin of the "
+                                "paper's runs"));
+    EXPECT_THAT(help, Not(HasSubstr("--embodied")));
+  }
+}
+
+TEST(CliDrawingTwinTest, CheckUsesTheEmbodiedTwinUnlessPlanar) {
+  const std::string check = "check --task star --seed 1 --plan tests/data/plans/star_seed1.json";
+  const RunResult embodied = RunCli(check);
+  EXPECT_EQ(embodied.code, 0) << embodied.out << embodied.err;
+  EXPECT_THAT(embodied.out, StartsWith("Drawing twin: embodied (UR5e holding the pen)\n"));
+  const RunResult planar = RunCli(check + " --planar");
+  EXPECT_EQ(planar.code, 0) << planar.out << planar.err;
+  EXPECT_THAT(planar.out, StartsWith("Drawing twin: planar (--planar)\n"));
+  const RunResult blocks =
+      RunCli("check --task pyramid --seed 1 --plan tests/data/plans/pyramid_seed1.json");
+  EXPECT_THAT(blocks.out, Not(HasSubstr("Drawing twin")));
+}
+
+// `bench` replays the shipped star transcript (recorded in the embodied twin with the default
+// options): the stored record says the episode ran embodied, and --planar says planar.
+TEST(CliDrawingTwinTest, BenchRecordsTheEmbodiedTwinUnlessPlanar) {
+  fs::remove_all(Dir() / "stores");
+  fs::create_directories(Dir() / "stores");
+  auto embodied_of = [](const std::string& extra, const std::string& name) {
+    const std::string store = (Dir() / "stores" / name).string();
+    const RunResult r = RunCli(
+        "bench --tasks star --methods instructflow --seeds 1 --no-cache --no-progress "
+        "--llm replay:data/transcripts/star-seed1.jsonl --store " +
+        store + " " + extra);
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    auto s = eval::ResultsStore::Open(store, /*read_only=*/true);
+    EXPECT_TRUE(s) << s.error().ToString();
+    auto all = s ? s->All() : Result<std::vector<eval::StoredEpisode>>{};
+    EXPECT_TRUE(all && all->size() == 1u);
+    if (!all || all->size() != 1u) return Json();
+    auto record = ParseJson((*all)[0].record, name);
+    EXPECT_TRUE(record);
+    EXPECT_EQ((*record)["success"], true);
+    return record ? (*record)["bench"]["embodied"] : Json();
+  };
+  EXPECT_EQ(embodied_of("", "embodied.sqlite"), true);
+  EXPECT_EQ(embodied_of("--planar", "planar.sqlite"), false);
+}
+
+}  // namespace
+}  // namespace ifl
