@@ -57,7 +57,9 @@ std::string FlagText(const char* flag, const Json& value) {
 // The recorded options of the transcript, checked against those given on the command line.
 Status UseRecordedOptions(const Json& side, const std::string& where, const std::string& path,
                           const CLI::App& command, EpisodeArgs& episode) {
+  // An option the file does not name was recorded with its default.
   EpisodeArgs recorded = episode;
+  IFL_TRY(recorded.FromJson(EpisodeArgs{}.ToJson(), where));
   IFL_TRY(recorded.FromJson(side, where));
   const Json given = episode.ToJson();
   const Json used = recorded.ToJson();
