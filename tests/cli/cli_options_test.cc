@@ -114,7 +114,7 @@ TEST(CliDrawingTwinTest, BenchRecordsTheEmbodiedTwinUnlessPlanar) {
     if (!all || all->size() != 1u) return Json();
     auto record = ParseJson((*all)[0].record, name);
     EXPECT_TRUE(record);
-    EXPECT_EQ((*record)["success"], true);
+    EXPECT_EQ((*record)["result"]["status"], "success");
     return record ? (*record)["bench"]["embodied"] : Json();
   };
   EXPECT_EQ(embodied_of("", "embodied.sqlite"), true);
