@@ -24,6 +24,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -33,6 +34,7 @@
 #include "cli/bench_slurm.h"
 #include "cli/commands.h"
 #include "cli/twin_option.h"
+#include "core/check.h"
 #include "core/json.h"
 #include "core/rng.h"
 #include "domains/task_catalog.h"
@@ -41,8 +43,10 @@
 #include "eval/grid.h"
 #include "eval/results_store.h"
 #include "eval/runner.h"
+#include "llm/limited_provider.h"
 #include "llm/provider_factory.h"
 #include "methods/method_registry.h"
+#include "methods/task_file.h"
 #include "program/python_program.h"
 
 namespace ifl::cli {
@@ -179,26 +183,6 @@ class RuntimePool {
   std::vector<std::unique_ptr<program::ProgramRuntime>> free_;
 };
 
-// The episode's provider: every call holds a slot of the runner's LLM limit, shared by all
-// episodes (--llm-concurrency; cache hits hold it for the lookup only).
-class LimitedProvider final : public llm::Provider {
- public:
-  LimitedProvider(std::shared_ptr<llm::Provider> inner, eval::ConcurrencyLimit* limit)
-      : inner_(std::move(inner)), limit_(limit) {}
-  Result<llm::ChatResponse> Chat(const std::vector<llm::Message>& messages,
-                                 const llm::ChatOptions& options) override {
-    if (limit_ == nullptr || limit_->limit() <= 0) return inner_->Chat(messages, options);
-    auto permit = limit_->Acquire();
-    return inner_->Chat(messages, options);
-  }
-  std::string Model() const override { return inner_->Model(); }
-  std::string Describe() const override { return inner_->Describe(); }
-
- private:
-  std::shared_ptr<llm::Provider> inner_;
-  eval::ConcurrencyLimit* limit_;
-};
-
 // The object ids of an instance's scene ("object_0", ...): the pool wrong ids are drawn from.
 std::vector<std::string> SceneIds(const domains::TaskInstance& instance) {
   std::vector<std::string> ids;
@@ -269,7 +253,16 @@ int RunBench() {
 
   auto run = [&](const eval::EpisodeKey& key, const eval::EpisodeEnv& env) -> Result<Json> {
     const auto seed = static_cast<std::uint64_t>(key.seed);
-    IFL_ASSIGN_OR_RETURN(auto truth, domains::MakeInstance(key.task, seed, instance_options));
+    std::unique_ptr<domains::TaskInstance> truth;
+    if (auto file = BenchTaskFiles().find(key.task); file != BenchTaskFiles().end()) {
+      // An own task: judged by its predicates, else by the planning model as judge.
+      IFL_ASSIGN_OR_RETURN(auto judge, llm::MakeProvider(llm_spec, provider_options));
+      IFL_ASSIGN_OR_RETURN(truth,
+                           methods::MakeTaskFileInstance(file->second, seed, instance_options,
+                                                         std::move(judge), llm_spec));
+    } else {
+      IFL_ASSIGN_OR_RETURN(truth, domains::MakeInstance(key.task, seed, instance_options));
+    }
     std::unique_ptr<domains::TaskInstance> noisy;
     if (key.noise.pose_sigma > 0.0) {
       Rng rng = Rng::Derive({seed, kPoseNoiseStream});
@@ -278,7 +271,10 @@ int RunBench() {
     const domains::TaskInstance& instance = noisy ? *noisy : *truth;
     IFL_ASSIGN_OR_RETURN(auto method, methods::MakeMethod(key.method, method_options));
     IFL_ASSIGN_OR_RETURN(auto base, llm::MakeProvider(llm_spec, provider_options));
-    LimitedProvider provider(std::move(base), env.llm_limit);
+    // Every call holds a slot of the runner's LLM limit, shared by all episodes
+    // (--llm-concurrency; cache hits hold it for the lookup only).
+    IFL_CHECK(env.llm_limit != nullptr, "the runner passes every episode its LLM limit");
+    llm::LimitedProvider provider(std::move(base), *env.llm_limit);
     auto runtime = runtimes.Acquire();
 
     methods::MethodServices services;
@@ -358,7 +354,7 @@ Command BenchCommand() {
         bench
             ->add_option("--tasks", args.tasks,
                          "all, a suite (paper, hard, blocks, drawing, ycb) or a "
-                         "comma list of tasks")
+                         "comma list of tasks and task files (examples/tasks/*.toml)")
             ->capture_default_str();
         bench->add_option("--methods", args.methods,
                           "comma list of methods (e.g. instructflow,proc3s)");

@@ -28,6 +28,12 @@ foreach(t cli_scene_check_test cli_solve_test cli_bench_report_test cli_bench_ru
           cli_options_test)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endforeach()
+# Own goals and task files end to end (docs/own-tasks.md).
+ifl_add_test(NAME cli_goals_test
+  SRCS cli_goals_test.cc
+  DEPS ifl::core)
+add_dependencies(cli_goals_test instructflow instructflow-worker)
+target_include_directories(cli_goals_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 # `bench submit --slurm` / `bench status` against a private Slurm cluster the test starts
 # (skipped where slurm-wlm and munge are not installed).
 ifl_add_test(NAME cli_bench_slurm_test

@@ -27,3 +27,9 @@ add_test(NAME docs.listings_and_references
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/methods/docs_listings.sh
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.listings_and_references PROPERTIES LABELS unit)
+
+# Own goals, task files and the goal judge (docs/own-tasks.md).
+ifl_add_test(NAME methods_goal_test
+  SRCS goal_test.cc ${PROJECT_SOURCE_DIR}/tests/support/scripted_provider.cc
+  DEPS ifl::methods)
+target_include_directories(methods_goal_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
