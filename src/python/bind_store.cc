@@ -73,6 +73,8 @@ std::string StoreInsert(const std::string& path, py::handle record_value) {
       return "identical";
     case eval::InsertOutcome::kConflict:
       return "conflict";
+    case eval::InsertOutcome::kReplaced:
+      return "replaced";
   }
   return "conflict";
 }
