@@ -41,8 +41,12 @@ struct CcspResult {
   std::vector<ViolationMode> modes;  // ranked; also on success (the failures before k)
   CcspStatistics statistics;
   CcspTiming timing;
+  // Why the round stopped before its budget without a feasible plan (a run of timeouts, the
+  // round's wall-clock budget), as a model-readable paragraph; empty when it did not.
+  std::string stopped;
 
-  // The model-facing feedback: empty on success, else FeedbackText(modes, options).
+  // The model-facing feedback: empty on success, else `stopped` (when set) followed by
+  // FeedbackText(modes, options).
   std::string Feedback(const FeedbackOptions& options = {}) const;
 };
 
