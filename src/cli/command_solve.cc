@@ -19,10 +19,13 @@
 
 #include "ccsp/task_problem.h"
 #include "cli/commands.h"
-#include "cli/twin_option.h"
 #include "cli/scene_source.h"
+#include "cli/twin_option.h"
+#include "core/bounded_read.h"
 #include "core/json.h"
+#include "core/terminal_text.h"
 #include "domains/task_catalog.h"
+#include "program/code_extraction.h"
 
 namespace ifl::cli {
 
@@ -99,12 +102,12 @@ int Run() {
   SceneSource own = args.own;
   own.seed = args.seed;
   own.scene_file = args.scene_file;
-  if (!own.scene_file.empty() && (!own.goal.empty() || !own.predicates.empty())) {
+  if (!own.scene_file.empty()) {
     if (auto ok = own.ValidateLoadedScene(**instance); !ok) return Fail(ok.error().ToString());
   }
   instance = own.ApplyGoal(std::move(*instance));
   if (!instance) return Fail(instance.error().ToString());
-  auto text = ReadFile(args.program);
+  auto text = ReadBoundedFile(args.program, program::kMaxProgramBytes, "program");
   if (!text) return Fail(text.error().ToString());
   auto problem = ccsp::TaskProblem::Create(
       std::unique_ptr<const domains::TaskInstance>(std::move(*instance)), *text);
@@ -117,6 +120,7 @@ int Run() {
   }
   ccsp::TaskProblem& p = **problem;
   const domains::TaskInfo& info = p.info();
+  if (!p.note().empty()) fmt::print(stderr, "instructflow: note: {}: {}\n", args.program, p.note());
 
   ccsp::CcspOptions options;
   options.budget = args.budget > 0 ? args.budget : p.DefaultBudget();
@@ -160,6 +164,7 @@ int Run() {
     if (info.domain == "drawing") j["twin"] = args.planar ? "planar" : "embodied";
     j["seed"] = args.seed;
     j["ccsp"] = ccsp::ToJson(r);
+    if (!p.note().empty()) j["note"] = p.note();
     j["feedback"] = r.Feedback(feedback);
     if (exec) {
       j["execution"] = {{"violations", ccsp::ViolationCount(*exec)},
@@ -186,14 +191,14 @@ int Run() {
       }
       fmt::print("Plan:\n");
       for (std::size_t i = 0; i < r.plan.size(); ++i) {
-        fmt::print("  {}. {}\n", i, r.plan[i].ToString());
+        fmt::print("  {}. {}\n", i, EscapeControl(r.plan[i].ToString()));
       }
     } else {
       fmt::print("CCSP: no feasible plan in {} samples\nFeedback:\n{}\n", r.samples_used,
-                 r.Feedback(feedback));
+                 EscapeControl(r.Feedback(feedback)));
       fmt::print("Modes:\n");
       for (std::size_t i = 0; i < r.modes.size(); ++i) {
-        fmt::print("  {:>3}. {} x {}\n", i + 1, r.modes[i].count, r.modes[i].Text());
+        fmt::print("  {:>3}. {} x {}\n", i + 1, r.modes[i].count, EscapeControl(r.modes[i].Text()));
       }
     }
     fmt::print(
@@ -202,7 +207,8 @@ int Run() {
     if (exec) {
       for (std::size_t i = 0; i < exec->step_violations.size(); ++i) {
         for (const Violation& v : exec->step_violations[i]) {
-          fmt::print("Execution step {}, Action {}, Violation: {}\n", i, r.plan[i].name, v.message);
+          fmt::print("Execution step {}, Action {}, Violation: {}\n", i,
+                     EscapeControl(r.plan[i].name), v.message);
         }
       }
       fmt::print("Goal ({}): {}: {}\n", info.name, exec->goal.met ? "met" : "not met",

@@ -28,6 +28,10 @@ Vec3 Overlap(const ObjectBox& a, const ObjectBox& b) {
 }  // namespace
 
 Status ValidateTabletopScene(const sim::Scene& scene, std::string_view where) {
+  if (scene.objects.empty()) {
+    return MakeError(ErrorCode::kInvalidArgument, "the scene has no objects",
+                     fmt::format("{}.objects", where));
+  }
   if (int(scene.objects.size()) > kMaxSceneObjects) {
     return MakeError(
         ErrorCode::kInvalidArgument,
