@@ -34,11 +34,22 @@ constexpr double kYcbFriction = 0.5;         // protocol §3.2, lateral
 constexpr double kGravity = 9.8;
 constexpr int kStackSize = 200000;  // mjtNums (1.6 MB) instead of the 11 MB default
 
-// Gripper (protocol §2.4), in the gripper-base frame (tool0 * T(0,0,0.015) * Rz(-pi/2)).
+// Gripper (protocol §2.4; docs/twin.md "Robot and gripper geometry"). The gripper base is
+// tool0 * T(0,0,0.015) * Rz(-pi/2) and the tool tip lies 0.16 m beyond it along its z, so in
+// the tip frame the base axes are x_base = -y_tip, y_base = x_tip, z_base = z_tip.
 constexpr double kGripperBaseOffset = 0.015;
 constexpr double kGripperTipOffset = 0.16;  // gripper base -> tool tip
-constexpr double kPadOpen = 0.085;          // stroke, inner faces at +-0.0425 along x
-constexpr Vec3Array kPadHalf = {0.0025, 0.010, 0.0175};
+// Finger pads as PRoC3S's PyBullet model of the Robotiq 2F-85 collides with them (the oracle's
+// README, class 1): in the tip frame they sit on either side along x (the closing axis; world y
+// in the top-down blocks orientation), |x| 0.041-0.052, |y| <= 0.013, from 0.011 to 0.052 above
+// the tip (-z). Half extents and centre in the tip frame:
+constexpr double kPadInner = 0.041;  // inner face, from the tip axis (open gripper)
+constexpr double kPadOuter = 0.052;
+constexpr double kPadHalfWidth = 0.013;  // across the closing axis
+constexpr double kPadLow = 0.011;        // pad bottom above the tip
+constexpr double kPadHigh = 0.052;       // pad top above the tip
+// Palm bar (rect_prism_link, blocks gripper only): 0.02 x 0.03 x 0.03 m at 0.09 along the
+// gripper base z, i.e. 0.055-0.085 above the tip; half extents in the gripper-base frame.
 constexpr Vec3Array kPalmHalf = {0.010, 0.015, 0.015};
 constexpr double kPalmZ = 0.09;
 // Wrist links (mesh AABBs of protocol §2.3 as boxes), in the link frames of ur5e.h.
@@ -265,10 +276,13 @@ std::string GenerateMjcf(const Scene& scene, const MeshPieces& meshes) {
   box("robot/wrist3", kWrist3Half, V(kWrist3Centre));
   x += "    </body>\n";
   x += "    <body name=\"robot/gripper\" mocap=\"true\">\n";
-  const double pad_x = kPadOpen / 2 + kPadHalf[0];
-  const double pad_z = kGripperTipOffset - kPadHalf[2];
-  box("robot/left_pad", kPadHalf, Vec3(pad_x, 0, pad_z));
-  box("robot/right_pad", kPadHalf, Vec3(-pad_x, 0, pad_z));
+  // The pads in the gripper-base frame: tip x (closing) is base y, "above the tip" is -z.
+  const Vec3Array pad_half = {kPadHalfWidth, (kPadOuter - kPadInner) / 2,
+                              (kPadHigh - kPadLow) / 2};
+  const double pad_y = (kPadInner + kPadOuter) / 2;
+  const double pad_z = kGripperTipOffset - (kPadLow + kPadHigh) / 2;
+  box("robot/left_pad", pad_half, Vec3(0, pad_y, pad_z));
+  box("robot/right_pad", pad_half, Vec3(0, -pad_y, pad_z));
   box("robot/palm_bar", kPalmHalf, Vec3(0, 0, kPalmZ));
   x += "    </body>\n";
   x += "  </worldbody>\n";
@@ -692,6 +706,9 @@ bool Twin::ReleaseAndJudge(int index, std::vector<Violation>& out) {
   const Pose after = ObjectPose(first);
   const double drift = PoseDistance(before, after, opt.drift_rot_scale);
   if (opt.stability_check && drift > opt.drift_threshold) {
+    // As in PRoC3S (protocol §2.8), the unstable placement is the step's whole verdict: the
+    // collisions found on the way down are dropped (the release is what failed).
+    out.clear();
     out.push_back(MakeViolation(ViolationKind::kUnstablePlacement, "Unstable placement", index,
                                 {model_->scene_.objects[first].name},
                                 {{"drift", drift}, {"threshold", opt.drift_threshold}}));
@@ -717,16 +734,17 @@ GraspAnalysis Twin::AnalyzeGrasp(const std::string& object, const Pose& grasp) {
 }
 
 GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
-  // Rays across the pad faces, in the tip frame: x = pad width, y = closing axis (pads at
-  // y = +-stroke/2), z = approach (the pads reach from the tip back to z = -0.035).
+  // Rays across the pad faces. The pads close along the tip's x axis (at +-stroke/2), their
+  // faces are 16 mm wide along the tip's y and reach from kPadLow to kPadHigh above the tip
+  // (-z). Below, `ax` is the pad-width axis and `ay` the closing axis.
   constexpr int kRowsX = 5, kRowsZ = 7;
-  constexpr double kPadHalfWidth = 0.008, kPadLength = 0.035, kFar = 0.3, kTouch = 0.001;
+  constexpr double kFaceHalfWidth = 0.008, kFar = 0.3, kTouch = 0.001;
   const double half = kGripperStroke / 2;
   const mjModel* m = m_;
   mjData* d = data_;
   mj_kinematics(m, d);
   const Mat3 r = tip.Rotation();
-  const Vec3 ax = r.col(0), ay = r.col(1), az = r.col(2);
+  const Vec3 ax = r.col(1), ay = r.col(0), az = r.col(2);
   const int n = static_cast<int>(model_->layout_.size());
   struct Span {
     double lo = 1e9, hi = -1e9;
@@ -740,8 +758,8 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
   GraspAnalysis a;
   for (int ix = 0; ix < kRowsX; ++ix) {
     for (int iz = 0; iz < kRowsZ; ++iz) {
-      const double x = -kPadHalfWidth + 2 * kPadHalfWidth * ix / (kRowsX - 1);
-      const double z = -kPadLength * (iz + 0.5) / kRowsZ;
+      const double x = -kFaceHalfWidth + 2 * kFaceHalfWidth * ix / (kRowsX - 1);
+      const double z = -(kPadLow + (kPadHigh - kPadLow) * (iz + 0.5) / kRowsZ);
       const Vec3 o = tip.position + x * ax + z * az;
       for (int j = 0; j < n; ++j) {
         bool attached = false;
@@ -798,7 +816,7 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
     a.outcome = GraspAnalysis::Outcome::kOtherObject;
     return a;
   }
-  // The pads close until they touch: the +y pad at the largest hi, the -y pad at the smallest
+  // The pads close until they touch: the +x pad at the largest hi, the -x pad at the smallest
   // lo; contact points within 1 mm of the pad plane (soft pads).
   std::vector<Vec3> left, right;
   for (const Row& row : rows) {
@@ -817,7 +835,8 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
     return std::max(model_->options_.min_torsion_radius, sum / static_cast<double>(pts.size()));
   };
   const auto& opt = model_->options_;
-  const Vec3 grip = tip * Vec3(0.5 * (centroid(left) + centroid(right)));
+  const Vec3 g = 0.5 * (centroid(left) + centroid(right));  // (width, closing, z)
+  const Vec3 grip = tip.position + g.x() * ax + g.y() * ay + g.z() * az;
   const int body = model_->layout_[object].body;
   const Vec3 com(d->xipos[3 * body], d->xipos[3 * body + 1], d->xipos[3 * body + 2]);
   const double mass = model_->layout_[object].mass;
