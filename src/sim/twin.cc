@@ -58,13 +58,17 @@ constexpr Vec3Array kWrist2Centre = {0.0, 0.0, 0.100};  // around the wrist_3 jo
 constexpr Vec3Array kWrist3Half = {0.0375, 0.023, 0.041};
 constexpr Vec3Array kWrist3Centre = {0.0, 0.0823 - 0.023, 0.0};  // up to the tool0 flange
 
-// Bowl (protocol §2.5): a shallow dish from convex boxes, in the frame of the reported pose
-// (the dish's horizontal centre, 2 cm above the mesh bottom).
-constexpr double kBowlBottomZ = -0.020;
-constexpr double kBowlRimZ = 0.015;
-constexpr double kBowlBaseHalf = 0.035;   // flat floor, half width
-constexpr double kBowlRimRadius = 0.055;  // inner wall radius at the rim
-constexpr double kBowlWallHalfThick = 0.0015;
+// Bowl (protocol §2.5, the oracle's README class 5): the shape of PRoC3S's collision mesh
+// (cup.obj scaled 1.25 x 1.25 x 0.25) from convex boxes, in the frame of the reported pose
+// (the inertial frame, 2 cm above the mesh bottom). The mesh AABB there is x [-0.058, 0.057],
+// y [-0.050, 0.068], z [-0.020, 0.015]: the dish is off-centre by +8.8 mm in y.
+constexpr double kBowlCentreY = 0.0088;   // dish axis, from the reported position
+constexpr double kBowlBottomZ = -0.020;   // mesh bottom (world z 0.010)
+constexpr double kBowlFloorTopZ = -0.012; // the floor a block rests on (world z 0.018)
+constexpr double kBowlRimZ = 0.016;       // rim top (world z 0.046)
+constexpr double kBowlFloorRadius = 0.030;  // flat floor, to the flats of the octagon
+constexpr double kBowlRimOuter = 0.0585;  // outer rim radius (AABB half widths 0.0575, 0.059)
+constexpr double kBowlWallThick = 0.005;  // along the wall normal
 constexpr int kBowlWalls = 8;
 
 // Pick/place orientation: roll 0, pitch pi, yaw pi/2 (top-down).
@@ -137,31 +141,43 @@ void AppendBowlGeoms(std::string& x, const std::string& name, const Rgba& rgba) 
   const std::string common =
       fmt::format("contype=\"1\" conaffinity=\"1\" friction=\"{} 0.005 0.0001\" rgba=\"{}\"",
                   Num(kBowlFriction), RgbaStr(rgba));
-  const double floor_half_z = 0.0025;
-  x += fmt::format(
-      "      <geom name=\"{}/floor\" type=\"box\" size=\"{} {} {}\" pos=\"0 0 {}\" {}/>\n", name,
-      Num(kBowlBaseHalf), Num(kBowlBaseHalf), Num(floor_half_z), Num(kBowlBottomZ + floor_half_z),
-      common);
-  // Walls: from the floor edge (radius kBowlBaseHalf at the floor top) out to the rim.
-  const double z0 = kBowlBottomZ + 2 * floor_half_z, z1 = kBowlRimZ;
-  const double r0 = kBowlBaseHalf, r1 = kBowlRimRadius;
+  // Floor: an octagonal slab (two squares, one turned 45°) from the mesh bottom to the floor
+  // top, reaching the walls' inner edge.
+  const double floor_half_z = 0.5 * (kBowlFloorTopZ - kBowlBottomZ);
+  const double floor_z = kBowlBottomZ + floor_half_z;
+  for (int k = 0; k < 2; ++k) {
+    const Quat q(Eigen::AngleAxisd(k * kPi / 4, Vec3::UnitZ()));
+    x += fmt::format(
+        "      <geom name=\"{}/floor{}\" type=\"box\" size=\"{} {} {}\" pos=\"0 {} {}\" "
+        "quat=\"{}\" {}/>\n",
+        name, k, Num(kBowlFloorRadius), Num(kBowlFloorRadius), Num(floor_half_z),
+        Num(kBowlCentreY), Num(floor_z), QuatStr(q), common);
+  }
+  // Walls: slabs whose inner face runs from the floor edge up and out to the rim; their outer
+  // top edge lies at kBowlRimOuter. Flats face ±x and ±y.
+  const double z0 = kBowlFloorTopZ, z1 = kBowlRimZ;
+  const double tilt0 = std::atan2(kBowlRimOuter - kBowlFloorRadius, z1 - z0);  // first guess
+  const double r1 = kBowlRimOuter - kBowlWallThick * std::cos(tilt0);  // inner rim radius
+  const double r0 = kBowlFloorRadius;
   const double tilt = std::atan2(r1 - r0, z1 - z0);  // from vertical, outwards
   const double half_len = 0.5 * std::hypot(r1 - r0, z1 - z0);
   const double mid_r = 0.5 * (r0 + r1);
-  // Octagon side at the outer radius, a little longer so neighbouring walls overlap.
-  const double half_tangent = 1.08 * r1 * std::tan(kPi / kBowlWalls);
+  const double half_thick = 0.5 * kBowlWallThick;
+  // Octagon side at the outer rim, a little longer so neighbouring walls overlap.
+  const double half_tangent = 1.08 * kBowlRimOuter * std::tan(kPi / kBowlWalls);
   for (int i = 0; i < kBowlWalls; ++i) {
     const double theta = 2 * kPi * i / kBowlWalls;
     const Quat q = Quat(Eigen::AngleAxisd(theta, Vec3::UnitZ())) *
                    Quat(Eigen::AngleAxisd(tilt, Vec3::UnitY()));
     // Wall centre on the slope, shifted outwards by half the thickness along the wall normal.
     const Vec3 normal = q * Vec3::UnitX();
-    const Vec3 centre = Vec3(mid_r * std::cos(theta), mid_r * std::sin(theta), 0.5 * (z0 + z1)) +
-                        kBowlWallHalfThick * normal;
+    const Vec3 centre = Vec3(mid_r * std::cos(theta), kBowlCentreY + mid_r * std::sin(theta),
+                             0.5 * (z0 + z1)) +
+                        half_thick * normal;
     x += fmt::format(
         "      <geom name=\"{}/wall{}\" type=\"box\" size=\"{} {} {}\" pos=\"{}\" quat=\"{}\" "
         "{}/>\n",
-        name, i, Num(kBowlWallHalfThick), Num(half_tangent), Num(half_len), Vec(centre), QuatStr(q),
+        name, i, Num(half_thick), Num(half_tangent), Num(half_len), Vec(centre), QuatStr(q),
         common);
   }
 }

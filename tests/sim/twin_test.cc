@@ -229,8 +229,9 @@ TEST(TwinTest, GripperDescendingOntoABowlRimCollides) {
   scene.objects = {Bowl("object_0", 0.0, -0.5), Block("object_1", 0.2, -0.7, 0.02)};
   auto model = Build(scene);
   Twin twin(model);
-  // One pad comes down on the bowl wall at x ≈ 0.045.
-  const auto v = twin.Step(Act("pick", 0.09, -0.5, 0.02), 0);
+  // The pads sit along world y (tip y + 0.041 ... 0.052, 0.011 ... 0.052 above the tip): the +y
+  // pad comes down on the bowl's -y wall (the dish axis is at y = -0.5 + 0.0088).
+  const auto v = twin.Step(Act("pick", 0.0, -0.595, 0.02), 0);
   EXPECT_THAT(Messages(v),
               Contains("[Twin] Collision detected between object_0 object gripper finger"));
   // Lowering a block into the bowl's middle is fine.
@@ -242,7 +243,7 @@ TEST(TwinTest, GripperDescendingOntoABowlRimCollides) {
   ASSERT_NE(b, nullptr);
   EXPECT_NEAR(b->pose.position.x(), 0.0, 0.01);
   EXPECT_NEAR(b->pose.position.y(), -0.5, 0.01);
-  EXPECT_NEAR(b->pose.position.z(), 0.035, 0.01);  // on the bowl floor (top at z ≈ 0.015)
+  EXPECT_NEAR(b->pose.position.z(), 0.038, 0.002);  // on the bowl floor (top at z = 0.018)
 }
 
 TEST(TwinTest, HeldObjectCollisionsAreNamed) {

@@ -123,8 +123,8 @@ TEST(YcbGoalTest, HandWrittenPackingPlanPassesInTheTwinAndMeetsTheGoal) {
   auto scene = task->SceneForSeed(1);
   ASSERT_TRUE(scene);
   // Banana: across its middle segment (closing along its x); strawberries by the centre.
-  const Pose banana_grasp = MakeGrasp(-0.0151, -0.01145, -kPi / 2);
-  const Pose berry_grasp = MakeGrasp(0.0006, 0.0, 0.0);
+  const Pose banana_grasp = MakeGrasp(-0.0151, -0.01145, 0.0);
+  const Pose berry_grasp = MakeGrasp(0.0006, 0.0, kPi / 2);
   // The banana first (in this scene it lies near the centre), then the strawberries beside
   // its middle, clear of the banana's pads.
   const Plan plan = {

@@ -74,12 +74,12 @@ TEST(YcbTwinTest, CentredGraspHoldsAndPlaceIsFeasible) {
 
 TEST(YcbTwinTest, PadLandingOnANeighbourIsACollision) {
   sim::Scene s = One(ObjectKind::kApple);
-  // Grasp yaw 0 closes along world y: the +y pad (inner face at y + 0.0425) lands on the
-  // strawberry.
+  // Grasp yaw pi/2 closes along world y (the pads sit along the tip's x axis): the +y pad
+  // (inner face at y + 0.041) lands on the strawberry.
   s.objects.push_back(MakeYcbObject(1, {ObjectKind::kStrawberry, "red"}, 0.0, -0.5 + 0.062, 0));
   auto model = Build(s);
   sim::Twin twin(model);
-  const auto v = twin.Step(Pick("object_0", MakeGrasp(0, 0, 0)), 0);
+  const auto v = twin.Step(Pick("object_0", MakeGrasp(0, 0, kPi / 2)), 0);
   ASSERT_EQ(v.size(), 1u) << Messages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kCollision);
   EXPECT_EQ(v[0].message, "[Twin] Collision detected between object_1 object gripper finger");
@@ -89,7 +89,7 @@ TEST(YcbTwinTest, PadLandingOnANeighbourIsACollision) {
 TEST(YcbTwinTest, NothingBetweenThePadsIsAnInfeasibleGrasp) {
   auto model = Build(One(ObjectKind::kApple));
   sim::Twin twin(model);
-  const auto v = twin.Step(Pick("object_0", MakeGrasp(0.06, 0, 0)), 0);
+  const auto v = twin.Step(Pick("object_0", MakeGrasp(0.06, 0, kPi / 2)), 0);
   ASSERT_EQ(v.size(), 1u) << Messages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kInfeasibleGrasp);
   EXPECT_EQ(v[0].message, "Infeasible grasp");
@@ -100,13 +100,13 @@ TEST(YcbTwinTest, NothingBetweenThePadsIsAnInfeasibleGrasp) {
 TEST(YcbTwinTest, WiderThanTheStrokeIsAnInfeasibleGraspNotACollision) {
   auto model = Build(One(ObjectKind::kPottedMeatCan));
   sim::Twin twin(model);
-  // Closing across the can's 0.060 side holds it ...
-  auto v = twin.Step(Pick("object_0", MakeGrasp(0, 0, 0)), 0);
+  // Closing across the can's 0.060 side (along world y, grasp yaw pi/2) holds it ...
+  auto v = twin.Step(Pick("object_0", MakeGrasp(0, 0, kPi / 2)), 0);
   EXPECT_TRUE(v.empty()) << Messages(v);
   EXPECT_EQ(twin.State().held, "object_0");
   twin.Reset();
   // ... across its 0.102 side the pads land on it.
-  v = twin.Step(Pick("object_0", MakeGrasp(0, 0, kPi / 2)), 0);
+  v = twin.Step(Pick("object_0", MakeGrasp(0, 0, 0)), 0);
   ASSERT_EQ(v.size(), 1u) << Messages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kInfeasibleGrasp);
   EXPECT_EQ(v[0].entities[1], "wider than the stroke");
@@ -115,16 +115,18 @@ TEST(YcbTwinTest, WiderThanTheStrokeIsAnInfeasibleGraspNotACollision) {
 }
 
 TEST(YcbTwinTest, AnotherObjectBetweenThePadsIsAnInfeasibleGrasp) {
-  // Pads close along world x (grasp yaw pi/2); the tip is at x = 0. The strawberry spans
-  // x in [-0.004, 0.0417], the banana's middle segment x in [-0.041, -0.005]: both fit
-  // between the open pads without touching them.
+  // Pads close along world x (grasp yaw 0), inner faces at x = +-0.041 around the tip at x = 0;
+  // the pad rows span y +-0.008, the pads y +-0.013. The banana's middle segment spans x in
+  // [-0.039, -0.003]; the strawberry sits 2.5 cm off in +y, so within the pads' band it spans
+  // x up to 0.0399 and its widest section (x from -0.0024) lies beside the banana, not on it.
   sim::Scene s;
-  s.objects.push_back(MakeYcbObject(0, {ObjectKind::kStrawberry, "red"}, 0.01825, -0.5, 0));
   s.objects.push_back(
-      MakeYcbObject(1, {ObjectKind::kBanana, "yellow"}, -0.0079, -0.5 + 0.01145, 0));
+      MakeYcbObject(0, {ObjectKind::kBanana, "yellow"}, -0.0059, -0.5 + 0.01145, 0));
+  s.objects.push_back(
+      MakeYcbObject(1, {ObjectKind::kStrawberry, "red"}, 0.0205 - 0.0006, -0.475 - 0.00035, 0));
   auto model = Build(s);
   sim::Twin twin(model);
-  const auto v = twin.Step(Pick("object_0", MakeGrasp(-0.01825 - 0.0006, 0, kPi / 2)), 0);
+  const auto v = twin.Step(Pick("object_0", MakeGrasp(0.0059, -0.01145, 0)), 0);
   ASSERT_EQ(v.size(), 1u) << Messages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kInfeasibleGrasp);
   EXPECT_THAT(v[0].entities,
@@ -135,14 +137,14 @@ TEST(YcbTwinTest, DrillHeldFarFromItsCentroidIsAnUnstableGrasp) {
   auto model = Build(One(ObjectKind::kPowerDrill));
   sim::Twin twin(model);
   // Across the barrel (0.055 wide) 2 cm from the centroid: holds.
-  auto a = twin.AnalyzeGrasp("object_0", MakeGrasp(-0.02, 0.0524, 0));
+  auto a = twin.AnalyzeGrasp("object_0", MakeGrasp(-0.02, 0.0524, kPi / 2));
   EXPECT_EQ(a.outcome, sim::GraspAnalysis::Outcome::kHolds);
   EXPECT_NEAR(a.width, 0.055, 1e-3);
-  auto v = twin.Step(Pick("object_0", MakeGrasp(-0.02, 0.0524, 0)), 0);
+  auto v = twin.Step(Pick("object_0", MakeGrasp(-0.02, 0.0524, kPi / 2)), 0);
   EXPECT_TRUE(v.empty()) << Messages(v);
   twin.Reset();
   // At the barrel's end, 9 cm out: the 0.895 kg drill would turn in the pads.
-  v = twin.Step(Pick("object_0", MakeGrasp(-0.09, 0.0524, 0)), 0);
+  v = twin.Step(Pick("object_0", MakeGrasp(-0.09, 0.0524, kPi / 2)), 0);
   ASSERT_EQ(v.size(), 1u) << Messages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kUnstableGrasp);
   EXPECT_EQ(v[0].message, "Unstable grasp");
@@ -153,7 +155,7 @@ TEST(YcbTwinTest, DrillHeldFarFromItsCentroidIsAnUnstableGrasp) {
   auto banana = Build(One(ObjectKind::kBanana));
   sim::Twin t2(banana);
   // Across the -y end segment, 5.4 cm from the centroid's line.
-  a = t2.AnalyzeGrasp("object_0", MakeGrasp(0.0265, -0.064, -(kPi / 2 - 1.0736)));
+  a = t2.AnalyzeGrasp("object_0", MakeGrasp(0.0265, -0.064, 1.0736));
   EXPECT_EQ(a.outcome, sim::GraspAnalysis::Outcome::kHolds) << a.load;
 }
 
