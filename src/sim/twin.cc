@@ -62,13 +62,13 @@ constexpr Vec3Array kWrist3Centre = {0.0, 0.0823 - 0.023, 0.0};  // up to the to
 // (cup.obj scaled 1.25 x 1.25 x 0.25) from convex boxes, in the frame of the reported pose
 // (the inertial frame, 2 cm above the mesh bottom). The mesh AABB there is x [-0.058, 0.057],
 // y [-0.050, 0.068], z [-0.020, 0.015]: the dish is off-centre by +8.8 mm in y.
-constexpr double kBowlCentreY = 0.0088;   // dish axis, from the reported position
-constexpr double kBowlBottomZ = -0.020;   // mesh bottom (world z 0.010)
-constexpr double kBowlFloorTopZ = -0.012; // the floor a block rests on (world z 0.018)
-constexpr double kBowlRimZ = 0.016;       // rim top (world z 0.046)
+constexpr double kBowlCentreY = 0.0088;     // dish axis, from the reported position
+constexpr double kBowlBottomZ = -0.020;     // mesh bottom (world z 0.010)
+constexpr double kBowlFloorTopZ = -0.012;   // the floor a block rests on (world z 0.018)
+constexpr double kBowlRimZ = 0.016;         // rim top (world z 0.046)
 constexpr double kBowlFloorRadius = 0.030;  // flat floor, to the flats of the octagon
-constexpr double kBowlRimOuter = 0.0585;  // outer rim radius (AABB half widths 0.0575, 0.059)
-constexpr double kBowlWallThick = 0.005;  // along the wall normal
+constexpr double kBowlRimOuter = 0.0585;    // outer rim radius (AABB half widths 0.0575, 0.059)
+constexpr double kBowlWallThick = 0.005;    // along the wall normal
 constexpr int kBowlWalls = 8;
 
 // Pick/place orientation: roll 0, pitch pi, yaw pi/2 (top-down).
@@ -150,14 +150,14 @@ void AppendBowlGeoms(std::string& x, const std::string& name, const Rgba& rgba) 
     x += fmt::format(
         "      <geom name=\"{}/floor{}\" type=\"box\" size=\"{} {} {}\" pos=\"0 {} {}\" "
         "quat=\"{}\" {}/>\n",
-        name, k, Num(kBowlFloorRadius), Num(kBowlFloorRadius), Num(floor_half_z),
-        Num(kBowlCentreY), Num(floor_z), QuatStr(q), common);
+        name, k, Num(kBowlFloorRadius), Num(kBowlFloorRadius), Num(floor_half_z), Num(kBowlCentreY),
+        Num(floor_z), QuatStr(q), common);
   }
   // Walls: slabs whose inner face runs from the floor edge up and out to the rim; their outer
   // top edge lies at kBowlRimOuter. Flats face ±x and ±y.
   const double z0 = kBowlFloorTopZ, z1 = kBowlRimZ;
   const double tilt0 = std::atan2(kBowlRimOuter - kBowlFloorRadius, z1 - z0);  // first guess
-  const double r1 = kBowlRimOuter - kBowlWallThick * std::cos(tilt0);  // inner rim radius
+  const double r1 = kBowlRimOuter - kBowlWallThick * std::cos(tilt0);          // inner rim radius
   const double r0 = kBowlFloorRadius;
   const double tilt = std::atan2(r1 - r0, z1 - z0);  // from vertical, outwards
   const double half_len = 0.5 * std::hypot(r1 - r0, z1 - z0);
@@ -171,9 +171,9 @@ void AppendBowlGeoms(std::string& x, const std::string& name, const Rgba& rgba) 
                    Quat(Eigen::AngleAxisd(tilt, Vec3::UnitY()));
     // Wall centre on the slope, shifted outwards by half the thickness along the wall normal.
     const Vec3 normal = q * Vec3::UnitX();
-    const Vec3 centre = Vec3(mid_r * std::cos(theta), kBowlCentreY + mid_r * std::sin(theta),
-                             0.5 * (z0 + z1)) +
-                        half_thick * normal;
+    const Vec3 centre =
+        Vec3(mid_r * std::cos(theta), kBowlCentreY + mid_r * std::sin(theta), 0.5 * (z0 + z1)) +
+        half_thick * normal;
     x += fmt::format(
         "      <geom name=\"{}/wall{}\" type=\"box\" size=\"{} {} {}\" pos=\"{}\" quat=\"{}\" "
         "{}/>\n",
@@ -293,8 +293,7 @@ std::string GenerateMjcf(const Scene& scene, const MeshPieces& meshes) {
   x += "    </body>\n";
   x += "    <body name=\"robot/gripper\" mocap=\"true\">\n";
   // The pads in the gripper-base frame: tip x (closing) is base y, "above the tip" is -z.
-  const Vec3Array pad_half = {kPadHalfWidth, (kPadOuter - kPadInner) / 2,
-                              (kPadHigh - kPadLow) / 2};
+  const Vec3Array pad_half = {kPadHalfWidth, (kPadOuter - kPadInner) / 2, (kPadHigh - kPadLow) / 2};
   const double pad_y = (kPadInner + kPadOuter) / 2;
   const double pad_z = kGripperTipOffset - (kPadLow + kPadHigh) / 2;
   box("robot/left_pad", pad_half, Vec3(0, pad_y, pad_z));

@@ -7,9 +7,8 @@
 // README's class and a reason; an unlisted disagreement fails, and so does a listed case that
 // now agrees (the file stays true). Agreement is printed over all cases and over the cases that
 // are not deliberate differences (classes 2, 3, 7), where the targets apply.
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <map>
 #include <set>
@@ -96,7 +95,8 @@ std::map<int, Known> LoadKnown() {
 
 bool Deliberate(int klass) { return klass == 2 || klass == 3 || klass == 7; }
 
-Verdict RunOurs(const Case& c, std::map<std::string, std::shared_ptr<const sim::TwinModel>>& cache) {
+Verdict RunOurs(const Case& c,
+                std::map<std::string, std::shared_ptr<const sim::TwinModel>>& cache) {
   const domains::Task* task = domains::FindTask(c.task);
   IFL_CHECK(task != nullptr, "unknown task {}", c.task);
   auto& model = cache[c.task + "/" + c.scene];
