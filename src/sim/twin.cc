@@ -27,10 +27,16 @@ using Vec3Array = std::array<double, 3>;
 // Physics.
 constexpr double kTimestep = 0.004;          // s (PRoC3S: 1/480); see docs/twin.md
 constexpr double kContactTimeConst = 0.008;  // s, solref[0] = 2 * dt, the stiffest MuJoCo allows
-constexpr double kBlockFriction = 0.5;       // PyBullet default lateral friction
-constexpr double kBowlFriction = 1.0;        // bowl.urdf
-constexpr double kTableFriction = 1.0;       // pybullet_data plane
-constexpr double kYcbFriction = 0.5;         // protocol §3.2, lateral
+// solimp (dmin, dmax, width): constraint impedance 0.99 at contact, 0.995 from 1 mm
+// penetration. With the 2.2 default-like (0.95, 0.99) the 5 % regularisation lets simultaneous
+// contacts act as separate springs: a block dropped 2.5 cm with its centre 1 mm inside the
+// edge of the block below got the landing impulse at the middle of the overlap and tipped off
+// (drift 0.23, PRoC3S 0.025). dmax 0.999 is too stiff (a 4-block tower jitters apart).
+constexpr std::array<double, 3> kContactImpedance = {0.99, 0.995, 0.001};
+constexpr double kBlockFriction = 0.5;  // PyBullet default lateral friction
+constexpr double kBowlFriction = 1.0;   // bowl.urdf
+constexpr double kTableFriction = 1.0;  // pybullet_data plane
+constexpr double kYcbFriction = 0.5;    // protocol §3.2, lateral
 constexpr double kGravity = 9.8;
 constexpr int kStackSize = 200000;  // mjtNums (1.6 MB) instead of the 11 MB default
 
@@ -66,7 +72,7 @@ constexpr double kBowlCentreY = 0.0088;     // dish axis, from the reported posi
 constexpr double kBowlBottomZ = -0.020;     // mesh bottom (world z 0.010)
 constexpr double kBowlFloorTopZ = -0.012;   // the floor a block rests on (world z 0.018)
 constexpr double kBowlRimZ = 0.016;         // rim top (world z 0.046)
-constexpr double kBowlFloorRadius = 0.030;  // flat floor, to the flats of the octagon
+constexpr double kBowlFloorRadius = 0.035;  // flat floor, to the flats of the octagon
 constexpr double kBowlRimOuter = 0.0585;    // outer rim radius (AABB half widths 0.0575, 0.059)
 constexpr double kBowlWallThick = 0.005;    // along the wall normal
 constexpr int kBowlWalls = 8;
@@ -228,8 +234,9 @@ std::string GenerateMjcf(const Scene& scene, const MeshPieces& meshes) {
       "  <option timestep=\"{}\" gravity=\"0 0 -9.8\" cone=\"elliptic\" integrator=\"Euler\"/>\n",
       Num(kTimestep));
   x += "  <default>\n";
-  x += fmt::format("    <geom condim=\"3\" solref=\"{} 1\" solimp=\"0.95 0.99 0.001\"/>\n",
-                   Num(kContactTimeConst));
+  x += fmt::format("    <geom condim=\"3\" solref=\"{} 1\" solimp=\"{} {} {}\"/>\n",
+                   Num(kContactTimeConst), Num(kContactImpedance[0]), Num(kContactImpedance[1]),
+                   Num(kContactImpedance[2]));
   x += "  </default>\n";
   if (!meshes.empty()) {
     x += "  <asset>\n";

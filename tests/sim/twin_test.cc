@@ -392,5 +392,63 @@ TEST(TwinTest, ExecutionCarriesTheBlockAndNoiseIsSeeded) {
   EXPECT_FALSE(ra.final_state.Find("object_1")->pose == rc.final_state.Find("object_1")->pose);
 }
 
+// The drift of placing the block picked at `from` onto `target` (stability check on with a zero
+// threshold, so the violation carries the measured drift).
+double PlacementDrift(const Scene& scene, const Vec3& from, const Vec3& target) {
+  TwinOptions o;
+  o.stability_check = true;
+  o.drift_threshold = 0.0;
+  auto model = Build(scene, o);
+  Twin twin(model);
+  EXPECT_THAT(twin.Step(Act("pick", from.x(), from.y(), from.z()), 0), IsEmpty());
+  const auto v = twin.Step(Act("place", target.x(), target.y(), target.z()), 1);
+  EXPECT_EQ(v.size(), 1u);
+  if (v.size() != 1 || v[0].kind != ViolationKind::kUnstablePlacement) return -1.0;
+  return v[0].values.at("drift");
+}
+
+// Support at a block's edge (fidelity class 6): a block whose centre is 1-2 mm inside the edge
+// of the block below has its centre of mass supported and stays, as in PRoC3S (drift 0.025, the
+// 2.5 cm release drop); with its centre past the edge it falls (PRoC3S: unstable from 2.2 cm).
+TEST(TwinTest, BlockWithItsCentreJustInsideTheSupportEdgeStays) {
+  Scene s;
+  s.objects = {Block("object_0", 0.0, -0.5, 0.02), Block("object_1", 0.15, -0.4, 0.02)};
+  for (const double offset : {0.018, 0.019}) {
+    for (const Vec3& dir : {Vec3(1, 0, 0), Vec3(0, -1, 0)}) {
+      const Vec3 target = Vec3(0.0, -0.5, 0.06) + offset * dir;
+      const double drift = PlacementDrift(s, Vec3(0.15, -0.4, 0.021), target);
+      EXPECT_NEAR(drift, 0.025, 0.005) << "offset " << offset << " along " << dir.transpose();
+    }
+  }
+}
+
+TEST(TwinTest, BlockWithItsCentrePastTheSupportEdgeFalls) {
+  Scene s;
+  s.objects = {Block("object_0", 0.0, -0.5, 0.02), Block("object_1", 0.15, -0.4, 0.02)};
+  for (const double offset : {0.022, 0.025, 0.03}) {
+    for (const Vec3& dir : {Vec3(1, 0, 0), Vec3(0, -1, 0)}) {
+      const Vec3 target = Vec3(0.0, -0.5, 0.06) + offset * dir;
+      const double drift = PlacementDrift(s, Vec3(0.15, -0.4, 0.021), target);
+      EXPECT_GT(drift, 0.04) << "offset " << offset << " along " << dir.transpose();
+    }
+  }
+}
+
+// Releasing into a bowl (fidelity class 4): the block drops from its release height onto the
+// floor (top at z 0.018) and stays where it lands, so the drift is the drop, as in PRoC3S
+// (0.037-0.039 for a place at z = 0.05), under the 0.04 threshold.
+TEST(TwinTest, BlockReleasedIntoABowlDriftsByItsDrop) {
+  Scene s;
+  s.objects = {Bowl("object_0", 0.0, -0.5), Block("object_1", 0.15, -0.4, 0.02)};
+  // Over the dish axis (+8.8 mm in y from the reported pose) and 1 cm off it.
+  for (const double dx : {0.0, 0.01}) {
+    const double drift = PlacementDrift(s, Vec3(0.15, -0.4, 0.021), Vec3(dx, -0.4912, 0.05));
+    EXPECT_GT(drift, 0.036) << dx;
+    EXPECT_LT(drift, 0.04) << dx;
+  }
+  // Released at z 0.02 over the floor it drops 7 mm.
+  EXPECT_NEAR(PlacementDrift(s, Vec3(0.15, -0.4, 0.021), Vec3(0.0, -0.4912, 0.02)), 0.007, 0.002);
+}
+
 }  // namespace
 }  // namespace ifl::sim
