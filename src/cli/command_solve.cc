@@ -6,6 +6,7 @@
 //                      [--top-k K] [--batch G] [--json] [--quiet] [--noise S]
 //   instructflow solve --task star --seed 1 --program star.py [--planar]
 //   instructflow solve --task star --scene scene.json --program star.py
+//   instructflow solve --task-file examples/tasks/two-towers.toml --seed 3 --program p.py
 // Exit code: 0 when a plan is found and execution meets the goal, 1 when CCSP finds no plan,
 // the goal is not met or execution fails (printed after the CCSP result), 2 on bad input
 // (unknown task, bad scene file, unreadable or invalid program).
@@ -19,8 +20,8 @@
 
 #include "ccsp/task_problem.h"
 #include "cli/commands.h"
-#include "cli/twin_option.h"
 #include "cli/scene_source.h"
+#include "cli/twin_option.h"
 #include "core/json.h"
 #include "domains/task_catalog.h"
 
@@ -29,9 +30,9 @@ namespace ifl::cli {
 namespace {
 
 struct SolveArgs {
-  std::string task;
-  std::uint64_t seed = 0;
-  std::string scene_file;
+  // --task/--seed/--scene or --task-file, with --goal, --predicate, --judge. The seed also
+  // seeds sampling and execution noise (default 0, set where the options are added).
+  SceneSource source;
   std::string program;
   int threads = 1;
   std::int64_t budget = 0;  // 0: the paper's budget of the task
@@ -42,7 +43,6 @@ struct SolveArgs {
   bool planar = false;  // drawing: the planar twin instead of the embodied one
   std::string ycb_dir;
   double noise = 0.0;
-  SceneSource own;  // --goal, --predicate, --judge (the task and scene come from the fields above)
 };
 
 SolveArgs& Args() {
@@ -85,24 +85,8 @@ int Run() {
   const SolveArgs& args = Args();
   if (args.threads < 1) return Fail(fmt::format("--threads must be >= 1, got {}", args.threads));
   if (args.noise < 0) return Fail(fmt::format("--noise must be >= 0, got {}", args.noise));
-  const domains::InstanceOptions instance_options =
-      WithTwin({.ycb_mesh_dir = args.ycb_dir}, args.planar);
-  auto instance = args.scene_file.empty()
-                      ? domains::MakeInstance(args.task, args.seed, instance_options)
-                      : domains::LoadInstance(args.task, args.scene_file, instance_options);
-  if (!instance) return Fail(instance.error().ToString());
-  if (!args.own.task_file.empty()) {
-    return Fail(
-        "solve: --task-file is not supported yet; use --task with --goal/--predicate, or "
-        "`run`/`check --task-file`");
-  }
-  SceneSource own = args.own;
-  own.seed = args.seed;
-  own.scene_file = args.scene_file;
-  if (!own.scene_file.empty() && (!own.goal.empty() || !own.predicates.empty())) {
-    if (auto ok = own.ValidateLoadedScene(**instance); !ok) return Fail(ok.error().ToString());
-  }
-  instance = own.ApplyGoal(std::move(*instance));
+  auto instance =
+      args.source.ResolveInstance(WithTwin({.ycb_mesh_dir = args.ycb_dir}, args.planar));
   if (!instance) return Fail(instance.error().ToString());
   auto text = ReadFile(args.program);
   if (!text) return Fail(text.error().ToString());
@@ -121,7 +105,7 @@ int Run() {
   ccsp::CcspOptions options;
   options.budget = args.budget > 0 ? args.budget : p.DefaultBudget();
   options.threads = args.threads;
-  options.episode_seed = args.seed;
+  options.episode_seed = args.source.seed;
   options.top_k = args.top_k;
   options.ground_batch = args.batch;
   ProgressBar bar(!args.quiet);
@@ -144,8 +128,8 @@ int Run() {
   std::optional<domains::Outcome> exec;
   std::string exec_error;
   if (r.feasible) {
-    auto run = p.Execute(
-        r.plan, domains::ExecutionRequest{.place_noise_stddev = args.noise, .seed = args.seed});
+    auto run = p.Execute(r.plan, domains::ExecutionRequest{.place_noise_stddev = args.noise,
+                                                           .seed = args.source.seed});
     if (run) {
       exec = std::move(*run);
     } else {
@@ -158,7 +142,7 @@ int Run() {
     j["task"] = info.name;
     j["domain"] = info.domain;
     if (info.domain == "drawing") j["twin"] = args.planar ? "planar" : "embodied";
-    j["seed"] = args.seed;
+    j["seed"] = args.source.seed;
     j["ccsp"] = ccsp::ToJson(r);
     j["feedback"] = r.Feedback(feedback);
     if (exec) {
@@ -172,9 +156,9 @@ int Run() {
     fmt::print("{}\n", j.dump(2));
   } else {
     const ccsp::CcspTiming& t = r.timing;
-    fmt::print("Task {} seed {}: {} parameter{}, budget {}, {} thread{}\n", info.name, args.seed,
-               r.parameters.size(), r.parameters.size() == 1 ? "" : "s", r.budget, t.threads,
-               t.threads == 1 ? "" : "s");
+    fmt::print("Task {} seed {}: {} parameter{}, budget {}, {} thread{}\n", info.name,
+               args.source.seed, r.parameters.size(), r.parameters.size() == 1 ? "" : "s", r.budget,
+               t.threads, t.threads == 1 ? "" : "s");
     if (const std::string twin = TwinLine(info, args.planar); !twin.empty()) {
       fmt::print("{}\n", twin);
     }
@@ -223,14 +207,9 @@ Command SolveCommand() {
       [](CLI::App& app) {
         CLI::App* c = app.add_subcommand(
             "solve", "run CCSP for a plan program on a task scene, execute the plan found");
-        c->add_option("--task", Args().task,
-                      fmt::format("task name ({})", fmt::join(domains::CatalogNames(), ", ")))
-            ->required();
-        c->add_option("--seed", Args().seed, "episode seed (scene, sampling and execution noise)")
-            ->capture_default_str();
-        c->add_option("--scene", Args().scene_file,
-                      "load the task's scene from this JSON file instead of generating it");
-        Args().own.AddGoalOptions(*c);
+        Args().source.seed = 0;
+        Args().source.AddOptions(*c);
+        Args().source.AddGoalOptions(*c);
         c->add_option("--program", Args().program,
                       "a model reply with a ```python block, or a .py file")
             ->required();

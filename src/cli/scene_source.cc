@@ -120,7 +120,7 @@ Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ResolveInstance(
   }
   if (task.empty()) {
     return MakeError(ErrorCode::kInvalidArgument,
-                     fmt::format("--task is required (valid tasks: {})",
+                     fmt::format("give --task NAME or --task-file FILE (valid tasks: {})",
                                  fmt::join(domains::CatalogNames(), ", ")));
   }
   std::unique_ptr<domains::TaskInstance> instance;

@@ -3,7 +3,9 @@
 // reason; malformed task files are one located line on stderr with exit 2; a free goal on a
 // catalog scene runs through the InstructFlow loop with fixture replies (the `command:` server
 // tests/data/fixtures/serve_fixture.py; hand-written replies, not model output) and gives the
-// same record twice.
+// same record twice; `solve --task-file` with the example program; an own task file through
+// `bench` into `report tables` (replies tests/data/fixtures/bench_sort.fixture.jsonl,
+// hand-written).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -141,6 +143,57 @@ TEST(CliGoals, RunWithAFreeGoalEndToEnd) {
   }
   EXPECT_EQ(records[0]["rounds"].back()["check"]["execution"]["plan"],
             records[1]["rounds"].back()["check"]["execution"]["plan"]);
+}
+
+TEST(CliGoals, SolveSamplesAnOwnProgramOnATaskFile) {
+  RunResult r =
+      Cli("solve --task-file examples/tasks/sort-into-bowls.toml --seed 2 --quiet --program "
+          "examples/tasks/sort-into-bowls.program.py");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Task sort-into-bowls seed 2: 2 parameters, budget 500"));
+  EXPECT_THAT(r.out, HasSubstr("Goal (sort-into-bowls): met: all 3 goal predicates hold"));
+  // A program that leaves the yellow block out: CCSP finds its plan, the predicate says why the
+  // goal is not met.
+  const fs::path partial = Dir() / "partial.py";
+  {
+    std::ifstream in("examples/tasks/sort-into-bowls.program.py");
+    std::ofstream out(partial);
+    for (std::string line; std::getline(in, line);) {
+      if (line.find("if block.category != \"block\"") != std::string::npos) {
+        out << "        if block.color == \"yellow\":\n            continue\n";
+      }
+      out << line << "\n";
+    }
+  }
+  r = Cli("solve --task-file examples/tasks/sort-into-bowls.toml --quiet --program " +
+          partial.string());
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("CCSP: feasible plan"));
+  EXPECT_THAT(r.out, HasSubstr("Goal (sort-into-bowls): not met"));
+  EXPECT_THAT(r.out, HasSubstr("Inside(object_5, object_2) is false"));
+  // --task-file and --task together: one line, exit 2.
+  r = Cli("solve --task-file examples/tasks/sort-into-bowls.toml --task unstack --program " +
+          partial.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--task-file gives the task"));
+}
+
+TEST(CliGoals, AnOwnTaskFileThroughBenchIntoTheTables) {
+  const fs::path store = Dir() / "own.sqlite";
+  fs::remove(store);
+  const std::string llm =
+      "command:python3 tests/data/fixtures/serve_bench_fixture.py "
+      "tests/data/fixtures/bench_sort.fixture.jsonl";
+  RunResult r =
+      Cli("bench --tasks examples/tasks/sort-into-bowls.toml --methods instructflow "
+          "--seeds 1-2 --budget 50 --max-rounds 1 --no-cache --no-progress --store " +
+          store.string() + " --llm \"" + llm + "\"");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, ::testing::StartsWith("bench: 2 stored (2 successful)"));
+  r = Cli("report tables --store " + store.string() + " --tables 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("| Method | Sort-into-bowls | Avg |"));
+  EXPECT_THAT(r.out, HasSubstr("| InstructFlow | 100% (2/2) | 100% |"));
 }
 
 }  // namespace
