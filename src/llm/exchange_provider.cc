@@ -1,8 +1,12 @@
 #include "llm/exchange_provider.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <thread>
 
 namespace ifl::llm {
@@ -84,14 +88,29 @@ std::string RenderPromptMarkdown(int number, const std::vector<Message>& message
   return out;
 }
 
+Result<int> ExchangeProvider::ClaimNumber() {
+  std::lock_guard lock(mutex_);
+  for (;; ++next_) {
+    // Creating the prompt file exclusively claims the number, also against other providers
+    // on this directory (a judge beside the planner, parallel episodes, other processes).
+    const auto path = dir_ / (Stem(next_) + ".prompt.md");
+    const int fd = ::open(path.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0644);
+    if (fd >= 0) {
+      ::close(fd);
+      return next_++;
+    }
+    if (errno != EEXIST) {
+      return MakeError(ErrorCode::kIo,
+                       fmt::format("cannot create a request file: {}", std::strerror(errno)),
+                       path.string());
+    }
+  }
+}
+
 Result<ChatResponse> ExchangeProvider::Chat(const std::vector<Message>& messages,
                                             const ChatOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  int number;
-  {
-    std::lock_guard lock(mutex_);
-    number = next_++;
-  }
+  IFL_ASSIGN_OR_RETURN(const int number, ClaimNumber());
   const std::string stem = Stem(number);
   const auto response_path = dir_ / (stem + ".response.md");
   const auto error_path = dir_ / (stem + ".error.md");

@@ -21,7 +21,9 @@ struct ExchangeOptions {
 class ExchangeProvider final : public Provider {
  public:
   // Creates DIR if needed. Numbering continues after the highest NNNN already there, so a
-  // second session never overwrites the first one's files.
+  // second session never overwrites the first one's files; each request claims its number
+  // by creating NNNN.prompt.md exclusively, so providers sharing DIR (the judge and the
+  // planner of one run, parallel `bench` jobs) never answer each other's requests.
   static Result<std::unique_ptr<ExchangeProvider>> Open(const std::filesystem::path& dir,
                                                         ExchangeOptions options = {});
 
@@ -36,6 +38,10 @@ class ExchangeProvider final : public Provider {
  private:
   ExchangeProvider(std::filesystem::path dir, ExchangeOptions options, int next)
       : dir_(std::move(dir)), options_(std::move(options)), next_(next) {}
+
+  // The next free request number, claimed in the directory (so several providers and
+  // processes on one directory never share a number).
+  Result<int> ClaimNumber();
 
   std::filesystem::path dir_;
   ExchangeOptions options_;

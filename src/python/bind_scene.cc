@@ -8,6 +8,8 @@
 
 #include "core/json.h"
 #include "domains/task_catalog.h"
+#include "llm/provider_factory.h"
+#include "methods/task_file.h"
 #include "python/bindings.h"
 #include "python/errors.h"
 #include "python/json_convert.h"
@@ -142,6 +144,26 @@ instructflow.scene_from_json(task, data); pass it to check, solve and run_episod
         return Wrap(std::move(made));
       },
       py::arg("task"), py::arg("data"), py::arg("embodied"), py::arg("ycb_dir"));
+  m.def(
+      "task_file_scene",
+      [](const std::string& path, std::uint64_t seed, bool embodied, const std::string& ycb_dir,
+         const std::string& judge_spec) {
+        Result<std::unique_ptr<domains::TaskInstance>> made;
+        {
+          py::gil_scoped_release nogil;
+          made = [&]() -> Result<std::unique_ptr<domains::TaskInstance>> {
+            IFL_ASSIGN_OR_RETURN(methods::TaskFile file, methods::LoadTaskFile(path));
+            std::shared_ptr<llm::Provider> judge;
+            if (judge_spec != "none") {
+              IFL_ASSIGN_OR_RETURN(judge, llm::MakeProvider(judge_spec));
+            }
+            return methods::MakeTaskFileInstance(file, seed, Options(embodied, ycb_dir),
+                                                 std::move(judge), judge_spec);
+          }();
+        }
+        return Wrap(std::move(made));
+      },
+      py::arg("path"), py::arg("seed"), py::arg("embodied"), py::arg("ycb_dir"), py::arg("judge"));
 }
 
 }  // namespace ifl::python

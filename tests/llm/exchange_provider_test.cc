@@ -2,6 +2,7 @@
 // timeout and numbering across sessions; and command:CMD.
 #include "llm/exchange_provider.h"
 
+#include <fmt/core.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -99,6 +100,46 @@ TEST(ExchangeProvider, ErrorFileFailsTheCallAndTimeoutIsReported) {
   // Numbering continued after the first session's 0001.
   EXPECT_THAT(late.error().message, HasSubstr("0002.response.md"));
   EXPECT_TRUE(std::filesystem::exists(dir / "0002.request.json"));
+}
+
+// Two providers opened on one directory before either asked (the planner and the judge of one
+// run both use `exchange:DIR`): every request gets its own number and each caller the answer
+// to its own request; no request file is overwritten.
+TEST(ExchangeProvider, ProvidersSharingADirectoryNeverShareANumber) {
+  const auto dir = FreshDir("exchange");
+  auto planner = ExchangeProvider::Open(dir, Fast());
+  auto judge = ExchangeProvider::Open(dir, Fast());
+  ASSERT_TRUE(planner.has_value() && judge.has_value());
+  constexpr int kCalls = 6;
+  std::thread agent([&] {
+    for (int n = 1; n <= 2 * kCalls; ++n) {
+      const std::string stem = ExchangeProvider::Stem(n);
+      ASSERT_TRUE(WaitFor(dir / (stem + ".request.json"))) << stem;
+      auto request = ReadJsonFile(dir / (stem + ".request.json"));
+      ASSERT_TRUE(request.has_value());
+      const std::string last = (*request)["messages"].back()["content"];
+      std::ofstream(dir / (stem + ".response.md.tmp")) << "answer to " << last;
+      std::filesystem::rename(dir / (stem + ".response.md.tmp"), dir / (stem + ".response.md"));
+    }
+  });
+  auto ask = [](ExchangeProvider& p, const std::string& who, std::vector<std::string>& out) {
+    for (int i = 0; i < kCalls; ++i) {
+      auto r = p.Chat({Message::User(fmt::format("{} {}", who, i))}, {});
+      out.push_back(r ? r->text : r.error().ToString());
+    }
+  };
+  std::vector<std::string> a, b;
+  std::thread first([&] { ask(**planner, "planner", a); });
+  std::thread second([&] { ask(**judge, "judge", b); });
+  first.join();
+  second.join();
+  agent.join();
+  for (int i = 0; i < kCalls; ++i) {
+    EXPECT_EQ(a[std::size_t(i)], fmt::format("answer to planner {}", i));
+    EXPECT_EQ(b[std::size_t(i)], fmt::format("answer to judge {}", i));
+  }
+  EXPECT_FALSE(
+      std::filesystem::exists(dir / (ExchangeProvider::Stem(2 * kCalls + 1) + ".prompt.md")));
 }
 
 TEST(CommandProvider, PipesTheRequestJsonAndReadsStdout) {

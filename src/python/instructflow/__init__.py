@@ -42,6 +42,7 @@ __all__ = [
     "scene",
     "load_scene",
     "scene_from_json",
+    "task_file",
     "check",
     "solve",
     "run_episode",
@@ -255,36 +256,47 @@ def methods() -> List[str]:
     return list(_core.methods())
 
 
-def scene(task: str, seed: int = 1, *, embodied: bool = False,
+def scene(task: str, seed: int = 1, *, planar: bool = False,
           ycb_dir: Optional[str] = None) -> Scene:
     """The scene of ``task`` for episode ``seed`` (``instructflow scene --task T --seed N``).
 
-    embodied: drawing tasks only, check plans in the embodied twin (UR5e reachability of
-    the pen) instead of the planar one. ycb_dir: YCB tasks only, build objects from the real
-    meshes under this dataset folder."""
-    return _core.make_scene(task, int(seed), embodied, ycb_dir or "")
+    planar: drawing tasks only, check plans in the planar twin instead of the paper's
+    embodied one (UR5e reachability of the pen), as ``--planar`` on the CLI. ycb_dir: YCB
+    tasks only, build objects from the real meshes under this dataset folder."""
+    return _core.make_scene(task, int(seed), not planar, ycb_dir or "")
 
 
-def load_scene(task: str, path: Union[str, os.PathLike], *, embodied: bool = False,
+def load_scene(task: str, path: Union[str, os.PathLike], *, planar: bool = False,
                ycb_dir: Optional[str] = None) -> Scene:
     """The scene of ``task`` read from a scene file (the format Scene.to_json writes;
     ``--scene FILE`` on the CLI). Errors are located in the file."""
-    return _core.load_scene(task, os.fspath(path), embodied, ycb_dir or "")
+    return _core.load_scene(task, os.fspath(path), not planar, ycb_dir or "")
 
 
-def scene_from_json(task: str, data: Union[Mapping[str, Any], str], *, embodied: bool = False,
+def scene_from_json(task: str, data: Union[Mapping[str, Any], str], *, planar: bool = False,
                     ycb_dir: Optional[str] = None) -> Scene:
     """The scene of ``task`` from a dict (or JSON text) in the scene file format."""
     if isinstance(data, str):
         data = json.loads(data)
-    return _core.scene_from_json(task, data, embodied, ycb_dir or "")
+    return _core.scene_from_json(task, data, not planar, ycb_dir or "")
 
 
-def _scene_of(task_or_scene: TaskOrScene, seed: Optional[int], embodied: bool = False) -> Scene:
+def task_file(path: Union[str, os.PathLike], seed: int = 1, *, judge: Optional[str] = None,
+              planar: bool = False, ycb_dir: Optional[str] = None) -> Scene:
+    """The scene of an own task file (TOML: goal, scene or seeded generator, budget,
+    predicates; docs/own-tasks.md) for ``seed`` (``--task-file FILE`` on the CLI). The Scene
+    carries the file's goal: check, solve and run_episode judge it by the file's predicates,
+    else by ``judge`` (a provider spec such as "openai:gpt-4o"; default: no judge, the
+    verdict is "not judged"). A malformed file raises InputError located in the file."""
+    return _core.task_file_scene(os.fspath(path), int(seed), not planar, ycb_dir or "",
+                                 judge or "none")
+
+
+def _scene_of(task_or_scene: TaskOrScene, seed: Optional[int], planar: bool = False) -> Scene:
     if isinstance(task_or_scene, Scene):
         return task_or_scene
     if isinstance(task_or_scene, str):
-        return scene(task_or_scene, 1 if seed is None else seed, embodied=embodied)
+        return scene(task_or_scene, 1 if seed is None else seed, planar=planar)
     raise TypeError(f"expected a task name or an instructflow.Scene, got "
                     f"{type(task_or_scene).__name__}")
 
@@ -301,15 +313,16 @@ def _seed_for(task_or_scene: TaskOrScene, seed: Optional[int], default: int) -> 
 
 
 def check(task_or_scene: TaskOrScene, plan: PlanLike, *, seed: Optional[int] = None,
-          noise: float = 0.0) -> CheckResult:
+          noise: float = 0.0, planar: bool = False) -> CheckResult:
     """Steps ``plan`` through the task's twin, recording every violation of every step, then
     executes it and checks the goal (``instructflow check``).
 
     plan: a list of actions, {"name": "pick", "params": [x, y, z]} (a pose parameter is
     {"pose": [x, y, z, roll, pitch, yaw]}). seed: the scene's seed when a task name is given
     (default 1) and the execution noise stream. noise: std. dev. (m) of Gaussian noise on
-    executed place x, y (blocks). A malformed plan raises InputError located as "plan[i]"."""
-    s = _scene_of(task_or_scene, seed)
+    executed place x, y (blocks). planar: drawing, the planar twin (for a task name; a Scene
+    keeps its own choice). A malformed plan raises InputError located as "plan[i]"."""
+    s = _scene_of(task_or_scene, seed, planar)
     d = _core.check(s, list(plan), float(noise), _seed_for(task_or_scene, seed, 1))
     return CheckResult(
         task=d["task"], seed=int(d["seed"]), plan=d["plan"],
@@ -331,7 +344,7 @@ def _program_text(program: Union[str, os.PathLike]) -> str:
 def solve(task_or_scene: TaskOrScene, program: Union[str, os.PathLike], *,
           seed: Optional[int] = None, budget: Optional[int] = None, threads: int = 1,
           top_k: int = 2, batch: int = 8, noise: float = 0.0, execute: bool = True,
-          embodied: bool = False,
+          planar: bool = False,
           progress: Optional[Callable[[Dict[str, Any]], None]] = None) -> SolveResult:
     """Runs CCSP for a plan program on a scene, then executes the plan found
     (``instructflow solve``).
@@ -343,10 +356,10 @@ def solve(task_or_scene: TaskOrScene, program: Union[str, os.PathLike], *,
     (default: the task's paper budget). threads: worker threads; results do not depend on it.
     progress: called with {"completed", "budget", "feasible_found", "finished"} while sampling
     (from worker threads, one call at a time); an exception it raises is re-raised once
-    sampling has ended. A program that does not load raises InputError with the runtime's
+    sampling has ended. planar: drawing, the planar twin (for a task name). A program that does not load raises InputError with the runtime's
     located diagnostic."""
     seed_value = _seed_for(task_or_scene, seed, 0)
-    s = _scene_of(task_or_scene, seed_value, embodied)
+    s = _scene_of(task_or_scene, seed_value, planar)
     d = _core.solve(s, _program_text(program), seed_value, int(budget or 0), int(threads),
                     int(top_k), int(batch), float(noise), bool(execute), progress)
     c = d["ccsp"]
@@ -389,7 +402,7 @@ def run_episode(task_or_scene: TaskOrScene, *, model: Union[ModelCallable, str],
     Program code the model writes runs only in sandboxed instructflow-worker processes.
     Several episodes may run at once in several Python threads."""
     seed_value = _seed_for(task_or_scene, seed, 1)
-    s = _scene_of(task_or_scene, seed_value, embodied=not planar)
+    s = _scene_of(task_or_scene, seed_value, planar)
     d = _core.run_episode(s, model, model_name or "", seed_value, method, int(max_rounds),
                           reasoning, int(budget or 0), int(threads), float(temperature),
                           bool(cache), os.fspath(out_dir) if out_dir is not None else "")
