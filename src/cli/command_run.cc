@@ -105,7 +105,10 @@ int Resume() {
   args.source.seed = side->value("seed", std::uint64_t{0});
   args.source.goal = side->value("goal", "");
   if (side->contains("predicates")) {
-    args.source.predicates = (*side)["predicates"].get<std::vector<std::string>>();
+    for (const Json& p : (*side)["predicates"]) {
+      if (!p.is_string()) return Fail(options_path + ": predicates must be strings");
+      args.source.predicates.push_back(p.get<std::string>());
+    }
   }
   auto spec = llm::ResolveSpec(args.llm.empty() ? side->value("llm", "") : args.llm, "");
   if (!spec) return Fail(spec.error().ToString());

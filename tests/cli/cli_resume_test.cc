@@ -50,7 +50,7 @@ TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
   fs::remove_all(Dir() / "state2");
   const std::string episode =
       "run --task unstack --seed 7 --scene tests/data/fixtures/covered_unstack.scene.json "
-      "--budget 40 --out " +
+      "--budget 40 --no-cache --out " +
       out.string();
   // The model answers the first three requests, then fails: the episode ends as llm_error.
   RunResult first =
@@ -71,7 +71,7 @@ TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
       Cli(episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), Dir() / "state1"));
   testing_support::ExpectOneLineError(again, "is the transcript of an interrupted episode");
   // Resumed with a model that has only the two missing answers: the episode completes.
-  RunResult resumed = Cli("run --resume " + transcript.string() + " --llm " +
+  RunResult resumed = Cli("run --resume " + transcript.string() + " --no-cache --llm " +
                           Model(FixturePart("rest.jsonl", 3, 5), Dir() / "state2"));
   ASSERT_EQ(resumed.code, 0) << resumed.out << resumed.err;
   EXPECT_THAT(resumed.out, HasSubstr("Resuming " + transcript.string() + " (3 answers kept)"));

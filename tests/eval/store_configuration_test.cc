@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <tuple>
+#include <vector>
+
 #include "eval/results_store.h"
 #include "test_records.h"
 
@@ -85,8 +88,9 @@ TEST(StoreConfiguration, MergeRefusesStoresOfDifferentConfigurationsAndWritesNot
   const auto a = dir.path() / "a.sqlite";
   const auto b = dir.path() / "b.sqlite";
   const auto c = dir.path() / "c.sqlite";
+  using Store = std::tuple<std::filesystem::path, Json, int>;
   for (const auto& [path, config, seed] :
-       {std::tuple{a, kConfig, 1}, {b, kConfig, 2}, {c, With("budget", 40), 3}}) {
+       std::vector<Store>{{a, kConfig, 1}, {b, kConfig, 2}, {c, With("budget", 40), 3}}) {
     auto s = ResultsStore::Open(path);
     ASSERT_TRUE(s);
     ASSERT_TRUE(AdoptConfiguration(*s, config, StoreConfigMode::kMatch));
