@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
 
 #include "ccsp/task_problem.h"
@@ -104,7 +105,12 @@ int Run() {
   }
   ccsp::TaskProblem& p = **problem;
   const domains::TaskInfo& info = p.info();
-  if (!p.note().empty()) fmt::print(stderr, "instructflow: note: {}: {}\n", args.program, p.note());
+  // A .py file is meant to be taken whole; any other remark of the extraction is printed.
+  const bool whole_py_file = std::filesystem::path(args.program).extension() == ".py" &&
+                             p.note().starts_with("no fenced code block;");
+  if (!p.note().empty() && !whole_py_file) {
+    fmt::print(stderr, "instructflow: note: {}: {}\n", args.program, p.note());
+  }
 
   ccsp::CcspOptions options;
   options.budget = args.budget > 0 ? args.budget : p.DefaultBudget();
@@ -148,7 +154,7 @@ int Run() {
     if (info.domain == "drawing") j["twin"] = args.planar ? "planar" : "embodied";
     j["seed"] = args.source.seed;
     j["ccsp"] = ccsp::ToJson(r);
-    if (!p.note().empty()) j["note"] = p.note();
+    if (!p.note().empty() && !whole_py_file) j["note"] = p.note();
     j["feedback"] = r.Feedback(feedback);
     if (exec) {
       j["execution"] = {{"violations", ccsp::ViolationCount(*exec)},

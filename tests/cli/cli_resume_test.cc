@@ -75,7 +75,7 @@ TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
                           Model(FixturePart("rest.jsonl", 3, 5), Dir() / "state2"));
   ASSERT_EQ(resumed.code, 0) << resumed.out << resumed.err;
   EXPECT_THAT(resumed.out, HasSubstr("Resuming " + transcript.string() + " (3 answers kept)"));
-  EXPECT_THAT(resumed.out, HasSubstr("== Result: SUCCESS after 1 feedback round"));
+  EXPECT_THAT(resumed.out, HasSubstr("== Result: SUCCESS (success) after 1 feedback round"));
   EXPECT_THAT(resumed.out,
               HasSubstr("Resumed: 3 answers from the transcript, then the live model"));
   EXPECT_TRUE(fs::exists(out / "instructflow-unstack-seed7.json"));

@@ -100,7 +100,9 @@ TEST_P(WorkerStartTest, ConcurrentRuntimesUnderACpuHogAllStartTheirWorkers) {
   std::atomic<bool> stop{false};
   std::vector<std::jthread> hogs;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  for (unsigned i = 0; i < 2 * cores; ++i) {
+  // One busy thread per core: with the workers' own work, the CPU is oversubscribed about
+  // twice (more would starve the tests ctest runs beside this one).
+  for (unsigned i = 0; i < cores; ++i) {
     hogs.emplace_back([&stop] {
       volatile double sink = 0.0;
       while (!stop.load(std::memory_order_relaxed)) sink = sink + 1.0;
