@@ -140,6 +140,78 @@ double BoxClearance(const ObjectView& a, const ObjectView& b) {
 }
 
 Eval<double> Value(const Term& t, Ctx& c);
+Term Substitute(const Term& t, const std::map<std::string, std::string>& bound);
+
+// The objects a plan moves (picks or places), in first-seen order.
+std::vector<std::string> PlanMovedObjects(const PlanView& plan) {
+  std::vector<std::string> out;
+  for (const PlanStepView& st : plan.steps) {
+    for (const std::string& o : st.objects) {
+      if (std::find(out.begin(), out.end(), o) == out.end()) out.push_back(o);
+    }
+  }
+  return out;
+}
+
+// An object name from a symbol or role (bound or not); nullopt for an unbound role.
+std::optional<std::string> NameOf(const Term& t, const Ctx& c) {
+  auto it = c.bound.find(t.name);
+  if (it != c.bound.end()) return it->second;
+  if (t.kind == TermKind::kRole) return std::nullopt;
+  return t.name;
+}
+
+// The first plan step an event term denotes, nullopt when it never happens: a step number
+// (Before(0, 2)), an action on an object (pick(object_3), place(?top)), an action name
+// (Before(pick, place)) or an object (the first step acting on it).
+Eval<std::optional<int>> FirstStep(const Term& t, const Ctx& c) {
+  const PlanView& plan = *c.ec.plan;
+  auto first = [&](auto&& pred) -> std::optional<int> {
+    for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+      if (pred(plan.steps[i])) return static_cast<int>(i);
+    }
+    return std::nullopt;
+  };
+  if (t.kind == TermKind::kNumber) {
+    const int i = static_cast<int>(t.number);
+    if (i < 0 || double(i) != t.number) return Unchecked(fmt::format("bad step number {}", t.number));
+    if (i >= static_cast<int>(plan.steps.size())) return std::optional<int>{};
+    return std::optional<int>{i};
+  }
+  if (t.kind == TermKind::kCall) {
+    if (t.args.size() > 1) return Unchecked(fmt::format("{} names one object at most", Print(t)));
+    const std::string action = FoldedName(t.name);
+    std::optional<std::string> object;
+    if (t.args.size() == 1) {
+      if (t.args[0].kind != TermKind::kSymbol && t.args[0].kind != TermKind::kRole) {
+        return Unchecked(fmt::format("'{}' is not an object", Print(t.args[0])));
+      }
+      object = NameOf(t.args[0], c);
+      if (!object) return Unchecked(fmt::format("role ?{} is not bound", t.args[0].name));
+    }
+    return first([&](const PlanStepView& st) {
+      return FoldedName(st.action) == action &&
+             (!object || std::find(st.objects.begin(), st.objects.end(), *object) != st.objects.end());
+    });
+  }
+  if (t.kind != TermKind::kSymbol && t.kind != TermKind::kRole) {
+    return Unchecked(fmt::format("'{}' is not a plan event", Print(t)));
+  }
+  std::optional<std::string> name = NameOf(t, c);
+  if (!name) return Unchecked(fmt::format("role ?{} is not bound", t.name));
+  if (c.ec.state->Find(*name) == nullptr) {
+    const std::string action = FoldedName(*name);
+    std::optional<int> s = first([&](const PlanStepView& st) { return FoldedName(st.action) == action; });
+    if (s) return s;
+  }
+  return first([&](const PlanStepView& st) {
+    return std::find(st.objects.begin(), st.objects.end(), *name) != st.objects.end();
+  });
+}
+
+std::string StepText(const std::optional<int>& s) {
+  return s ? fmt::format("step {}", *s) : std::string("never");
+}
 
 // Distance from q to a drawn line (in the plane).
 double SegmentDistance(const Eigen::Vector2d& q, const Segment& seg) {
@@ -225,9 +297,28 @@ Eval<double> FunctionValue(const Term& call, Ctx& c) {
     IFL_TRY(Arity(call, 0, 0));
     return double(s.lines.size());
   }
+  if (h == "actioncount" || h == "numactions" || h == "planlength") {
+    IFL_TRY(Arity(call, 0, 1));
+    if (c.ec.plan == nullptr) return Unchecked(fmt::format("{} needs a plan", call.name));
+    if (call.args.empty()) return double(c.ec.plan->steps.size());
+    if (call.args[0].kind != TermKind::kSymbol) {
+      return Unchecked(fmt::format("{} takes an action name", call.name));
+    }
+    const std::string action = FoldedName(call.args[0].name);
+    return double(std::count_if(c.ec.plan->steps.begin(), c.ec.plan->steps.end(),
+                                [&](const PlanStepView& st) { return FoldedName(st.action) == action; }));
+  }
+  if (h == "movedcount") {
+    IFL_TRY(Arity(call, 0, 0));
+    if (c.ec.plan == nullptr) return Unchecked("MovedCount needs a plan");
+    return double(PlanMovedObjects(*c.ec.plan).size());
+  }
   if (h == "count") return CountOf(call, c);
   if (h == "countinside") return CountWhere(call, c, "Inside");
   if (h == "counton") return CountWhere(call, c, "On");
+  // place_z(?middle_block): a gen_domain parameter written as a call; the arguments only say
+  // which object the parameter is about.
+  if (auto it = c.ec.parameters.find(call.name); it != c.ec.parameters.end()) return it->second;
   return Unchecked(fmt::format("unknown function '{}'", call.name));
 }
 
@@ -250,8 +341,16 @@ Eval<double> Value(const Term& t, Ctx& c) {
     }
     case TermKind::kCall:
       return FunctionValue(t, c);
-    case TermKind::kSymbol:
-      return Unchecked(fmt::format("'{}' has no value in a world state (a parameter?)", t.name));
+    case TermKind::kSymbol: {
+      if (!c.bound.contains(t.name)) {
+        auto it = c.ec.parameters.find(t.name);
+        if (it != c.ec.parameters.end()) return it->second;
+      }
+      if (c.ec.parameters.empty()) {
+        return Unchecked(fmt::format("'{}' has no value in a world state (a parameter?)", t.name));
+      }
+      return Unchecked(fmt::format("'{}' is neither a gen_domain parameter nor a value", t.name));
+    }
     case TermKind::kRole:
       return Unchecked(fmt::format("role ?{} has no value", t.name));
     case TermKind::kInterval:
@@ -337,6 +436,49 @@ Eval<Relation> RelationOf(std::string_view head, const Term& call, Ctx& c) {
     const double gap = BoxClearance(*a, *b);
     return Relation{gap > margin, fmt::format("clearance between {} and {} {:.4f} m (> {})",
                                               a->name, b->name, gap, margin)};
+  }
+  if (h == "before" || h == "after" || h == "order") {
+    if (h == "order") {
+      IFL_TRY(Arity(call, 2, 64));
+    } else {
+      IFL_TRY(Arity(call, 2, 2));
+    }
+    if (c.ec.plan == nullptr) return Unchecked(fmt::format("{} needs a plan", head));
+    std::vector<std::optional<int>> steps;
+    std::string detail;
+    for (const Term& a : call.args) {
+      IFL_ASSIGN_OR_RETURN(std::optional<int> at, FirstStep(a, c));
+      steps.push_back(at);
+      detail += fmt::format("{}{} at {}", detail.empty() ? "" : ", ", Print(Substitute(a, c.bound)),
+                            StepText(at));
+    }
+    if (h == "after") std::swap(steps[0], steps[1]);
+    bool holds = true;
+    for (std::size_t i = 0; i + 1 < steps.size(); ++i) {
+      holds = holds && steps[i] && steps[i + 1] && *steps[i] < *steps[i + 1];
+    }
+    return Relation{holds, detail};
+  }
+  if (h == "moves") {
+    IFL_TRY(Arity(call, 1, 1));
+    if (c.ec.plan == nullptr) return Unchecked("Moves needs a plan");
+    std::optional<std::string> name = NameOf(call.args[0], c);
+    if (!name) return Unchecked(fmt::format("role ?{} is not bound", call.args[0].name));
+    const std::vector<std::string> moved = PlanMovedObjects(*c.ec.plan);
+    const bool holds = std::find(moved.begin(), moved.end(), *name) != moved.end();
+    return Relation{holds, fmt::format("the plan moves {} object{}{}", moved.size(),
+                                       moved.size() == 1 ? "" : "s",
+                                       holds ? fmt::format(", {} among them", *name)
+                                             : fmt::format(", not {}", *name))};
+  }
+  if ((h == "unmoved" || h == "moved") && c.ec.initial == nullptr && c.ec.plan != nullptr) {
+    IFL_TRY(Arity(call, 1, 1));
+    std::optional<std::string> name = NameOf(call.args[0], c);
+    if (!name) return Unchecked(fmt::format("role ?{} is not bound", call.args[0].name));
+    const std::vector<std::string> moved = PlanMovedObjects(*c.ec.plan);
+    const bool moves = std::find(moved.begin(), moved.end(), *name) != moved.end();
+    return Relation{h == "moved" ? moves : !moves,
+                    fmt::format("the plan {} {}", moves ? "moves" : "does not move", *name)};
   }
   if (h == "unmoved" || h == "moved") {
     IFL_TRY(Arity(call, 1, 1));
@@ -531,6 +673,15 @@ Truth EvaluateFrom(const Formula& f, std::size_t q, Ctx& c, Verdict& out, std::s
   }
   bool any_true = false, any_unchecked = false, any_false = false;
   for (const std::string& m : *members) {
+    if (quant.distinct) {
+      bool taken = false;
+      for (std::size_t k = 0; k < q; ++k) {
+        auto it = c.bound.find(f.quantifiers[k].variable);
+        taken |= it != c.bound.end() && it->second == m;
+      }
+      for (const auto& [role, object] : c.ec.roles) taken |= object == m;
+      if (taken) continue;
+    }
     auto saved = c.bound;
     c.bound[quant.variable] = m;
     const Truth t = EvaluateFrom(f, q + 1, c, out, first_false, first_unchecked);
@@ -654,13 +805,42 @@ Result<std::vector<std::string>> ResolveSet(const Term& set, const WorldView& st
   return out;
 }
 
+std::vector<std::string> UnboundRoles(const Formula& formula, const EvaluationContext& context) {
+  std::vector<std::string> out;
+  for (const std::string& r : Roles(formula.body)) {
+    if (!context.roles.contains(r)) out.push_back(r);
+  }
+  return out;
+}
+
+Formula FormulaOf(const Constraint& constraint, std::string text, std::string source) {
+  Formula f;
+  f.body = constraint;
+  f.text = std::move(text);
+  f.source = std::move(source);
+  return f;
+}
+
 Verdict Evaluate(const Formula& formula, const EvaluationContext& context) {
   IFL_CHECK(context.state != nullptr, "Evaluate needs a state");
   Ctx c{context, {}, {}};
   for (const auto& [role, object] : context.roles) c.bound[role] = object;
   Verdict out;
   std::string first_false, first_unchecked;
-  out.truth = EvaluateFrom(formula, 0, c, out, first_false, first_unchecked);
+  const Formula* f = &formula;
+  Formula quantified;
+  if (context.quantify_unbound_roles) {
+    const std::vector<std::string> unbound = UnboundRoles(formula, context);
+    if (!unbound.empty()) {
+      quantified = formula;
+      for (const std::string& r : unbound) {
+        quantified.quantifiers.push_back(
+            Quantifier{true, r, Term::Call("objects", {}), /*distinct=*/true});
+      }
+      f = &quantified;
+    }
+  }
+  out.truth = EvaluateFrom(*f, 0, c, out, first_false, first_unchecked);
   out.objects.assign(c.objects.begin(), c.objects.end());
   switch (out.truth) {
     case Truth::kTrue:

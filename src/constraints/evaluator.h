@@ -24,6 +24,7 @@ struct Quantifier {
   bool universal = true;  // ∀ (else ∃)
   std::string variable;   // "b"
   Term set;               // blocks(red), bowls(), objects(banana)
+  bool distinct = false;  // skip objects bound to an earlier variable (implicit role quantifiers)
 };
 
 struct Formula {
@@ -52,7 +53,12 @@ struct Tolerances {
 struct EvaluationContext {
   const WorldView* state = nullptr;          // the state judged (required)
   const WorldView* initial = nullptr;        // the initial state (Unmoved, Moved, Displacement)
+  const PlanView* plan = nullptr;            // the grounded plan (plan predicates; may be null)
+  std::map<std::string, double> parameters;  // gen_domain parameter -> sampled value
   std::map<std::string, std::string> roles;  // ?role -> object name
+  // Roles not in `roles`: false -> the atom is not checkable; true -> each unbound role is
+  // universally quantified over objects() (distinct roles bind distinct objects).
+  bool quantify_unbound_roles = false;
   Tolerances tolerances;
 };
 
@@ -71,6 +77,13 @@ struct Verdict {
 };
 
 Verdict Evaluate(const Formula& formula, const EvaluationContext& context);
+
+// The roles of a formula that `context` leaves unbound (in first-seen order).
+std::vector<std::string> UnboundRoles(const Formula& formula, const EvaluationContext& context);
+
+// Wraps a Constraint Generator constraint as a formula (no quantifier prefix) located at
+// `source`.
+Formula FormulaOf(const Constraint& constraint, std::string text, std::string source);
 
 // Every formula must hold: false if any is false, else not checkable if any is, else true.
 Verdict EvaluateAll(const std::vector<Formula>& formulas, const EvaluationContext& context);

@@ -48,4 +48,16 @@ struct WorldView {
   }
 };
 
+// A grounded plan as the plan predicates see it (Before, After, Order, ActionCount, Moves,
+// MovedCount): per step the action's name and the objects it acts on (the picked or placed
+// object; none for a drawn line). constraints/plan_view.h reads it from a Plan.
+struct PlanStepView {
+  std::string action;                // "pick", "place", "draw_line"
+  std::vector<std::string> objects;  // the objects the step acts on
+};
+
+struct PlanView {
+  std::vector<PlanStepView> steps;
+};
+
 }  // namespace ifl::constraints
