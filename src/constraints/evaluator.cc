@@ -174,7 +174,8 @@ Eval<std::optional<int>> FirstStep(const Term& t, const Ctx& c) {
   };
   if (t.kind == TermKind::kNumber) {
     const int i = static_cast<int>(t.number);
-    if (i < 0 || double(i) != t.number) return Unchecked(fmt::format("bad step number {}", t.number));
+    if (i < 0 || double(i) != t.number)
+      return Unchecked(fmt::format("bad step number {}", t.number));
     if (i >= static_cast<int>(plan.steps.size())) return std::optional<int>{};
     return std::optional<int>{i};
   }
@@ -191,7 +192,8 @@ Eval<std::optional<int>> FirstStep(const Term& t, const Ctx& c) {
     }
     return first([&](const PlanStepView& st) {
       return FoldedName(st.action) == action &&
-             (!object || std::find(st.objects.begin(), st.objects.end(), *object) != st.objects.end());
+             (!object ||
+              std::find(st.objects.begin(), st.objects.end(), *object) != st.objects.end());
     });
   }
   if (t.kind != TermKind::kSymbol && t.kind != TermKind::kRole) {
@@ -201,7 +203,8 @@ Eval<std::optional<int>> FirstStep(const Term& t, const Ctx& c) {
   if (!name) return Unchecked(fmt::format("role ?{} is not bound", t.name));
   if (c.ec.state->Find(*name) == nullptr) {
     const std::string action = FoldedName(*name);
-    std::optional<int> s = first([&](const PlanStepView& st) { return FoldedName(st.action) == action; });
+    std::optional<int> s =
+        first([&](const PlanStepView& st) { return FoldedName(st.action) == action; });
     if (s) return s;
   }
   return first([&](const PlanStepView& st) {
@@ -305,8 +308,9 @@ Eval<double> FunctionValue(const Term& call, Ctx& c) {
       return Unchecked(fmt::format("{} takes an action name", call.name));
     }
     const std::string action = FoldedName(call.args[0].name);
-    return double(std::count_if(c.ec.plan->steps.begin(), c.ec.plan->steps.end(),
-                                [&](const PlanStepView& st) { return FoldedName(st.action) == action; }));
+    return double(
+        std::count_if(c.ec.plan->steps.begin(), c.ec.plan->steps.end(),
+                      [&](const PlanStepView& st) { return FoldedName(st.action) == action; }));
   }
   if (h == "movedcount") {
     IFL_TRY(Arity(call, 0, 0));
@@ -466,10 +470,10 @@ Eval<Relation> RelationOf(std::string_view head, const Term& call, Ctx& c) {
     if (!name) return Unchecked(fmt::format("role ?{} is not bound", call.args[0].name));
     const std::vector<std::string> moved = PlanMovedObjects(*c.ec.plan);
     const bool holds = std::find(moved.begin(), moved.end(), *name) != moved.end();
-    return Relation{holds, fmt::format("the plan moves {} object{}{}", moved.size(),
-                                       moved.size() == 1 ? "" : "s",
-                                       holds ? fmt::format(", {} among them", *name)
-                                             : fmt::format(", not {}", *name))};
+    return Relation{
+        holds, fmt::format(
+                   "the plan moves {} object{}{}", moved.size(), moved.size() == 1 ? "" : "s",
+                   holds ? fmt::format(", {} among them", *name) : fmt::format(", not {}", *name))};
   }
   if ((h == "unmoved" || h == "moved") && c.ec.initial == nullptr && c.ec.plan != nullptr) {
     IFL_TRY(Arity(call, 1, 1));

@@ -56,12 +56,15 @@ TEST(PlanView, ReadsPicksPlacesAndPredictsTheStack) {
   c.state = &r.predicted;
   EXPECT_EQ(Eval("On(object_1, object_2) ∧ On(object_3, object_1)", c).truth, Truth::kTrue);
   // A pick that misses every object acts on nothing, and the place then moves nothing.
-  const PlanReading miss = ReadPlan({Action{"pick", {0.3, -0.3, 0.02}}, Action{"place", {0.0, 0.0, 0.0}}}, w);
+  const PlanReading miss =
+      ReadPlan({Action{"pick", {0.3, -0.3, 0.02}}, Action{"place", {0.0, 0.0, 0.0}}}, w);
   EXPECT_TRUE(miss.plan.steps[0].objects.empty());
   EXPECT_TRUE(miss.plan.steps[1].objects.empty());
   // Just inside and just outside the attach radius (0.025 m from the tip at z - 0.005).
-  EXPECT_EQ(ReadPlan({Action{"pick", {0.0 + 0.0249, -0.5, 0.025}}}, w).plan.steps[0].objects.size(), 1u);
-  EXPECT_TRUE(ReadPlan({Action{"pick", {0.0 + 0.0251, -0.5, 0.025}}}, w).plan.steps[0].objects.empty());
+  EXPECT_EQ(ReadPlan({Action{"pick", {0.0 + 0.0249, -0.5, 0.025}}}, w).plan.steps[0].objects.size(),
+            1u);
+  EXPECT_TRUE(
+      ReadPlan({Action{"pick", {0.0 + 0.0251, -0.5, 0.025}}}, w).plan.steps[0].objects.empty());
 }
 
 TEST(PlanPredicates, BeforeAfterOrderTrueFalseAndNever) {
@@ -115,7 +118,7 @@ TEST(ParameterSemantics, ParametersAreValuesAtTheirBounds) {
   c.parameters = {{"offset_z", 0.05}, {"place_z", 0.048}};
   EXPECT_EQ(Eval("offset_z > 0.03", c).truth, Truth::kTrue);
   EXPECT_EQ(Eval("offset_z < 0.03", c).truth, Truth::kFalse);
-  EXPECT_EQ(Eval("offset_z ≤ 0.05", c).truth, Truth::kTrue);  // boundary, closed
+  EXPECT_EQ(Eval("offset_z ≤ 0.05", c).truth, Truth::kTrue);   // boundary, closed
   EXPECT_EQ(Eval("offset_z < 0.05", c).truth, Truth::kFalse);  // boundary, open
   EXPECT_EQ(Eval("place_z(?middle) ∈ [0.048, 0.056]", c).truth, Truth::kTrue);
   EXPECT_EQ(Eval("place_z(?middle) ∈ (0.048, 0.056]", c).truth, Truth::kFalse);
@@ -126,9 +129,10 @@ TEST(ParameterSemantics, ParametersAreValuesAtTheirBounds) {
 }
 
 TEST(ParameterSemantics, BoundsReadFromIntervalsAndComparisons) {
-  auto f = ParseFormula("place_z(?m) ∈ [0.048, 0.056] ∧ 0.01 < offset_x ∧ offset_y ≤ -0.02 ∧ "
-                        "Clearance(?a, ?b) > 0.004",
-                        "c");
+  auto f = ParseFormula(
+      "place_z(?m) ∈ [0.048, 0.056] ∧ 0.01 < offset_x ∧ offset_y ≤ -0.02 ∧ "
+      "Clearance(?a, ?b) > 0.004",
+      "c");
   ASSERT_TRUE(f.has_value()) << f.error().ToString();
   const auto b = ParameterBounds(*f, {"place_z", "offset_x", "offset_y"});
   ASSERT_EQ(b.size(), 3u);
