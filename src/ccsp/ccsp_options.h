@@ -3,8 +3,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "ccsp/gaussian_strategy.h"
+#include "constraints/evaluator.h"
+#include "constraints/world_view.h"
+#include "program/parameter_domain.h"
 
 namespace ifl::ccsp {
 
@@ -15,6 +21,23 @@ inline constexpr std::int64_t kDrawingBudget = 10000;
 enum class StrategyKind {
   kRejection,  // sample the program's domain, ground, simulate (PRoC3S / InstructFlow)
   kGaussian,   // perturb a fixed plan with growing Gaussian noise (LLM^3, CaP baselines)
+  kGuided,     // rejection sampling in the domain narrowed by constraints, pre-physics checks
+  kCem,        // kGuided plus cross-entropy generations fitted to the best samples
+};
+
+// The constraints that guide kGuided and kCem (ccsp/guided_strategy.h, docs/ccsp.md).
+struct GuidanceOptions {
+  std::vector<constraints::Formula> constraints;  // induced constraints (or fixtures)
+  constraints::WorldView initial;  // the observed initial state, for the pre-physics check
+  std::map<std::string, std::string> roles;  // ?role -> object; unbound roles are quantified
+  // Passing samples' values the narrowed domain must keep (widened to include them).
+  std::vector<program::ParameterVector> keep;
+  std::vector<std::string> keep_names;  // keep's parameter names; keep is ignored unless they
+                                        // equal the domain's (empty: the sizes must match)
+  int max_redraws = 16;  // pre-physics redraws per sample before it is simulated anyway
+  // CEM: samples per generation (0: clamp(budget / 8, 16, 128)) and the elite share.
+  std::int64_t cem_generation = 0;
+  double cem_elite_fraction = 0.1;
 };
 
 // Reported while a run progresses. `completed` counts evaluated samples (monotonic);
@@ -40,11 +63,15 @@ struct CcspOptions {
   // the statistics compare many passing samples with the failing ones; the returned plan is
   // still the lowest-index feasible one.
   bool stop_at_first_feasible = true;
+  // Keep every counted sample (values, status, and the grounded plan of failing samples too)
+  // in CcspResult::samples, for the constraint evidence check.
+  bool keep_samples = false;
   // An empty plan is a failure mode, not a success (§7 item 5).
   bool reject_empty_plans = true;
   // Modes in the feedback text and modes with per-mode parameter summaries.
   int top_k = 2;
   GaussianOptions gaussian;
+  GuidanceOptions guidance;
   // Called every `progress_every` completed samples (0: about 100 calls per run) and once at
   // the end, serialised under a lock, from worker threads. It only observes: nothing it does
   // can change which samples are counted.

@@ -52,6 +52,11 @@ Json ToJson(const CcspResult& r) {
   } else {
     j["solution_index"] = nullptr;
   }
+  if (!r.guidance.is_null()) {
+    j["guidance"] = r.guidance;
+    j["redraws"] = r.redraws;
+    if (r.generations > 0) j["generations"] = r.generations;
+  }
   return j;
 }
 

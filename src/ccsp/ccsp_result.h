@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ccsp/ccsp_statistics.h"
+#include "ccsp/sample_outcome.h"
 #include "ccsp/sampling_strategy.h"
 #include "ccsp/violation_mode.h"
 #include "core/action.h"
@@ -41,6 +42,14 @@ struct CcspResult {
   std::vector<ViolationMode> modes;  // ranked; also on success (the failures before k)
   CcspStatistics statistics;
   CcspTiming timing;
+  // Guided and CEM: pre-physics rejections (draws never simulated) over the counted samples,
+  // the narrowing applied ({"narrowed": [...], "ignored": [...], "checks": [...]}), and the
+  // CEM generations run.
+  std::int64_t redraws = 0;
+  Json guidance;
+  int generations = 0;
+  // With CcspOptions::keep_samples: samples 0 .. samples_used-1, plans included (not in JSON).
+  std::vector<SampleOutcome> samples;
 
   // The model-facing feedback: empty on success, else FeedbackText(modes, options).
   std::string Feedback(const FeedbackOptions& options = {}) const;

@@ -8,9 +8,11 @@
 #include <mutex>
 #include <thread>
 
+#include "ccsp/guided_strategy.h"
 #include "ccsp/outcome_aggregator.h"
 #include "ccsp/parameter_sampling.h"
 #include "ccsp/rejection_strategy.h"
+#include "constraints/printer.h"
 #include "core/check.h"
 
 namespace ifl::ccsp {
@@ -155,10 +157,15 @@ class Run {
           o.error = p.plan.error().ToString();
         } else {
           const Clock::time_point s0 = Clock::now();
+          Plan kept;
+          if (options_.keep_samples) kept = *p.plan;
           o = EvaluateProposal(*w.simulator, p, options_.reject_empty_plans);
           w.simulate_seconds += Seconds(s0, Clock::now());
+          if (options_.keep_samples && o.status != SampleStatus::kFeasible)
+            o.plan = std::move(kept);
         }
         o.values = std::move(p.values);
+        o.redraws = p.redraws;
         const bool feasible = o.status == SampleStatus::kFeasible;
         outcomes_[static_cast<std::size_t>(i)] = std::move(o);
         ++w.evaluated;
@@ -235,6 +242,13 @@ Result<CcspResult> Execute(const SamplingStrategy& strategy, std::vector<Worker>
       r.parameters, options.top_k);
   r.modes = std::move(agg.modes);
   r.statistics = std::move(agg.statistics);
+  for (std::int64_t i = 0; i < r.samples_used; ++i) {
+    r.redraws += outcomes[static_cast<std::size_t>(i)].redraws;
+  }
+  if (options.keep_samples) {
+    r.samples.assign(std::make_move_iterator(outcomes.begin()),
+                     std::make_move_iterator(outcomes.begin() + r.samples_used));
+  }
 
   r.timing.threads = static_cast<int>(workers.size());
   for (const Worker& w : workers) {
@@ -245,6 +259,91 @@ Result<CcspResult> Execute(const SamplingStrategy& strategy, std::vector<Worker>
   r.timing.total_seconds = Seconds(start, Clock::now());
   run.ReportFinal(r.samples_used, r.feasible);
   return r;
+}
+
+Json GuidanceJson(const GuidedDomain& g) {
+  Json narrowed = Json::array();
+  for (const Narrowing& n : g.narrowed) {
+    narrowed.push_back({{"parameter", n.parameter},
+                        {"from", {n.from_min, n.from_max}},
+                        {"to", {n.to_min, n.to_max}},
+                        {"constraint", n.constraint}});
+  }
+  Json checks = Json::array();
+  for (const constraints::Formula& f : g.checks) checks.push_back(constraints::Print(f.body));
+  return {{"narrowed", narrowed}, {"ignored", g.ignored}, {"checks", checks}};
+}
+
+// The domain every grounder reports (they must agree), validated.
+Result<program::ParameterDomain> CommonDomain(const std::vector<Worker>& workers) {
+  const program::ParameterDomain& domain = workers[0].grounder->domain();
+  IFL_TRY(ValidateDomain(domain));
+  for (const Worker& w : workers) {
+    if (!(w.grounder->domain() == domain)) {
+      return MakeError(ErrorCode::kInternal, "grounder workers report different domains");
+    }
+  }
+  return domain;
+}
+
+// The cross-entropy method: generations of cem_generation samples (global indices continue
+// across generations); generation 0 draws from the narrowed domain (or a fit of the kept
+// passing values), generation g+1 from a fit of generation g's elite. Stops at the first
+// generation with a feasible sample; the result counts every sample up to that one.
+Result<CcspResult> RunCem(const program::ParameterDomain& domain, std::vector<Worker>& workers,
+                          const CcspOptions& options) {
+  const GuidanceOptions& gd = options.guidance;
+  const std::int64_t gen = gd.cem_generation > 0
+                               ? gd.cem_generation
+                               : std::clamp<std::int64_t>(options.budget / 8, 16, 128);
+  std::optional<Fitted> fit;
+  if (!gd.keep.empty()) fit = FitValues(NarrowDomain(domain, gd).domain, gd.keep);
+  if (!fit) fit = Fitted(domain.size());  // uniform in the narrowed domain
+  std::vector<SampleOutcome> all;
+  CcspResult out;
+  std::int64_t offset = 0;
+  int generations = 0;
+  while (offset < options.budget) {
+    const GuidedStrategy strategy(domain, gd, fit, offset);
+    CcspOptions o = options;
+    o.budget = std::min(gen, options.budget - offset);
+    o.stop_at_first_feasible = true;
+    o.keep_samples = true;
+    o.on_progress = nullptr;
+    IFL_ASSIGN_OR_RETURN(CcspResult r, Execute(strategy, workers, o));
+    ++generations;
+    if (out.guidance.is_null()) out.guidance = GuidanceJson(strategy.guided());
+    out.timing.total_seconds += r.timing.total_seconds;
+    out.timing.ground_seconds += r.timing.ground_seconds;
+    out.timing.simulate_seconds += r.timing.simulate_seconds;
+    out.timing.samples_evaluated += r.timing.samples_evaluated;
+    out.redraws += r.redraws;
+    out.parameters = r.parameters;
+    if (r.feasible) {
+      out.feasible = true;
+      out.solution_index = offset + *r.solution_index;
+      out.plan = r.plan;
+      out.values = r.values;
+    }
+    const Fitted next = FitElites(strategy.guided().domain, r.samples, gd.cem_elite_fraction);
+    for (SampleOutcome& s : r.samples) all.push_back(std::move(s));
+    offset += o.budget;
+    if (out.feasible) break;
+    fit = next;
+  }
+  out.strategy = "cem";
+  out.budget = options.budget;
+  out.generations = generations;
+  out.samples_used = static_cast<std::int64_t>(all.size());
+  out.timing.threads = static_cast<int>(workers.size());
+  Aggregate agg = AggregateOutcomes(all, out.parameters, options.top_k);
+  out.modes = std::move(agg.modes);
+  out.statistics = std::move(agg.statistics);
+  if (options.keep_samples) out.samples = std::move(all);
+  if (options.on_progress) {
+    options.on_progress(CcspProgress{out.samples_used, options.budget, out.feasible, true});
+  }
+  return out;
 }
 
 }  // namespace
@@ -286,16 +385,31 @@ Result<CcspResult> SolveCcsp(const CcspProblem& problem, const CcspOptions& opti
     case StrategyKind::kRejection: {
       IFL_ASSIGN_OR_RETURN(std::vector<Worker> workers,
                            MakeWorkers(problem, WorkerCount(options), true));
-      const program::ParameterDomain& domain = workers[0].grounder->domain();
-      IFL_TRY(ValidateDomain(domain));
-      for (const Worker& w : workers) {
-        if (!(w.grounder->domain() == domain)) {
-          return MakeError(ErrorCode::kInternal, "grounder workers report different domains");
-        }
-      }
+      IFL_ASSIGN_OR_RETURN(const program::ParameterDomain domain, CommonDomain(workers));
       const RejectionStrategy strategy(domain);
       IFL_TRY(CheckGraspSources(strategy, workers));
       return Execute(strategy, workers, options);
+    }
+    case StrategyKind::kGuided:
+    case StrategyKind::kCem: {
+      IFL_ASSIGN_OR_RETURN(std::vector<Worker> workers,
+                           MakeWorkers(problem, WorkerCount(options), true));
+      IFL_ASSIGN_OR_RETURN(const program::ParameterDomain domain, CommonDomain(workers));
+      if (options.guidance.max_redraws < 0 || !(options.guidance.cem_elite_fraction > 0.0) ||
+          options.guidance.cem_elite_fraction > 1.0 || options.guidance.cem_generation < 0) {
+        return MakeError(ErrorCode::kInvalidArgument,
+                         "guidance: max_redraws and cem_generation must not be negative, the "
+                         "elite fraction must be in (0, 1]");
+      }
+      if (options.strategy == StrategyKind::kCem) {
+        IFL_TRY(CheckGraspSources(RejectionStrategy(domain), workers));
+        return RunCem(domain, workers, options);
+      }
+      const GuidedStrategy strategy(domain, options.guidance);
+      IFL_TRY(CheckGraspSources(strategy, workers));
+      IFL_ASSIGN_OR_RETURN(CcspResult r, Execute(strategy, workers, options));
+      r.guidance = GuidanceJson(strategy.guided());
+      return r;
     }
     case StrategyKind::kGaussian: {
       if (!problem.base_plan) {

@@ -27,7 +27,8 @@ struct SampleOutcome {
   std::string failing_action;
   std::vector<Violation> violations;  // of the first violating step only
   std::string error;                  // program error: the full feedback text
-  Plan plan;                          // kept only for feasible samples
+  Plan plan;                          // kept only for feasible samples (or with keep_samples)
+  int redraws = 0;                    // pre-physics rejections before this sample (guided)
 };
 
 }  // namespace ifl::ccsp

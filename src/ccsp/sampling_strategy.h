@@ -41,6 +41,8 @@ struct Proposal {
   Result<Plan> plan;
   // GraspSampler(object) parameters without a grasp (their step is reported infeasible).
   std::vector<GraspDrawFailure> grasp_failures = {};
+  // Draws the guided sampler's pre-physics check rejected before this one (never simulated).
+  int redraws = 0;
 };
 
 class SamplingStrategy {

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "agents/planner.h"
+#include "ccsp/guided_strategy.h"
 #include "cli/bench_grid.h"
 #include "cli/bench_slurm.h"
 #include "cli/commands.h"
@@ -63,6 +64,7 @@ struct BenchArgs {
   // The grid run (`bench` without a subcommand).
   std::string tasks = "paper";
   std::string methods;
+  std::string sampler = "rejection";
   std::string seeds = "1-10";
   std::string llm;
   int jobs = 1;
@@ -212,6 +214,15 @@ int RunBench() {
                              .pose_noise = args.pose_noise,
                              .feedback_noise = args.feedback_noise});
   if (!grid) return Fail(grid.error().ToString());
+  auto sampler = ccsp::ParseSampler(args.sampler);
+  if (!sampler) return Fail(fmt::format("bench: --sampler: {}", sampler.error().message));
+  for (std::string& m : grid->methods) {
+    // The sampler is part of the store key: "instructflow~sampler=guided".
+    if (m.find(methods::kSamplerSuffix) == std::string::npos &&
+        (m == "instructflow" || m == "instructflow-guided")) {
+      m = methods::MethodKey(m, *sampler);
+    }
+  }
   eval::Shard shard;
   if (!args.shard.empty()) {
     auto parsed = eval::ParseShard(args.shard);
@@ -239,6 +250,7 @@ int RunBench() {
                               {"max_rounds", args.max_rounds},
                               {"budget", args.budget},
                               {"reasoning", args.reasoning},
+                              {"sampler", args.sampler},
                               {"embodied", !args.planar},
                               {"ycb_dir", args.ycb_dir}};
 
@@ -357,7 +369,12 @@ Command BenchCommand() {
                          "comma list of tasks and task files (examples/tasks/*.toml)")
             ->capture_default_str();
         bench->add_option("--methods", args.methods,
-                          "comma list of methods (e.g. instructflow,proc3s)");
+                          "comma list of methods (e.g. instructflow,instructflow-guided,proc3s)");
+        bench
+            ->add_option("--sampler", args.sampler,
+                         "CCSP sampler of the InstructFlow methods (rejection, guided, cem); "
+                         "part of the store key")
+            ->capture_default_str();
         bench->add_option("--seeds", args.seeds, "1-10, 1,3,5 or 1-3,7")->capture_default_str();
         bench->add_option("--llm", args.llm,
                           "provider spec (openai:MODEL[@URL], command:CMD, ...; "

@@ -6,6 +6,7 @@
 //                      [--top-k K] [--batch G] [--json] [--quiet] [--noise S]
 //   instructflow solve --task star --seed 1 --program star.py [--planar]
 //   instructflow solve --task star --scene scene.json --program star.py
+//   instructflow solve --task pyramid --program p.py --sampler guided --constraint "dx ∈ [0, 0.01]"
 // Exit code: 0 when a plan is found and execution meets the goal, 1 when CCSP finds no plan,
 // the goal is not met or execution fails (printed after the CCSP result), 2 on bad input
 // (unknown task, bad scene file, unreadable or invalid program).
@@ -17,12 +18,15 @@
 #include <cstdio>
 #include <mutex>
 
+#include "ccsp/guided_strategy.h"
 #include "ccsp/task_problem.h"
 #include "cli/commands.h"
-#include "cli/twin_option.h"
 #include "cli/scene_source.h"
+#include "cli/twin_option.h"
+#include "constraints/evaluator.h"
 #include "core/json.h"
 #include "domains/task_catalog.h"
+#include "methods/constraint_evidence.h"
 
 namespace ifl::cli {
 
@@ -42,6 +46,8 @@ struct SolveArgs {
   bool planar = false;  // drawing: the planar twin instead of the embodied one
   std::string ycb_dir;
   double noise = 0.0;
+  std::string sampler = "rejection";
+  std::vector<std::string> constraints;  // --constraint: formulas guiding guided/cem
   SceneSource own;  // --goal, --predicate, --judge (the task and scene come from the fields above)
 };
 
@@ -119,6 +125,18 @@ int Run() {
   const domains::TaskInfo& info = p.info();
 
   ccsp::CcspOptions options;
+  auto sampler = ccsp::ParseSampler(args.sampler);
+  if (!sampler) return Fail(fmt::format("--sampler: {}", sampler.error().message));
+  options.strategy = *sampler;
+  for (std::size_t i = 0; i < args.constraints.size(); ++i) {
+    auto f = constraints::ParseFormula(args.constraints[i], fmt::format("--constraint[{}]", i));
+    if (!f) return Fail(f.error().ToString());
+    options.guidance.constraints.push_back(std::move(*f));
+  }
+  if (!args.constraints.empty() && options.strategy == ccsp::StrategyKind::kRejection) {
+    return Fail("--constraint needs --sampler guided or cem");
+  }
+  options.guidance.initial = methods::InitialView(p.instance());
   options.budget = args.budget > 0 ? args.budget : p.DefaultBudget();
   options.threads = args.threads;
   options.episode_seed = args.seed;
@@ -177,6 +195,20 @@ int Run() {
                t.threads == 1 ? "" : "s");
     if (const std::string twin = TwinLine(info, args.planar); !twin.empty()) {
       fmt::print("{}\n", twin);
+    }
+    if (!r.guidance.is_null()) {
+      for (const Json& n : r.guidance["narrowed"]) {
+        fmt::print("Guided: {} narrowed from [{}, {}] to [{}, {}] by {}\n",
+                   n["parameter"].get<std::string>(), n["from"][0].get<double>(),
+                   n["from"][1].get<double>(), n["to"][0].get<double>(), n["to"][1].get<double>(),
+                   n["constraint"].get<std::string>());
+      }
+      for (const Json& n : r.guidance["ignored"]) {
+        fmt::print("Guided: ignored {}\n", n.get<std::string>());
+      }
+      fmt::print("Guided: {} pre-physics check{}, {} redraw{}{}\n", r.guidance["checks"].size(),
+                 r.guidance["checks"].size() == 1 ? "" : "s", r.redraws, r.redraws == 1 ? "" : "s",
+                 r.generations > 0 ? fmt::format(", {} CEM generations", r.generations) : "");
     }
     if (r.feasible) {
       fmt::print("CCSP: feasible plan at sample {} ({} samples used)\n", *r.solution_index,
@@ -247,6 +279,12 @@ Command SolveCommand() {
         c->add_option("--ycb-dir", Args().ycb_dir,
                       "YCB dataset folder: build YCB objects from "
                       "<id>_<name>/google_16k/nontextured.ply as convex pieces");
+        c->add_option("--sampler", Args().sampler,
+                      "rejection (PRoC3S), guided (narrowed domain, pre-physics checks) or cem")
+            ->capture_default_str();
+        c->add_option(
+            "--constraint", Args().constraints,
+            "a constraint guiding --sampler guided/cem (repeatable; docs/constraints.md)");
         c->add_option("--noise", Args().noise,
                       "std. dev. (m) of Gaussian noise on executed place x, y (blocks)")
             ->capture_default_str();

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include "ccsp/guided_strategy.h"
 #include "cli/commands.h"
 #include "cli/twin_option.h"
 #include "llm/provider_factory.h"
@@ -13,7 +14,7 @@ namespace ifl::cli {
 
 void EpisodeArgs::AddOptions(CLI::App& c) {
   c.add_option("--method", method,
-               "planning method: instructflow, instructflow-no-planner, "
+               "planning method: instructflow, instructflow-guided, instructflow-no-planner, "
                "instructflow-no-constraints, proc3s, llm3, cap, cap-gaussian (docs/methods.md)")
       ->capture_default_str();
   c.add_option("--max-rounds", max_rounds, "feedback rounds after round 0")->capture_default_str();
@@ -23,6 +24,10 @@ void EpisodeArgs::AddOptions(CLI::App& c) {
   c.add_option("--budget", budget, "CCSP samples per round (0: the task's paper budget)")
       ->capture_default_str();
   c.add_option("--threads", threads, "CCSP worker threads (results do not depend on it)")
+      ->capture_default_str();
+  c.add_option("--sampler", sampler,
+               "CCSP sampler of the InstructFlow methods: rejection, guided (the induced "
+               "constraints narrow the domain and reject samples before physics) or cem")
       ->capture_default_str();
   c.add_option("--out", out_dir, "directory of the episode record")->capture_default_str();
   c.add_flag("--no-record", no_record, "do not write the episode record");
@@ -44,6 +49,7 @@ Result<methods::MethodOptions> EpisodeArgs::ToMethodOptions() const {
   o.instructflow.max_feedback_rounds = max_rounds;
   o.instructflow.budget = budget;
   o.instructflow.threads = std::max(1, threads);
+  IFL_ASSIGN_OR_RETURN(o.instructflow.sampler, ccsp::ParseSampler(sampler));
   return o;
 }
 

@@ -22,6 +22,7 @@ struct EpisodeArgs {
   bool progress_bar = true;
   bool planar = false;  // drawing: the planar twin instead of the paper's embodied one
   std::string ycb_dir;  // YCB: real meshes from this dataset folder
+  std::string sampler = "rejection";  // --sampler: rejection, guided or cem (InstructFlow)
 
   // Adds --method, --max-rounds, --reasoning, --budget, --threads, --out, --no-record,
   // --planar, --ycb-dir.

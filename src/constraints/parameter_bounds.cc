@@ -74,6 +74,7 @@ std::vector<ParameterBound> ParameterBounds(const Formula& formula,
     if (!p) continue;
     ParameterBound b;
     b.parameter = *p;
+    b.atom = k;
     b.text = Print(atom);
     // Locate the atom's head the way the evaluator does: its first occurrence after the prefix.
     const std::size_t at = formula.text.find(*p, static_cast<std::size_t>(formula.body_offset));

@@ -18,8 +18,9 @@ struct ParameterBound {
   double hi = std::numeric_limits<double>::infinity();
   bool lower_open = false;
   bool upper_open = false;
-  std::string where;  // "<source>:1:<column>" of the atom
-  std::string text;   // the atom as printed
+  std::size_t atom = 0;  // index of the atom in the formula's body
+  std::string where;     // "<source>:1:<column>" of the atom
+  std::string text;      // the atom as printed
 };
 
 // One entry per bounding atom of `formula`'s body (negated atoms and '≠' bound nothing).

@@ -8,11 +8,13 @@
 #include "agents/constraint_generator.h"
 #include "agents/failure_diagnostics.h"
 #include "agents/prompt_library.h"
+#include "ccsp/guided_strategy.h"
 #include "constraints/printer.h"
 #include "constraints/vocabulary.h"
 #include "core/check.h"
 #include "graph/graph_diff.h"
 #include "methods/baseline_episode.h"
+#include "methods/constraint_evidence.h"
 #include "methods/episode_observer.h"
 #include "methods/episode_record.h"
 #include "methods/episode_recorder.h"
@@ -26,6 +28,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 }  // namespace
+
+InstructFlowMethod::InstructFlowMethod(InstructFlowOptions options) : options_(options) {
+  name_ = options_.guided ? "instructflow-guided" : "instructflow";
+  const ccsp::StrategyKind default_sampler =
+      options_.guided ? ccsp::StrategyKind::kGuided : ccsp::StrategyKind::kRejection;
+  if (options_.sampler != default_sampler) {
+    name_ += fmt::format("~sampler={}", ccsp::SamplerName(options_.sampler));
+  }
+}
 
 Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
                                                       MethodServices& services) {
@@ -44,6 +55,7 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
                             {"reasoning", agents::ToString(options_.reasoning)},
                             {"ccsp_budget", budget},
                             {"ccsp_threads", options_.threads},
+                            {"sampler", ccsp::SamplerName(options_.sampler)},
                             {"temperature", options_.temperature}});
   agents::AgentContext context = recorder.MakeContext(services.provider, options_.temperature);
 
@@ -60,6 +72,12 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
   graph::InstructionGraph graph;
   std::string code;
   std::string constraint_text;
+  const bool guided_sampling = options_.sampler == ccsp::StrategyKind::kGuided ||
+                               options_.sampler == ccsp::StrategyKind::kCem;
+  ccsp::GuidanceOptions guidance;  // the evidence-backed constraints of earlier rounds
+  std::vector<std::string> object_names;
+  guidance.initial = InitialView(instance);
+  for (const constraints::ObjectView& o : guidance.initial.objects) object_names.push_back(o.name);
   for (int round = 0;; ++round) {
     context.round = round;
     if (observer != nullptr) observer->OnRoundStart(round);
@@ -112,6 +130,9 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
     check_options.ground_batch = options_.ground_batch;
     check_options.episode_seed = spec.seed;
     check_options.round = std::uint64_t(round);
+    check_options.keep_samples = true;  // the evidence check of the induced constraint
+    check_options.strategy = guided_sampling ? options_.sampler : ccsp::StrategyKind::kRejection;
+    check_options.guidance = guidance;
     if (observer != nullptr) {
       check_options.on_progress = [observer](const ccsp::CcspProgress& p) {
         observer->OnCcspProgress(p);
@@ -149,6 +170,29 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
     round_json["constraint"] = ConstraintRecord(*constraint);
     constraint_text = constraint->ForPlanner();
     if (observer != nullptr) observer->OnConstraint(round, *constraint);
+
+    // Evidence check of the constraint on this round's samples and executed trace.
+    const auto roles = RolesFromDiagnosis(
+        constraint->reply.explanation + "\n" + constraint->reply.text, object_names);
+    const std::vector<ConstraintEvidence> evidence =
+        CheckEvidence(constraint->reply.constraint, constraint->reply.text, check, instance, roles);
+    Json evidence_json = Json::array();
+    for (const ConstraintEvidence& e : evidence) evidence_json.push_back(ToJson(e));
+    round_json["constraint"]["evidence"] = std::move(evidence_json);
+    round_json["constraint"]["roles"] = roles;
+    const std::string evidence_text = EvidenceText(evidence);
+    if (observer != nullptr && !evidence_text.empty()) observer->OnNote(evidence_text);
+    if (options_.guided) constraint_text += evidence_text;
+    // What guides the next rounds' sampling: the atoms the evidence did not contradict and that
+    // hold on every checkable passing sample.
+    for (std::size_t k = 0; k < evidence.size(); ++k) {
+      const ConstraintEvidence& e = evidence[k];
+      if (e.contradicted || e.passing_holds < e.passing_checked) continue;
+      guidance.constraints.push_back(
+          constraints::FormulaOf(constraints::Constraint{{constraint->reply.constraint.atoms[k]}},
+                                 e.constraint, fmt::format("round {} constraint", round)));
+    }
+    for (const auto& [role, object] : roles) guidance.roles.emplace(role, object);
     recorder.AddRound(std::move(round_json));
   }
 }

@@ -5,8 +5,10 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "agents/planner.h"
+#include "ccsp/ccsp_options.h"
 #include "methods/method.h"
 
 namespace ifl::methods {
@@ -18,16 +20,25 @@ struct InstructFlowOptions {
   int threads = 1;          // CCSP workers (results do not depend on it)
   int ground_batch = 8;
   double temperature = 0.0;
+  // How CCSP samples (--sampler): rejection (the paper), guided or cem; guided and cem use the
+  // constraints induced so far that the evidence did not contradict (docs/constraints.md).
+  ccsp::StrategyKind sampler = ccsp::StrategyKind::kRejection;
+  // instructflow-guided: also give the planner the evidence check (the paper's InstructFlow
+  // prompts stay as they were, so that its recorded transcripts replay).
+  bool guided = false;
 };
 
 class InstructFlowMethod final : public Method {
  public:
-  explicit InstructFlowMethod(InstructFlowOptions options = {}) : options_(options) {}
-  std::string_view Name() const override { return "instructflow"; }
+  explicit InstructFlowMethod(InstructFlowOptions options = {});
+  // "instructflow" or "instructflow-guided", with "~sampler=S" when the sampler is not the
+  // method's default (rejection; guided for instructflow-guided): the store key's method.
+  std::string_view Name() const override { return name_; }
   Result<EpisodeOutcome> RunEpisode(const EpisodeSpec& spec, MethodServices& services) override;
 
  private:
   InstructFlowOptions options_;
+  std::string name_;
 };
 
 }  // namespace ifl::methods

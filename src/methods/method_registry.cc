@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 
+#include "ccsp/guided_strategy.h"
 #include "methods/cap_method.h"
 #include "methods/llm3_method.h"
 #include "methods/no_constraints_method.h"
@@ -27,6 +28,7 @@ BaselineOptions ToBaselineOptions(const MethodOptions& options) {
 
 std::vector<std::string> MethodNames() {
   return {"instructflow",
+          "instructflow-guided",
           "instructflow-no-planner",
           "instructflow-no-constraints",
           "proc3s",
@@ -35,11 +37,31 @@ std::vector<std::string> MethodNames() {
           "cap-gaussian"};
 }
 
-Result<std::unique_ptr<Method>> MakeMethod(std::string_view name, const MethodOptions& options) {
+Result<std::unique_ptr<Method>> MakeMethod(std::string_view full_name,
+                                           const MethodOptions& method_options) {
+  // "NAME~sampler=S": the bench's method key when --sampler is not rejection.
+  std::string_view name = full_name;
+  MethodOptions options = method_options;
+  if (const auto cut = full_name.find(kSamplerSuffix); cut != std::string_view::npos) {
+    name = full_name.substr(0, cut);
+    IFL_ASSIGN_OR_RETURN(options.instructflow.sampler,
+                         ccsp::ParseSampler(full_name.substr(cut + kSamplerSuffix.size())));
+    if (name != "instructflow" && name != "instructflow-guided") {
+      return MakeError(
+          ErrorCode::kInvalidArgument,
+          fmt::format("method \"{}\": only the InstructFlow methods take a sampler", full_name));
+    }
+  }
   const BaselineOptions baseline = ToBaselineOptions(options);
   std::unique_ptr<Method> method;
   if (name == "instructflow") {
     method = std::make_unique<InstructFlowMethod>(options.instructflow);
+  } else if (name == "instructflow-guided") {
+    InstructFlowOptions guided = options.instructflow;
+    guided.guided = true;
+    if (guided.sampler == ccsp::StrategyKind::kRejection)
+      guided.sampler = ccsp::StrategyKind::kGuided;
+    method = std::make_unique<InstructFlowMethod>(guided);
   } else if (name == "instructflow-no-planner") {
     method = std::make_unique<NoPlannerMethod>(baseline);
   } else if (name == "instructflow-no-constraints") {
@@ -58,13 +80,22 @@ Result<std::unique_ptr<Method>> MakeMethod(std::string_view name, const MethodOp
                    fmt::format("unknown method \"{}\" (available: {})", name, known));
 }
 
+std::string MethodKey(std::string_view method, ccsp::StrategyKind sampler) {
+  const ccsp::StrategyKind default_sampler = method == "instructflow-guided"
+                                                 ? ccsp::StrategyKind::kGuided
+                                                 : ccsp::StrategyKind::kRejection;
+  if (sampler == default_sampler) return std::string(method);
+  return fmt::format("{}{}{}", method, kSamplerSuffix, ccsp::SamplerName(sampler));
+}
+
 std::vector<std::string> DataDirectories() {
   std::vector<std::string> dirs;
   if (const char* env = std::getenv("IFL_DATA_DIR"); env != nullptr && *env != '\0') {
     dirs.emplace_back(env);
   }
   dirs.emplace_back("data");
-  dirs.emplace_back(IFL_SOURCE_DIR "/data");  // (a runtime concatenation trips GCC 12's -Warray-bounds)
+  dirs.emplace_back(IFL_SOURCE_DIR
+                    "/data");  // (a runtime concatenation trips GCC 12's -Warray-bounds)
   return dirs;
 }
 

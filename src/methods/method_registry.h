@@ -26,10 +26,17 @@ struct MethodOptions {
 // The baselines' and ablations' options taken from `options`.
 BaselineOptions ToBaselineOptions(const MethodOptions& options);
 
-// The seven names, InstructFlow first.
+// The eight names, InstructFlow first (then instructflow-guided, issue 18).
 std::vector<std::string> MethodNames();
 // An unknown name is an error listing the available ones.
 Result<std::unique_ptr<Method>> MakeMethod(std::string_view name, const MethodOptions& options);
+
+// The method's name in a store key with a non-default sampler: "instructflow~sampler=guided"
+// (MakeMethod accepts it); the method's default sampler (rejection; guided for
+// instructflow-guided) keeps the plain name, so existing stores keep their keys. Equal to the
+// method's Name() and so to its record's "method".
+inline constexpr std::string_view kSamplerSuffix = "~sampler=";
+std::string MethodKey(std::string_view method, ccsp::StrategyKind sampler);
 
 // Where shipped data lives (data/transcripts/...): $IFL_DATA_DIR, ./data, the source tree.
 std::vector<std::string> DataDirectories();

@@ -10,6 +10,7 @@
 #include "ccsp/violation_mode.h"
 #include "core/check.h"
 #include "core/rng.h"
+#include "methods/constraint_evidence.h"
 
 namespace ifl::methods {
 
@@ -138,6 +139,11 @@ Result<PlanCheck> CheckProgram(std::string_view code, const domains::TaskInstanc
   };
   ccsp::CcspOptions copt;
   copt.strategy = options.strategy;
+  copt.guidance = options.guidance;
+  if (copt.guidance.initial.objects.empty() && copt.guidance.initial.lines.empty()) {
+    copt.guidance.initial = InitialView(instance);
+  }
+  copt.keep_samples = options.keep_samples;
   copt.budget = options.budget;
   copt.threads = threads;
   copt.episode_seed = options.episode_seed;

@@ -33,6 +33,8 @@ struct PlanCheckOptions {
   std::uint64_t round = 0;
   int examples = 2;  // representative failing samples to look for (one per top mode)
   ccsp::StrategyKind strategy = ccsp::StrategyKind::kRejection;
+  ccsp::GuidanceOptions guidance;  // guided and CEM strategies
+  bool keep_samples = false;       // keep the samples for the constraint evidence check
   std::function<void(const ccsp::CcspProgress&)> on_progress;
 };
 

@@ -5,11 +5,12 @@ ifl_add_test(NAME ccsp_test
   SRCS
     ccsp_solver_test.cc
     gaussian_strategy_test.cc
+    guided_strategy_test.cc
     parameter_sampling_test.cc
     violation_mode_test.cc
     ccsp_integration_test.cc
     ccsp_drawing_test.cc
     ycb_ccsp_test.cc
-  DEPS ifl::ccsp ifl::program ifl::domains ifl::sim ifl_fake_world
+  DEPS ifl::ccsp ifl::program ifl::domains ifl::sim ifl::constraints ifl_fake_world
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NEEDS instructflow-worker)
