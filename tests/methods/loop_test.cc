@@ -84,7 +84,7 @@ Result<EpisodeOutcome> RunWith(llm::Provider& provider, bool covered, int max_ro
 
 // `record_to`: also record the answers as a transcript (llm::RecordProvider).
 Episode RunFixture(const std::string& fixture, bool covered, int max_rounds = 5,
-                   const std::filesystem::path& record_to = {}) {
+                   const std::filesystem::path& record_to = {}, bool guided = false) {
   auto loaded = testing::ScriptedProvider::Load(testing::FixturePath(fixture));
   EXPECT_TRUE(loaded) << loaded.error().ToString();
   auto scripted = std::make_shared<testing::ScriptedProvider>(std::move(*loaded));
@@ -95,6 +95,10 @@ Episode RunFixture(const std::string& fixture, bool covered, int max_rounds = 5,
   InstructFlowOptions options;
   options.max_feedback_rounds = max_rounds;
   options.budget = 40;
+  if (guided) {
+    options.guided = true;
+    options.sampler = ccsp::StrategyKind::kGuided;
+  }
   InstructFlowMethod method(options);
   const auto instance = StackedInstance(covered);
   EpisodeSpec spec{instance.get(), 7, "fixture:" + fixture};
@@ -157,6 +161,33 @@ TEST(InstructFlowLoop, CollisionConstraintRevisionAndRepair) {
   EXPECT_GT(r1["program"]["lines_changed"].get<int>(), 0);
   EXPECT_EQ(r1["check"]["outcome"], "success");
   EXPECT_TRUE(r1["check"]["goal"]["met"].get<bool>());
+  // The paper's InstructFlow records the evidence check but keeps its revision prompt.
+  EXPECT_EQ(r0["constraint"]["evidence"].size(), 3u);
+  EXPECT_THAT(e.provider->calls()[3].messages[1].text, Not(HasSubstr("Evidence check")));
+  EXPECT_EQ(r1["check"]["ccsp"]["strategy"], "rejection");
+}
+
+TEST(InstructFlowLoop, GuidedVariantGivesTheEvidenceToThePlannerAndSamplesGuided) {
+  auto e = RunFixture("collision_repair.fixture.jsonl", /*covered=*/true, 5, {}, /*guided=*/true);
+  EXPECT_TRUE(e.outcome.success) << e.outcome.reason;
+  EXPECT_EQ(e.outcome.record["method"], "instructflow-guided");
+  EXPECT_EQ(e.outcome.record["options"]["sampler"], "guided");
+  const Json& evidence = e.outcome.record["rounds"][0]["constraint"]["evidence"];
+  ASSERT_EQ(evidence.size(), 3u);
+  // ClearOf(gripper, object_5): the gripper is not an object of the state.
+  EXPECT_FALSE(evidence[0]["checkable"].get<bool>());
+  EXPECT_THAT(evidence[0]["summary"].get<std::string>(), HasSubstr("constraint:1:"));
+  // Before(place(object_6), pick(object_5)): round 0's plans never move object_6.
+  EXPECT_EQ(evidence[1]["summary"], "holds on 0/40 failing and 0/0 passing samples");
+  EXPECT_FALSE(evidence[1]["contradicted"].get<bool>());
+  const std::string& revision = e.provider->calls()[3].messages[1].text;
+  EXPECT_THAT(revision, HasSubstr("Evidence check of the constraint"));
+  EXPECT_THAT(revision, HasSubstr("holds on 0/40 failing"));
+  const Json& r1 = e.outcome.record["rounds"][1]["check"]["ccsp"];
+  EXPECT_EQ(r1["strategy"], "guided");
+  // The two Before atoms guide round 1 as pre-physics checks; its plans satisfy them.
+  EXPECT_EQ(r1["guidance"]["checks"].size(), 3u);
+  EXPECT_EQ(r1["redraws"], 0);
 }
 
 TEST(InstructFlowLoop, ProgramErrorGivesTracebackFeedback) {

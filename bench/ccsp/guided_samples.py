@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""Samples to the first feasible plan, guided vs rejection, on narrow-region families.
+
+A deterministic sample count (no timing), so the dev build is enough:
+
+    python3 bench/ccsp/guided_samples.py build/src/cli/instructflow [--budget 1000]
+
+Each family of bench/ccsp/guided/families.txt is solved with `instructflow solve --json` on its
+seeds, once with `--sampler rejection` and once with `--sampler guided --constraint C` (the
+family's hand-written fixture constraint). A run without a feasible plan counts the whole
+budget. Prints one Markdown row per family and the overall ratio.
+"""
+import json
+import pathlib
+import subprocess
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def seeds(spec):
+    out = []
+    for part in spec.split(","):
+        lo, _, hi = part.partition("-")
+        out.extend(range(int(lo), int(hi or lo) + 1))
+    return out
+
+
+def solve(binary, task, seed, program, budget, sampler, constraint):
+    cmd = [binary, "solve", "--task", task, "--seed", str(seed), "--program", str(ROOT / program),
+           "--json", "--quiet", "--budget", str(budget), "--sampler", sampler]
+    if constraint:
+        cmd += ["--constraint", constraint]
+    run = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    if run.returncode not in (0, 1):
+        sys.exit(f"{' '.join(cmd)} failed ({run.returncode}): {run.stderr.strip()}")
+    j = json.loads(run.stdout)
+    c = j["ccsp"]
+    return {"samples": c["samples_used"], "feasible": c["feasible"],
+            "goal": bool(j.get("execution", {}).get("goal_met", False)),
+            "redraws": c.get("redraws", 0)}
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    binary = sys.argv[1]
+    budget = int(sys.argv[sys.argv.index("--budget") + 1]) if "--budget" in sys.argv else 1000
+    families = []
+    for line in (ROOT / "bench/ccsp/guided/families.txt").read_text().splitlines():
+        if line.strip() and not line.startswith("#"):
+            families.append([f.strip() for f in line.split("|")])
+    print(f"budget {budget}; samples to the first feasible plan (budget when none)\n")
+    print("| family | seeds | rejection samples | guided samples | ratio | feasible (rej / guided) "
+          "| goal met (rej / guided) | guided redraws |")
+    print("|---|---|---|---|---|---|---|---|")
+    total_r = total_g = 0
+    for name, task, program, seed_spec, constraint in families:
+        rs = [solve(binary, task, s, program, budget, "rejection", "") for s in seeds(seed_spec)]
+        gs = [solve(binary, task, s, program, budget, "guided", constraint) for s in seeds(seed_spec)]
+        sr = sum(r["samples"] for r in rs)
+        sg = sum(g["samples"] for g in gs)
+        total_r += sr
+        total_g += sg
+        print(f"| {name} | {seed_spec} | {sr} | {sg} | {sr / sg:.1f}× | "
+              f"{sum(r['feasible'] for r in rs)} / {sum(g['feasible'] for g in gs)} | "
+              f"{sum(r['goal'] for r in rs)} / {sum(g['goal'] for g in gs)} | "
+              f"{sum(g['redraws'] for g in gs)} |")
+    print(f"\nall families: {total_r} vs {total_g} samples, {total_r / total_g:.1f}× fewer with guided")
+
+
+if __name__ == "__main__":
+    main()
