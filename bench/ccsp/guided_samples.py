@@ -7,7 +7,7 @@ A deterministic sample count (no timing), so the dev build is enough:
 
 Each family of bench/ccsp/guided/families.txt is solved with `instructflow solve --json` on its
 seeds, once with `--sampler rejection` and once with `--sampler guided --constraint C` (the
-family's hand-written fixture constraint). A run without a feasible plan counts the whole
+family's hand-written fixture constraint), on the family's scene file when it names one. A run without a feasible plan counts the whole
 budget. Prints one Markdown row per family and the overall ratio.
 """
 import json
@@ -26,9 +26,11 @@ def seeds(spec):
     return out
 
 
-def solve(binary, task, seed, program, budget, sampler, constraint):
+def solve(binary, task, seed, program, budget, sampler, constraint, scene):
     cmd = [binary, "solve", "--task", task, "--seed", str(seed), "--program", str(ROOT / program),
            "--json", "--quiet", "--budget", str(budget), "--sampler", sampler]
+    if scene:
+        cmd += ["--scene", str(ROOT / scene)]
     if constraint:
         cmd += ["--constraint", constraint]
     run = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
@@ -55,9 +57,13 @@ def main():
           "| goal met (rej / guided) | guided redraws |")
     print("|---|---|---|---|---|---|---|---|")
     total_r = total_g = 0
-    for name, task, program, seed_spec, constraint in families:
-        rs = [solve(binary, task, s, program, budget, "rejection", "") for s in seeds(seed_spec)]
-        gs = [solve(binary, task, s, program, budget, "guided", constraint) for s in seeds(seed_spec)]
+    for fields in families:
+        name, task, program, seed_spec, constraint = fields[:5]
+        scene = fields[5] if len(fields) > 5 else ""
+        rs = [solve(binary, task, s, program, budget, "rejection", "", scene)
+              for s in seeds(seed_spec)]
+        gs = [solve(binary, task, s, program, budget, "guided", constraint, scene)
+              for s in seeds(seed_spec)]
         sr = sum(r["samples"] for r in rs)
         sg = sum(g["samples"] for g in gs)
         total_r += sr

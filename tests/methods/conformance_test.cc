@@ -122,7 +122,9 @@ RunOptions MaxRounds(int n) {
 }
 
 Episode Play(const std::string& method, const std::string& scenario, RunOptions run = {}) {
-  const std::string fixture = "methods/" + method + "." + scenario + ".fixture.jsonl";
+  // instructflow-guided asks the same roles the same things: it plays InstructFlow's fixtures.
+  const std::string replies = method == "instructflow-guided" ? "instructflow" : method;
+  const std::string fixture = "methods/" + replies + "." + scenario + ".fixture.jsonl";
   auto loaded = testing::ScriptedProvider::Load(testing::FixturePath(fixture));
   EXPECT_TRUE(loaded) << loaded.error().ToString();
   auto scripted = std::make_shared<testing::ScriptedProvider>(std::move(*loaded));
@@ -319,16 +321,24 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, Conformance, ::testing::ValuesIn(MethodName
                            return name;
                          });
 
-TEST(MethodRegistry, KnowsTheSevenMethods) {
+TEST(MethodRegistry, KnowsTheEightMethods) {
   const std::vector<std::string> listed = MethodNames();
-  EXPECT_EQ(listed.size(), 7u);
+  EXPECT_EQ(listed.size(), 8u);
   const std::set<std::string> names(listed.begin(), listed.end());
-  EXPECT_EQ(names.size(), 7u);
+  EXPECT_EQ(names.size(), 8u);
   for (const auto& name : listed) {
     auto method = MakeMethod(name, {});
     ASSERT_TRUE(method) << name;
     EXPECT_EQ((*method)->Name(), name);
   }
+  // A sampler other than the method's default is part of its name (the store key).
+  auto cem = MakeMethod("instructflow~sampler=cem", {});
+  ASSERT_TRUE(cem) << cem.error().ToString();
+  EXPECT_EQ((*cem)->Name(), "instructflow~sampler=cem");
+  EXPECT_EQ(MethodKey("instructflow-guided", ccsp::StrategyKind::kGuided), "instructflow-guided");
+  EXPECT_EQ(MethodKey("instructflow", ccsp::StrategyKind::kCem), "instructflow~sampler=cem");
+  EXPECT_FALSE(MakeMethod("proc3s~sampler=guided", {}));
+  EXPECT_FALSE(MakeMethod("instructflow~sampler=uniform", {}));
   auto unknown = MakeMethod("proc3s-nf", {});
   ASSERT_FALSE(unknown);
   EXPECT_THAT(unknown.error().message, HasSubstr("cap-gaussian"));
