@@ -98,7 +98,7 @@ class ResultsStore {
 
 // A store holds the episodes of one configuration: every option that changes results and is
 // not part of the episode key (the model spec, budget, rounds, reasoning mode, twin, YCB
-// meshes, sampler, judge, the program version), as one JSON object. A run of another
+// meshes, the program version; the sampler is in the key), as one JSON object. A run of another
 // configuration is refused, so a rerun with another model never silently keeps old results.
 enum class StoreConfigMode {
   kMatch,   // the default: the store's recorded configuration must equal this run's (a store
