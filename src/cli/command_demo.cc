@@ -5,7 +5,9 @@
 // must send the recorded prompts, so a method option (--method, --max-rounds, --reasoning,
 // --budget, --planar) that differs from the recorded one is refused (exit 2); the options used
 // are printed before the trace.
-//   instructflow demo [--task unstack --seed 0]
+//   instructflow demo                      # the default: a repair episode (pyramid seed 3, own
+//   goal) instructflow demo [--task unstack --seed 0] instructflow demo --list               #
+//   every shipped transcript and its recorded outcome
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
@@ -28,7 +30,13 @@ struct DemoArgs {
   SceneSource source;
   EpisodeArgs episode;
   std::string transcript;
+  bool list = false;
 };
+
+// The episode `demo` replays when no --task, --seed or --transcript is given: one that fails in
+// round 0 and is repaired (data/transcripts/README.md).
+constexpr const char* kDefaultTask = "pyramid";
+constexpr std::uint64_t kDefaultSeed = 3;
 
 DemoArgs& Args() {
   static DemoArgs args;
@@ -75,9 +83,51 @@ Status UseRecordedOptions(const Json& side, const std::string& where, const std:
   return {};
 }
 
+// `demo --list`: one line per shipped transcript with the outcome recorded beside it
+// (data/transcripts/expected-outcomes.tsv) and, for an own goal, the goal.
+int List() {
+  for (const auto& dir : methods::DataDirectories()) {
+    const std::filesystem::path root = dir + "/transcripts";
+    if (!std::filesystem::exists(root / "expected-outcomes.tsv")) continue;
+    auto table = ReadFile(root / "expected-outcomes.tsv");
+    if (!table) return Fail(table.error().ToString());
+    fmt::print("Shipped transcripts in {} (recorded from a model; outcome when recorded):\n",
+               root.string());
+    std::size_t start = 0;
+    while (start < table->size()) {
+      std::size_t end = table->find('\n', start);
+      if (end == std::string::npos) end = table->size();
+      const std::string line = table->substr(start, end - start);
+      start = end + 1;
+      if (line.empty() || line[0] == '#') continue;
+      const std::size_t t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
+      if (t1 == std::string::npos || t2 == std::string::npos) continue;
+      const std::string name = line.substr(0, t1);
+      const std::string rounds = line.substr(t2 + 1);
+      std::string method = "instructflow", goal;
+      if (auto side = ReadJsonFile(root / (name + ".jsonl.options.json")); side) {
+        method = side->value("method", method);
+        goal = side->value("goal", std::string());
+      }
+      fmt::print("  {:<34} {:<13} {} after {} feedback round{}{}\n", name, method,
+                 line.substr(t1 + 1, t2 - t1 - 1), rounds, rounds == "1" ? "" : "s",
+                 goal.empty() ? "" : fmt::format(", own goal \"{}\"", goal));
+    }
+    fmt::print("Replay one: instructflow demo --task T --seed N [--transcript FILE]\n");
+    return 0;
+  }
+  return Fail(fmt::format("no shipped transcripts found in {}",
+                          fmt::join(methods::DataDirectories(), ", ")));
+}
+
 int Run() {
   DemoArgs& args = Args();
-  if (args.source.task.empty()) args.source.task = "unstack";
+  if (args.list) return List();
+  if (args.source.task.empty()) {
+    const bool defaults = args.command->count("--seed") == 0 && args.transcript.empty();
+    args.source.task = defaults ? kDefaultTask : "unstack";
+    if (defaults) args.source.seed = kDefaultSeed;
+  }
   auto entry = domains::LookupEntry(args.source.task);
   if (!entry) return Fail(entry.error().ToString());
   const std::string task_name = (*entry)->info.name;
@@ -113,12 +163,25 @@ int Run() {
       return Fail(ok.error().ToString());
     }
     if (j->contains("scene") && args.source.scene_file.empty()) recorded_scene = (*j)["scene"];
+    // An own goal (run --goal/--predicate): the same goal, judged by the recorded judge answers.
+    try {
+      args.source.goal = j->value("goal", std::string());
+      args.source.predicates = j->value("predicates", std::vector<std::string>());
+      if (j->contains("seed")) args.source.seed = (*j)["seed"].get<std::uint64_t>();
+    } catch (const Json::exception& e) {
+      return Fail(fmt::format("{}: {}", path + ".options.json", e.what()));
+    }
+    args.source.judge = "replay:" + path;
   }
   const domains::InstanceOptions instance_options = args.episode.ToInstanceOptions();
   auto instance = recorded_scene ? (*entry)->load(*recorded_scene, path + ".options.json#/scene",
                                                   instance_options)
                                  : args.source.ResolveInstance(instance_options);
   if (!instance) return Fail(instance.error().ToString());
+  if (recorded_scene) {
+    instance = args.source.ApplyGoal(std::move(*instance));
+    if (!instance) return Fail(instance.error().ToString());
+  }
   fmt::print("Replaying the recorded model transcript {} with {}: {}\n", path,
              has_options ? "its recorded options" : "the options given (no options file beside it)",
              args.episode.CommandLineText());
@@ -132,7 +195,9 @@ Command DemoCommand() {
   return {"demo",
           [](CLI::App& app) {
             CLI::App* c = app.add_subcommand(
-                "demo", "replay a shipped model transcript through the live twin (no model)");
+                "demo",
+                "replay a shipped model transcript through the live twin (no model); without "
+                "options, an episode that fails in round 0 and is repaired (pyramid seed 3)");
             Args().command = c;
             Args().source.seed = 0;
             Args().source.AddOptions(*c);
@@ -140,6 +205,8 @@ Command DemoCommand() {
             Args().episode.AddOptions(*c);
             c->add_option("--transcript", Args().transcript,
                           "replay this transcript instead of the shipped one");
+            c->add_flag("--list", Args().list,
+                        "list the shipped transcripts and their recorded outcomes");
           },
           Run};
 }

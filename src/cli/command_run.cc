@@ -30,7 +30,12 @@ RunArgs& Args() {
 int Run() {
   RunArgs& args = Args();
   auto spec = llm::ResolveSpec(args.llm, "");
-  if (spec) args.source.default_judge = *spec;  // the judge of an own goal: the planning model
+  // The judge of an own goal is the planning model; with --llm-record its answers go into the
+  // same transcript, so `demo` can replay the judged episode.
+  if (spec) {
+    args.source.default_judge =
+        args.record.empty() ? *spec : fmt::format("record:{}={}", args.record, *spec);
+  }
   auto instance = args.source.ResolveInstance(args.episode.ToInstanceOptions());
   if (!instance) return Fail(instance.error().ToString());
   if (!spec) return Fail(spec.error().ToString());

@@ -145,6 +145,37 @@ TEST(CliGoals, RunWithAFreeGoalEndToEnd) {
             records[1]["rounds"].back()["check"]["execution"]["plan"]);
 }
 
+// With --llm-record the judge's answers (the planning model judges by default) go into the
+// transcript too, so `demo` replays the judged episode offline with the same verdict.
+TEST(CliGoals, ARecordedOwnGoalEpisodeReplaysWithItsJudge) {
+  const fs::path transcript = Dir() / "own.jsonl";
+  fs::remove(transcript);
+  fs::remove(Dir() / "own.jsonl.options.json");
+  const fs::path state = Dir() / "state-record";
+  fs::remove_all(state);
+  RunResult r = Cli(
+      "run --task unstack --seed 1 --goal \"Put the pink block in the green bowl\" --max-rounds 0 "
+      "--budget 20 --no-cache --no-record --llm-record " +
+      transcript.string() +
+      " --llm \"command:python3 tests/data/fixtures/serve_fixture.py "
+      "tests/data/fixtures/goal_pink.fixture.jsonl " +
+      state.string() + "\"");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  std::ifstream in(transcript);
+  int judged = 0;
+  for (std::string line; std::getline(in, line);) {
+    judged += line.find("\"role\":\"judge\"") != std::string::npos ||
+              line.find("\"role\": \"judge\"") != std::string::npos;
+  }
+  EXPECT_EQ(judged, 2);  // the malformed first verdict and the re-asked one
+  RunResult demo =
+      Cli("demo --task unstack --seed 1 --no-record --transcript " + transcript.string());
+  ASSERT_EQ(demo.code, 0) << demo.out << demo.err;
+  EXPECT_THAT(demo.out, HasSubstr("Goal: Put the pink block in the green bowl"));
+  EXPECT_THAT(demo.out, HasSubstr("(judged by judge)"));
+  EXPECT_THAT(demo.out, HasSubstr("== Result: SUCCESS"));
+}
+
 TEST(CliGoals, SolveSamplesAnOwnProgramOnATaskFile) {
   RunResult r =
       Cli("solve --task-file examples/tasks/sort-into-bowls.toml --seed 2 --quiet --program "

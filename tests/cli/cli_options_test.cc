@@ -64,6 +64,29 @@ TEST(CliDemoTest, PrintsTheRecordedOptionsAndAcceptsTheSameOnes) {
   EXPECT_THAT(r.out, Not(HasSubstr("Drawing twin")));  // a blocks task has one twin
 }
 
+// `demo` without options replays the shipped repair episode (data/transcripts/pyramid-seed3,
+// recorded from a model with an own goal): round 0 fails in the twin, the constraint generator
+// states a constraint, the planner adds reasoning nodes, the repaired program succeeds.
+TEST(CliDemoTest, TheDefaultDemoShowsARepair) {
+  const RunResult r = RunCli("demo --no-record");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("pyramid-seed3.jsonl with its recorded options"));
+  EXPECT_THAT(r.out, HasSubstr("Goal: Put every block into the bowl of its colour"));
+  EXPECT_THAT(r.out, HasSubstr("-- Round 0 (construct)"));
+  EXPECT_THAT(r.out, HasSubstr("\nDiagnosis: "));
+  EXPECT_THAT(r.out, HasSubstr("\nConstraint: "));
+  EXPECT_THAT(r.out, HasSubstr("-- Round 1 (feedback)"));
+  EXPECT_THAT(r.out, HasSubstr("_reasoning_node"));
+  EXPECT_THAT(r.out, HasSubstr("blocks changed ["));
+  EXPECT_THAT(r.out, HasSubstr("(judged by judge)"));
+  EXPECT_THAT(r.out, HasSubstr("== Result: SUCCESS (success) after 1 feedback round: goal met"));
+  const RunResult list = RunCli("demo --list");
+  ASSERT_EQ(list.code, 0) << list.err;
+  EXPECT_THAT(list.out, HasSubstr("pyramid-seed3"));
+  EXPECT_THAT(list.out, HasSubstr("SUCCESS after 1 feedback round, own goal"));
+  EXPECT_THAT(list.out, HasSubstr("methods/proc3s--unstack-seed0      proc3s"));
+}
+
 // CLI11 wraps nothing, but collapse whitespace so the check does not depend on the layout.
 std::string Collapsed(std::string text) {
   return std::regex_replace(text, std::regex("\\s+"), " ");

@@ -30,7 +30,7 @@ for t in data/transcripts/*.jsonl data/transcripts/methods/*.jsonl; do
     echo "FAIL $name: demo exited non-zero"; tail -20 "$log"; fail=1; continue
   fi
   result=$(grep "^== Result:" "$log" || true)
-  if [[ "$result" != "== Result: ${want_status} "*"after ${want_rounds} feedback rounds"* ]]; then
+  if [[ "$result" != "== Result: ${want_status} "*"after ${want_rounds} feedback round"[s:]* ]]; then
     echo "FAIL $name: expected ${want_status} after ${want_rounds} rounds, got: ${result:-no result line}"
     tail -20 "$log"; fail=1; continue
   fi
