@@ -27,18 +27,35 @@ using Vec3Array = std::array<double, 3>;
 // Physics.
 constexpr double kTimestep = 0.004;          // s (PRoC3S: 1/480); see docs/twin.md
 constexpr double kContactTimeConst = 0.008;  // s, solref[0] = 2 * dt, the stiffest MuJoCo allows
-constexpr double kBlockFriction = 0.5;       // PyBullet default lateral friction
-constexpr double kBowlFriction = 1.0;        // bowl.urdf
-constexpr double kTableFriction = 1.0;       // pybullet_data plane
-constexpr double kYcbFriction = 0.5;         // protocol §3.2, lateral
+// solimp (dmin, dmax, width): constraint impedance 0.99 at contact, 0.995 from 1 mm
+// penetration. With the 2.2 default-like (0.95, 0.99) the 5 % regularisation lets simultaneous
+// contacts act as separate springs: a block dropped 2.5 cm with its centre 1 mm inside the
+// edge of the block below got the landing impulse at the middle of the overlap and tipped off
+// (drift 0.23, PRoC3S 0.025). dmax 0.999 is too stiff (a 4-block tower jitters apart).
+constexpr std::array<double, 3> kContactImpedance = {0.99, 0.995, 0.001};
+constexpr double kBlockFriction = 0.5;  // PyBullet default lateral friction
+constexpr double kBowlFriction = 1.0;   // bowl.urdf
+constexpr double kTableFriction = 1.0;  // pybullet_data plane
+constexpr double kYcbFriction = 0.5;    // protocol §3.2, lateral
 constexpr double kGravity = 9.8;
 constexpr int kStackSize = 200000;  // mjtNums (1.6 MB) instead of the 11 MB default
 
-// Gripper (protocol §2.4), in the gripper-base frame (tool0 * T(0,0,0.015) * Rz(-pi/2)).
+// Gripper (protocol §2.4; docs/twin.md "Robot and gripper geometry"). The gripper base is
+// tool0 * T(0,0,0.015) * Rz(-pi/2) and the tool tip lies 0.16 m beyond it along its z, so in
+// the tip frame the base axes are x_base = -y_tip, y_base = x_tip, z_base = z_tip.
 constexpr double kGripperBaseOffset = 0.015;
 constexpr double kGripperTipOffset = 0.16;  // gripper base -> tool tip
-constexpr double kPadOpen = 0.085;          // stroke, inner faces at +-0.0425 along x
-constexpr Vec3Array kPadHalf = {0.0025, 0.010, 0.0175};
+// Finger pads as PRoC3S's PyBullet model of the Robotiq 2F-85 collides with them (the oracle's
+// README, class 1): in the tip frame they sit on either side along x (the closing axis; world y
+// in the top-down blocks orientation), |x| 0.041-0.052, |y| <= 0.013, from 0.011 to 0.052 above
+// the tip (-z). Half extents and centre in the tip frame:
+constexpr double kPadInner = 0.041;  // inner face, from the tip axis (open gripper)
+constexpr double kPadOuter = 0.052;
+constexpr double kPadHalfWidth = 0.013;  // across the closing axis
+constexpr double kPadLow = 0.011;        // pad bottom above the tip
+constexpr double kPadHigh = 0.052;       // pad top above the tip
+// Palm bar (rect_prism_link, blocks gripper only): 0.02 x 0.03 x 0.03 m at 0.09 along the
+// gripper base z, i.e. 0.055-0.085 above the tip; half extents in the gripper-base frame.
 constexpr Vec3Array kPalmHalf = {0.010, 0.015, 0.015};
 constexpr double kPalmZ = 0.09;
 // Wrist links (mesh AABBs of protocol §2.3 as boxes), in the link frames of ur5e.h.
@@ -47,13 +64,17 @@ constexpr Vec3Array kWrist2Centre = {0.0, 0.0, 0.100};  // around the wrist_3 jo
 constexpr Vec3Array kWrist3Half = {0.0375, 0.023, 0.041};
 constexpr Vec3Array kWrist3Centre = {0.0, 0.0823 - 0.023, 0.0};  // up to the tool0 flange
 
-// Bowl (protocol §2.5): a shallow dish from convex boxes, in the frame of the reported pose
-// (the dish's horizontal centre, 2 cm above the mesh bottom).
-constexpr double kBowlBottomZ = -0.020;
-constexpr double kBowlRimZ = 0.015;
-constexpr double kBowlBaseHalf = 0.035;   // flat floor, half width
-constexpr double kBowlRimRadius = 0.055;  // inner wall radius at the rim
-constexpr double kBowlWallHalfThick = 0.0015;
+// Bowl (protocol §2.5, the oracle's README class 5): the shape of PRoC3S's collision mesh
+// (cup.obj scaled 1.25 x 1.25 x 0.25) from convex boxes, in the frame of the reported pose
+// (the inertial frame, 2 cm above the mesh bottom). The mesh AABB there is x [-0.058, 0.057],
+// y [-0.050, 0.068], z [-0.020, 0.015]: the dish is off-centre by +8.8 mm in y.
+constexpr double kBowlCentreY = 0.0088;     // dish axis, from the reported position
+constexpr double kBowlBottomZ = -0.020;     // mesh bottom (world z 0.010)
+constexpr double kBowlFloorTopZ = -0.012;   // the floor a block rests on (world z 0.018)
+constexpr double kBowlRimZ = 0.016;         // rim top (world z 0.046)
+constexpr double kBowlFloorRadius = 0.035;  // flat floor, to the flats of the octagon
+constexpr double kBowlRimOuter = 0.0585;    // outer rim radius (AABB half widths 0.0575, 0.059)
+constexpr double kBowlWallThick = 0.005;    // along the wall normal
 constexpr int kBowlWalls = 8;
 
 // Pick/place orientation: roll 0, pitch pi, yaw pi/2 (top-down).
@@ -126,31 +147,43 @@ void AppendBowlGeoms(std::string& x, const std::string& name, const Rgba& rgba) 
   const std::string common =
       fmt::format("contype=\"1\" conaffinity=\"1\" friction=\"{} 0.005 0.0001\" rgba=\"{}\"",
                   Num(kBowlFriction), RgbaStr(rgba));
-  const double floor_half_z = 0.0025;
-  x += fmt::format(
-      "      <geom name=\"{}/floor\" type=\"box\" size=\"{} {} {}\" pos=\"0 0 {}\" {}/>\n", name,
-      Num(kBowlBaseHalf), Num(kBowlBaseHalf), Num(floor_half_z), Num(kBowlBottomZ + floor_half_z),
-      common);
-  // Walls: from the floor edge (radius kBowlBaseHalf at the floor top) out to the rim.
-  const double z0 = kBowlBottomZ + 2 * floor_half_z, z1 = kBowlRimZ;
-  const double r0 = kBowlBaseHalf, r1 = kBowlRimRadius;
+  // Floor: an octagonal slab (two squares, one turned 45°) from the mesh bottom to the floor
+  // top, reaching the walls' inner edge.
+  const double floor_half_z = 0.5 * (kBowlFloorTopZ - kBowlBottomZ);
+  const double floor_z = kBowlBottomZ + floor_half_z;
+  for (int k = 0; k < 2; ++k) {
+    const Quat q(Eigen::AngleAxisd(k * kPi / 4, Vec3::UnitZ()));
+    x += fmt::format(
+        "      <geom name=\"{}/floor{}\" type=\"box\" size=\"{} {} {}\" pos=\"0 {} {}\" "
+        "quat=\"{}\" {}/>\n",
+        name, k, Num(kBowlFloorRadius), Num(kBowlFloorRadius), Num(floor_half_z), Num(kBowlCentreY),
+        Num(floor_z), QuatStr(q), common);
+  }
+  // Walls: slabs whose inner face runs from the floor edge up and out to the rim; their outer
+  // top edge lies at kBowlRimOuter. Flats face ±x and ±y.
+  const double z0 = kBowlFloorTopZ, z1 = kBowlRimZ;
+  const double tilt0 = std::atan2(kBowlRimOuter - kBowlFloorRadius, z1 - z0);  // first guess
+  const double r1 = kBowlRimOuter - kBowlWallThick * std::cos(tilt0);          // inner rim radius
+  const double r0 = kBowlFloorRadius;
   const double tilt = std::atan2(r1 - r0, z1 - z0);  // from vertical, outwards
   const double half_len = 0.5 * std::hypot(r1 - r0, z1 - z0);
   const double mid_r = 0.5 * (r0 + r1);
-  // Octagon side at the outer radius, a little longer so neighbouring walls overlap.
-  const double half_tangent = 1.08 * r1 * std::tan(kPi / kBowlWalls);
+  const double half_thick = 0.5 * kBowlWallThick;
+  // Octagon side at the outer rim, a little longer so neighbouring walls overlap.
+  const double half_tangent = 1.08 * kBowlRimOuter * std::tan(kPi / kBowlWalls);
   for (int i = 0; i < kBowlWalls; ++i) {
     const double theta = 2 * kPi * i / kBowlWalls;
     const Quat q = Quat(Eigen::AngleAxisd(theta, Vec3::UnitZ())) *
                    Quat(Eigen::AngleAxisd(tilt, Vec3::UnitY()));
     // Wall centre on the slope, shifted outwards by half the thickness along the wall normal.
     const Vec3 normal = q * Vec3::UnitX();
-    const Vec3 centre = Vec3(mid_r * std::cos(theta), mid_r * std::sin(theta), 0.5 * (z0 + z1)) +
-                        kBowlWallHalfThick * normal;
+    const Vec3 centre =
+        Vec3(mid_r * std::cos(theta), kBowlCentreY + mid_r * std::sin(theta), 0.5 * (z0 + z1)) +
+        half_thick * normal;
     x += fmt::format(
         "      <geom name=\"{}/wall{}\" type=\"box\" size=\"{} {} {}\" pos=\"{}\" quat=\"{}\" "
         "{}/>\n",
-        name, i, Num(kBowlWallHalfThick), Num(half_tangent), Num(half_len), Vec(centre), QuatStr(q),
+        name, i, Num(half_thick), Num(half_tangent), Num(half_len), Vec(centre), QuatStr(q),
         common);
   }
 }
@@ -201,8 +234,9 @@ std::string GenerateMjcf(const Scene& scene, const MeshPieces& meshes) {
       "  <option timestep=\"{}\" gravity=\"0 0 -9.8\" cone=\"elliptic\" integrator=\"Euler\"/>\n",
       Num(kTimestep));
   x += "  <default>\n";
-  x += fmt::format("    <geom condim=\"3\" solref=\"{} 1\" solimp=\"0.95 0.99 0.001\"/>\n",
-                   Num(kContactTimeConst));
+  x += fmt::format("    <geom condim=\"3\" solref=\"{} 1\" solimp=\"{} {} {}\"/>\n",
+                   Num(kContactTimeConst), Num(kContactImpedance[0]), Num(kContactImpedance[1]),
+                   Num(kContactImpedance[2]));
   x += "  </default>\n";
   if (!meshes.empty()) {
     x += "  <asset>\n";
@@ -265,10 +299,12 @@ std::string GenerateMjcf(const Scene& scene, const MeshPieces& meshes) {
   box("robot/wrist3", kWrist3Half, V(kWrist3Centre));
   x += "    </body>\n";
   x += "    <body name=\"robot/gripper\" mocap=\"true\">\n";
-  const double pad_x = kPadOpen / 2 + kPadHalf[0];
-  const double pad_z = kGripperTipOffset - kPadHalf[2];
-  box("robot/left_pad", kPadHalf, Vec3(pad_x, 0, pad_z));
-  box("robot/right_pad", kPadHalf, Vec3(-pad_x, 0, pad_z));
+  // The pads in the gripper-base frame: tip x (closing) is base y, "above the tip" is -z.
+  const Vec3Array pad_half = {kPadHalfWidth, (kPadOuter - kPadInner) / 2, (kPadHigh - kPadLow) / 2};
+  const double pad_y = (kPadInner + kPadOuter) / 2;
+  const double pad_z = kGripperTipOffset - (kPadLow + kPadHigh) / 2;
+  box("robot/left_pad", pad_half, Vec3(0, pad_y, pad_z));
+  box("robot/right_pad", pad_half, Vec3(0, -pad_y, pad_z));
   box("robot/palm_bar", kPalmHalf, Vec3(0, 0, kPalmZ));
   x += "    </body>\n";
   x += "  </worldbody>\n";
@@ -692,6 +728,9 @@ bool Twin::ReleaseAndJudge(int index, std::vector<Violation>& out) {
   const Pose after = ObjectPose(first);
   const double drift = PoseDistance(before, after, opt.drift_rot_scale);
   if (opt.stability_check && drift > opt.drift_threshold) {
+    // As in PRoC3S (protocol §2.8), the unstable placement is the step's whole verdict: the
+    // collisions found on the way down are dropped (the release is what failed).
+    out.clear();
     out.push_back(MakeViolation(ViolationKind::kUnstablePlacement, "Unstable placement", index,
                                 {model_->scene_.objects[first].name},
                                 {{"drift", drift}, {"threshold", opt.drift_threshold}}));
@@ -717,16 +756,17 @@ GraspAnalysis Twin::AnalyzeGrasp(const std::string& object, const Pose& grasp) {
 }
 
 GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
-  // Rays across the pad faces, in the tip frame: x = pad width, y = closing axis (pads at
-  // y = +-stroke/2), z = approach (the pads reach from the tip back to z = -0.035).
+  // Rays across the pad faces. The pads close along the tip's x axis (at +-stroke/2), their
+  // faces are 16 mm wide along the tip's y and reach from kPadLow to kPadHigh above the tip
+  // (-z). Below, `ax` is the pad-width axis and `ay` the closing axis.
   constexpr int kRowsX = 5, kRowsZ = 7;
-  constexpr double kPadHalfWidth = 0.008, kPadLength = 0.035, kFar = 0.3, kTouch = 0.001;
+  constexpr double kFaceHalfWidth = 0.008, kFar = 0.3, kTouch = 0.001;
   const double half = kGripperStroke / 2;
   const mjModel* m = m_;
   mjData* d = data_;
   mj_kinematics(m, d);
   const Mat3 r = tip.Rotation();
-  const Vec3 ax = r.col(0), ay = r.col(1), az = r.col(2);
+  const Vec3 ax = r.col(1), ay = r.col(0), az = r.col(2);
   const int n = static_cast<int>(model_->layout_.size());
   struct Span {
     double lo = 1e9, hi = -1e9;
@@ -740,8 +780,8 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
   GraspAnalysis a;
   for (int ix = 0; ix < kRowsX; ++ix) {
     for (int iz = 0; iz < kRowsZ; ++iz) {
-      const double x = -kPadHalfWidth + 2 * kPadHalfWidth * ix / (kRowsX - 1);
-      const double z = -kPadLength * (iz + 0.5) / kRowsZ;
+      const double x = -kFaceHalfWidth + 2 * kFaceHalfWidth * ix / (kRowsX - 1);
+      const double z = -(kPadLow + (kPadHigh - kPadLow) * (iz + 0.5) / kRowsZ);
       const Vec3 o = tip.position + x * ax + z * az;
       for (int j = 0; j < n; ++j) {
         bool attached = false;
@@ -798,7 +838,7 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
     a.outcome = GraspAnalysis::Outcome::kOtherObject;
     return a;
   }
-  // The pads close until they touch: the +y pad at the largest hi, the -y pad at the smallest
+  // The pads close until they touch: the +x pad at the largest hi, the -x pad at the smallest
   // lo; contact points within 1 mm of the pad plane (soft pads).
   std::vector<Vec3> left, right;
   for (const Row& row : rows) {
@@ -817,7 +857,8 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
     return std::max(model_->options_.min_torsion_radius, sum / static_cast<double>(pts.size()));
   };
   const auto& opt = model_->options_;
-  const Vec3 grip = tip * Vec3(0.5 * (centroid(left) + centroid(right)));
+  const Vec3 g = 0.5 * (centroid(left) + centroid(right));  // (width, closing, z)
+  const Vec3 grip = tip.position + g.x() * ax + g.y() * ay + g.z() * az;
   const int body = model_->layout_[object].body;
   const Vec3 com(d->xipos[3 * body], d->xipos[3 * body + 1], d->xipos[3 * body + 2]);
   const double mass = model_->layout_[object].mass;
