@@ -66,7 +66,7 @@ TEST(CliDemoTest, PrintsTheRecordedOptionsAndAcceptsTheSameOnes) {
 
 // `demo` without options replays the shipped repair episode (data/transcripts/pyramid-seed3,
 // recorded from a model with an own goal): round 0 fails in the twin, the constraint generator
-// states a constraint, the planner adds reasoning nodes, the repaired program succeeds.
+// states a constraint, the planner adds reasoning nodes, a repaired program succeeds in round 4.
 TEST(CliDemoTest, TheDefaultDemoShowsARepair) {
   const RunResult r = RunCli("demo --no-record");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
@@ -79,11 +79,11 @@ TEST(CliDemoTest, TheDefaultDemoShowsARepair) {
   EXPECT_THAT(r.out, HasSubstr("_reasoning_node"));
   EXPECT_THAT(r.out, HasSubstr("blocks changed ["));
   EXPECT_THAT(r.out, HasSubstr("(judged by judge)"));
-  EXPECT_THAT(r.out, HasSubstr("== Result: SUCCESS (success) after 1 feedback round: goal met"));
+  EXPECT_THAT(r.out, HasSubstr("== Result: SUCCESS (success) after 4 feedback rounds: goal met"));
   const RunResult list = RunCli("demo --list");
   ASSERT_EQ(list.code, 0) << list.err;
   EXPECT_THAT(list.out, HasSubstr("pyramid-seed3"));
-  EXPECT_THAT(list.out, HasSubstr("SUCCESS after 1 feedback round, own goal"));
+  EXPECT_THAT(list.out, HasSubstr("SUCCESS after 4 feedback rounds, own goal"));
   EXPECT_THAT(list.out, HasSubstr("methods/proc3s--unstack-seed0      proc3s"));
 }
 
