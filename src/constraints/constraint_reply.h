@@ -19,8 +19,8 @@ struct ConstraintReply {
 };
 
 // The largest constraint the reader accepts (a longer one is an error fit for a re-ask).
-inline constexpr std::size_t kMaxConstraintAtoms = 16;
-inline constexpr std::size_t kMaxConstraintBytes = 4096;
+inline constexpr std::size_t kMaxConstraintAtoms = 64;
+inline constexpr std::size_t kMaxConstraintBytes = 8192;
 
 // Errors say what was expected; an empty interval with constant ends ("∈ [0.04, 0]") and a
 // constraint over the size limits are errors too; a constraint that does not parse keeps the

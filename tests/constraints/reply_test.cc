@@ -106,12 +106,12 @@ TEST(ConstraintReplyTest, AHugeConstraintIsRefused) {
     many += fmt::format("{}ClearOf(gripper, object_{})", i ? " ∧ " : "", i);
   auto huge = ParseConstraintReply(fmt::format(R"j({{"SymbolicConstraint": "{}"}})j", many));
   ASSERT_FALSE(huge);
-  EXPECT_THAT(huge.error().message, HasSubstr("bytes long; at most 4096"));
-  std::string seventeen;
-  for (int i = 0; i < 17; ++i) seventeen += fmt::format("{}On(a{}, b)", i ? " ∧ " : "", i);
+  EXPECT_THAT(huge.error().message, HasSubstr("bytes long; at most 8192"));
+  std::string seventeen;  // 65 short atoms, under the byte limit
+  for (int i = 0; i < 65; ++i) seventeen += fmt::format("{}On(a{}, b)", i ? " ∧ " : "", i);
   auto atoms = ParseConstraintReply(fmt::format(R"j({{"SymbolicConstraint": "{}"}})j", seventeen));
   ASSERT_FALSE(atoms);
-  EXPECT_THAT(atoms.error().message, HasSubstr("17 atoms; at most 16"));
+  EXPECT_THAT(atoms.error().message, HasSubstr("65 atoms; at most 64"));
 }
 
 }  // namespace
