@@ -285,5 +285,75 @@ TEST(GoalTest, ReachCornerSuccessAndNearMiss) {
   EXPECT_THAT(Check("reach-corner", s, fallen).reason, HasSubstr("edge -0.020 m"));
 }
 
+// Issue 21: each goal text now says what its check demands; these pin the check to the words.
+std::string GoalText(std::string_view task) { return domains::FindTask(task)->goal; }
+
+TEST(GoalTextTest, PackingTightSaysOneLayerAndTheCheckRefusesAStack) {
+  EXPECT_THAT(GoalText("packing-tight"), HasSubstr("in one layer, flat on the table"));
+  EXPECT_THAT(GoalText("packing-tight"), HasSubstr("no block on another"));
+  const sim::Scene s = SceneOf("packing-tight");
+  const auto b = BlockNames(s);
+  sim::WorldState w = StateOf(s);
+  // One layer, flat on the table (the square rests on the table: z 0.0215).
+  for (int i = 0; i < 9; ++i) {
+    Put(w, b[std::size_t(i)], -0.047 + 0.047 * (i % 3), -0.547 + 0.047 * (i / 3), 0.0215);
+  }
+  EXPECT_TRUE(Check("packing-tight", s, w).met);
+  // Two blocks on others, every footprint inside the square: the text now refuses it too.
+  sim::WorldState two_layers = w;
+  Put(two_layers, b[7], -0.0235, -0.5, 0.0615);
+  Put(two_layers, b[8], 0.0235, -0.5, 0.0615);
+  const auto r = Check("packing-tight", s, two_layers);
+  EXPECT_FALSE(r.met);
+  EXPECT_THAT(r.reason, HasSubstr("z (on the table)"));
+}
+
+TEST(GoalTextTest, ReachCornerNamesTheCornerTheCheckMeasures) {
+  EXPECT_THAT(GoalText("reach-corner"), HasSubstr("x = -0.3 and y = -0.8"));
+  EXPECT_THAT(GoalText("reach-corner"), HasSubstr("flat on the table"));
+  EXPECT_THAT(GoalText("reach-corner"), HasSubstr("its centre within 5 cm"));
+  const sim::Scene s = SceneOf("reach-corner");
+  const std::string green = BlockNames(s, "green").at(0);
+  sim::WorldState w = StateOf(s);
+  Put(w, green, -0.252, -0.752, 0.02);  // centre 4.8 cm from both edges
+  EXPECT_TRUE(Check("reach-corner", s, w).met);
+  // The other corner a viewer facing the robot would call far-left (x = +0.3): refused.
+  sim::WorldState mirrored = w;
+  Put(mirrored, green, 0.26, -0.76, 0.02);
+  EXPECT_FALSE(Check("reach-corner", s, mirrored).met);
+  // In the corner but on another block, not flat on the table: refused.
+  const std::string other = BlockNames(s, "yellow").at(0);
+  sim::WorldState on_block = w;
+  Put(on_block, other, -0.26, -0.76, 0.02);
+  Put(on_block, green, -0.26, -0.76, 0.06);
+  const auto r = Check("reach-corner", s, on_block);
+  EXPECT_FALSE(r.met);
+  EXPECT_THAT(r.reason, HasSubstr("z (on the table)"));
+}
+
+TEST(GoalTextTest, Pyramid6SaysTheBaseGapsTheCheckAllows) {
+  EXPECT_THAT(GoalText("pyramid-6"), HasSubstr("each touching or within 1 cm of the next"));
+  const sim::Scene s = SceneOf("pyramid-6");
+  const auto b = BlockNames(s);
+  // Bases `gap` apart (centres 0.04 + gap), the upper blocks on the midpoints.
+  auto pyramid = [&](double gap) {
+    const double d = sim::kBlockSize + gap;
+    sim::WorldState w = StateOf(s);
+    Put(w, b[0], -d, -0.5, 0.02);
+    Put(w, b[1], 0.0, -0.5, 0.02);
+    Put(w, b[2], d, -0.5, 0.02);
+    Put(w, b[3], -d / 2, -0.5, 0.06);
+    Put(w, b[4], d / 2, -0.5, 0.06);
+    Put(w, b[5], 0.0, -0.5, 0.10);
+    return Check("pyramid-6", s, w);
+  };
+  EXPECT_TRUE(pyramid(0.0).met);
+  EXPECT_TRUE(pyramid(0.009).met);
+  // A 1.5 cm gap: the upper blocks still overlap both bases, but the text says "within 1 cm".
+  const auto r = pyramid(0.015);
+  EXPECT_FALSE(r.met);
+  EXPECT_THAT(r.reason, HasSubstr("distance"));
+}
+
 }  // namespace
 }  // namespace ifl::blocks

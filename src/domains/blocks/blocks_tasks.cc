@@ -66,18 +66,22 @@ std::vector<Task> BlocksTasks() {
       {"unstack-deep", "blocks", "hard", "Put the green block in the green bowl", kBudget1000,
        Options(false), GenerateUnstackDeepScene, CheckUnstack, ValidateBlocksPlan},
       {"pyramid-6", "blocks", "hard",
-       "Build a pyramid of six blocks: three on the table in a row, two on them, one on top",
+       "Build a pyramid of six blocks: three on the table in a row, each touching or within 1 cm "
+       "of the next, two on them each across a pair, one on top across those two",
        kBudget1000, Options(true), GenerateLineHardScene, CheckPyramid6, ValidateBlocksPlan},
       {"tower-4", "blocks", "hard", "Stack four blocks into a single tower", kBudget1000,
        Options(true), GenerateTower4Scene, CheckTower4, ValidateBlocksPlan},
       {"packing-tight", "blocks", "hard",
-       "Place all nine blocks inside the 0.14 m square at the centre of the table", kBudget1000,
-       Options(false), GeneratePackingTightScene, CheckPackingTight, ValidateBlocksPlan},
+       "Place all nine blocks inside the 0.14 m square at the centre of the table, in one layer, "
+       "flat on the table (no block on another)",
+       kBudget1000, Options(false), GeneratePackingTightScene, CheckPackingTight,
+       ValidateBlocksPlan},
       {"line-cluttered", "blocks", "hard",
        "Put five blocks in a line along y = -0.5, flat on the table", kBudget1000, Options(false),
        GenerateLineClutteredScene, CheckLineCluttered, ValidateBlocksPlan},
       {"reach-corner", "blocks", "hard",
-       "Put the green block in the far-left corner of the table, within 5 cm of both edges",
+       "Put the green block flat on the table in its far-left corner, where x = -0.3 and "
+       "y = -0.8 meet, its centre within 5 cm of both edges",
        kBudget1000, Options(false), GenerateReachCornerScene, CheckReachCorner, ValidateBlocksPlan},
   };
   for (Task& t : tasks) t.program_api = MakeProgramApi;

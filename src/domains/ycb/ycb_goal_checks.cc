@@ -49,15 +49,26 @@ domains::GoalResult CheckPackingYcb(const sim::Scene& scene, const sim::WorldSta
                                  Label(o), x_worse ? out_x : out_y, x_worse ? "x" : "y",
                                  x_worse ? "dx" : "dy", x_worse ? dx : dy)};
     }
+    // The goal text does not forbid stacking: an item may rest on the table or on another item
+    // (whose centre is then checked in its own turn).
+    std::string support;
     if (!settled->Touching(o.name, "table")) {
-      return {false, fmt::format("{} is inside the square but does not rest on the table (its "
-                                 "bottom is {:.3f} m above it)",
-                                 Label(o), LowestPoint(o.kind, s->pose))};
+      for (const sim::SceneObject& b : scene.objects) {
+        if (b.name != o.name && sim::IsYcb(b.kind) && settled->Touching(o.name, b.name)) {
+          support = b.name;
+          break;
+        }
+      }
+      if (support.empty()) {
+        return {false, fmt::format("{} is inside the square but rests on nothing (its bottom is "
+                                   "{:.3f} m above the table)",
+                                   Label(o), LowestPoint(o.kind, s->pose))};
+      }
     }
-    offsets +=
-        fmt::format("{}{} dx {:+.3f} dy {:+.3f}", offsets.empty() ? "" : ", ", o.name, dx, dy);
+    offsets += fmt::format("{}{} dx {:+.3f} dy {:+.3f}{}", offsets.empty() ? "" : ", ", o.name, dx,
+                           dy, support.empty() ? "" : " on " + support);
   }
-  return {true, "every object rests on the table within 0.06 of the centre: " + offsets};
+  return {true, "every object rests within 0.06 of the centre: " + offsets};
 }
 
 domains::GoalResult CheckStackingYcb(const sim::Scene& scene, const sim::WorldState& state) {

@@ -50,12 +50,19 @@ TEST(YcbGoalTest, PackingPassesInsideAndNamesTheObjectOutside) {
   r = CheckPackingYcb(far, StateOf(far));
   EXPECT_FALSE(r.met);
   EXPECT_THAT(r.reason, HasSubstr("object_2 (strawberry) is 0.030 m outside the 0.06 square in y"));
-  // Inside the square but on top of the banana, not on the table.
+  // Inside the square on top of the banana: the goal text ("Place all of the items within 0.06
+  // of the center of the table") allows stacking, so the check accepts it (issue 21).
   sim::Scene on_banana = Packed(-0.058, -0.46, -0.0157, -0.5 - 0.0119);
   on_banana.objects[2].pose.position.z() += 0.0367;
   r = CheckPackingYcb(on_banana, StateOf(on_banana));
+  EXPECT_TRUE(r.met) << r.reason;
+  EXPECT_THAT(r.reason, HasSubstr("object_2 dx -0.016 dy -0.012 on object_0"));
+  // ...but not on the banana when the banana's centre is outside the square.
+  sim::Scene stack_out = on_banana;
+  for (int i : {0, 2}) stack_out.objects[std::size_t(i)].pose.position.x() += 0.08;
+  r = CheckPackingYcb(stack_out, StateOf(stack_out));
   EXPECT_FALSE(r.met) << r.reason;
-  EXPECT_THAT(r.reason, HasSubstr("object_2 (strawberry) is inside the square but does not rest"));
+  EXPECT_THAT(r.reason, HasSubstr("object_0 (banana) is 0.020 m outside the 0.06 square in x"));
   // Still in the hand.
   sim::WorldState held = StateOf(ok);
   held.held = "object_1";
