@@ -6,7 +6,6 @@
 #include <regex>
 
 #include "agents/prompt_library.h"
-#include "agents/thinking.h"
 #include "program/code_extraction.h"
 
 namespace ifl::agents {
@@ -32,8 +31,7 @@ ReplyParser<GeneratedProgram> ProgramReplyParser(int subgoal_count) {
 }
 
 Result<GeneratedProgram> ParseProgramReply(std::string_view reply, int subgoal_count) {
-  const WithoutThinking answer = StripThinking(reply);
-  IFL_ASSIGN_OR_RETURN(program::ExtractedCode extracted, program::ExtractProgramCode(answer.text));
+  IFL_ASSIGN_OR_RETURN(program::ExtractedCode extracted, program::ExtractProgramCode(reply));
   std::vector<std::string> missing;
   if (!Defines(extracted.code, "gen_plan")) missing.push_back("gen_plan(initial, ...)");
   if (!Defines(extracted.code, "gen_domain")) missing.push_back("gen_domain(initial)");
@@ -47,7 +45,6 @@ Result<GeneratedProgram> ParseProgramReply(std::string_view reply, int subgoal_c
   GeneratedProgram out;
   out.reply = std::string(reply);
   out.code = std::move(extracted.code);
-  if (!answer.note.empty()) out.warnings.push_back(answer.note);
   if (!extracted.note.empty()) out.warnings.push_back(extracted.note);
   const std::vector<int> have = SubgoalNumbers(out.code);
   std::vector<int> absent;

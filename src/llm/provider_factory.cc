@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cstdio>
 #include <cstdlib>
 
 #include "llm/limited_provider.h"
@@ -25,13 +24,7 @@ Result<std::shared_ptr<Provider>> MakeBase(const ProviderSpec& spec, const Provi
     return std::shared_ptr<Provider>(std::move(p));
   }
   if (spec.kind == "exchange") {
-    ExchangeOptions exchange = options.exchange;
-    if (!exchange.on_wait) {
-      exchange.on_wait = [](const std::string& line) {
-        std::fprintf(stderr, "instructflow: %s\n", line.c_str());
-      };
-    }
-    IFL_ASSIGN_OR_RETURN(auto p, ExchangeProvider::Open(spec.argument, std::move(exchange)));
+    IFL_ASSIGN_OR_RETURN(auto p, ExchangeProvider::Open(spec.argument, options.exchange));
     return std::shared_ptr<Provider>(std::move(p));
   }
   if (spec.kind == "command") {
