@@ -54,6 +54,7 @@ ifl_add_module(NAME agents
     program_writer.cc
     policy_writer.cc
     goal_judge.cc
+    thinking.cc
     ${IFL_PROMPT_SRCS}
     ${CMAKE_CURRENT_BINARY_DIR}/prompt_table.cc
   MODULES core graph constraints llm program ccsp domains sim)

@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "agents/prompt_library.h"
+#include "agents/thinking.h"
 #include "program/code_extraction.h"
 
 namespace ifl::agents {
@@ -31,7 +32,8 @@ ReplyParser<GeneratedProgram> ProgramReplyParser(int subgoal_count) {
 }
 
 Result<GeneratedProgram> ParseProgramReply(std::string_view reply, int subgoal_count) {
-  IFL_ASSIGN_OR_RETURN(program::ExtractedCode extracted, program::ExtractProgramCode(reply));
+  const WithoutThinking answer = StripThinking(reply);
+  IFL_ASSIGN_OR_RETURN(program::ExtractedCode extracted, program::ExtractProgramCode(answer.text));
   std::vector<std::string> missing;
   if (!Defines(extracted.code, "gen_plan")) missing.push_back("gen_plan(initial, ...)");
   if (!Defines(extracted.code, "gen_domain")) missing.push_back("gen_domain(initial)");
@@ -45,6 +47,7 @@ Result<GeneratedProgram> ParseProgramReply(std::string_view reply, int subgoal_c
   GeneratedProgram out;
   out.reply = std::string(reply);
   out.code = std::move(extracted.code);
+  if (!answer.note.empty()) out.warnings.push_back(answer.note);
   if (!extracted.note.empty()) out.warnings.push_back(extracted.note);
   const std::vector<int> have = SubgoalNumbers(out.code);
   std::vector<int> absent;

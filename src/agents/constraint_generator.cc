@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <set>
+
 #include "agents/prompt_library.h"
 #include "constraints/printer.h"
 #include "constraints/vocabulary.h"
@@ -25,6 +27,38 @@ std::string PredicateExamples() {
   return out;
 }
 
+// "object_9" -> "object_"; empty when the name does not end in "_<digits>".
+std::string NumberedPrefix(std::string_view name) {
+  const std::size_t u = name.find_last_of('_');
+  if (u == std::string_view::npos || u + 1 == name.size()) return {};
+  for (char c : name.substr(u + 1)) {
+    if (c < '0' || c > '9') return {};
+  }
+  return std::string(name.substr(0, u + 1));
+}
+
+// A constraint about an object the scene does not hold (object_9 among object_1..object_7)
+// cannot be acted on: an error fit for a re-ask. Only names numbered like the scene's own
+// objects are checked; others may be parameters or roles (offset_z, gripper).
+Status CheckObjectsExist(const constraints::Constraint& c, const sim::Scene* scene) {
+  if (scene == nullptr || scene->objects.empty()) return {};
+  std::set<std::string> prefixes;
+  std::string names;
+  for (const sim::SceneObject& o : scene->objects) {
+    if (std::string p = NumberedPrefix(o.name); !p.empty()) prefixes.insert(p);
+    names += fmt::format("{}{}", names.empty() ? "" : ", ", o.name);
+  }
+  for (const std::string& symbol : constraints::Symbols(c)) {
+    if (scene->Find(symbol) != nullptr || !prefixes.contains(NumberedPrefix(symbol))) continue;
+    return MakeError(ErrorCode::kParse,
+                     fmt::format("the constraint names {}, which is not an object of this scene "
+                                 "(its objects: {})",
+                                 symbol, names),
+                     "SymbolicConstraint");
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string InducedConstraint::ForPlanner() const {
@@ -45,9 +79,12 @@ Result<InducedConstraint> InduceConstraint(AgentContext& context, const TaskInpu
                                                   {"failure_feedback", failure.feedback},
                                                   {"diagnostics", failure.diagnostics},
                                                   {"predicate_examples", PredicateExamples()}}));
-  ReplyParser<InducedConstraint> parse = [](std::string_view reply) -> Result<InducedConstraint> {
+  const sim::Scene* scene = inputs.scene;
+  ReplyParser<InducedConstraint> parse =
+      [scene](std::string_view reply) -> Result<InducedConstraint> {
     IFL_ASSIGN_OR_RETURN(constraints::ConstraintReply parsed,
                          constraints::ParseConstraintReply(reply));
+    IFL_TRY(CheckObjectsExist(parsed.constraint, scene));
     InducedConstraint out;
     out.printed = constraints::Print(parsed.constraint);
     out.reply = std::move(parsed);

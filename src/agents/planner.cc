@@ -4,6 +4,7 @@
 
 #include "agents/prompt_library.h"
 #include "agents/spatial_reasoning.h"
+#include "agents/thinking.h"
 #include "graph/graph_json.h"
 #include "graph/node_type.h"
 
@@ -22,8 +23,13 @@ Result<ReasoningMode> ParseReasoningMode(std::string_view text) {
 
 namespace {
 
-Result<PlannerResult> ParsePlanningReply(std::string_view reply, bool planning_only) {
+Result<PlannerResult> ParsePlanningReply(std::string_view full_reply, bool planning_only) {
+  const WithoutThinking answer = StripThinking(full_reply);
+  const std::string_view reply = answer.text;
   IFL_ASSIGN_OR_RETURN(graph::BuiltGraph built, graph::ParseGraphReply(reply));
+  if (!answer.note.empty()) {
+    built.warnings.push_back({graph::Diagnostic::Severity::kWarning, "reply", "", answer.note});
+  }
   if (built.graph.PlanningNodes().empty()) {
     return MakeError(ErrorCode::kParse,
                      "the graph has no planning node (type \"action\"); every subgoal the "

@@ -71,6 +71,15 @@ struct CcspOptions {
   // Modes in the feedback text and modes with per-mode parameter summaries.
   int top_k = 2;
   GaussianOptions gaussian;
+  // A round stops early, as one program error (CcspResult::stopped), when gen_plan timed out
+  // (or ran out of memory) on this many consecutive samples (by sample index, so the stop does
+  // not depend on the thread count); 0 never stops. A looping gen_plan otherwise costs the
+  // per-call timeout on every sample of the budget.
+  int max_consecutive_timeouts = 3;
+  // Wall-clock budget of the round in seconds (0: none). When it runs out no further sample is
+  // started; if no counted sample was feasible the round stops as one program error. This is
+  // the one machine-dependent stop: it only ends rounds that would otherwise run for hours.
+  double round_seconds = 900.0;
   GuidanceOptions guidance;
   // Called every `progress_every` completed samples (0: about 100 calls per run) and once at
   // the end, serialised under a lock, from worker threads. It only observes: nothing it does

@@ -18,7 +18,8 @@ std::string_view ShapeName(ValueShape s) {
 
 std::string CcspResult::Feedback(const FeedbackOptions& options) const {
   if (feasible) return {};
-  return FeedbackText(modes, options);
+  if (stopped.empty()) return FeedbackText(modes, options);
+  return stopped + "\n" + FeedbackText(modes, options);
 }
 
 Json ToJson(const CcspTiming& t) {
@@ -44,6 +45,7 @@ Json ToJson(const CcspResult& r) {
          {"modes", modes},
          {"statistics", ToJson(r.statistics)},
          {"timing", ToJson(r.timing)}};
+  if (!r.stopped.empty()) j["stopped"] = r.stopped;
   if (r.solution_index) {
     j["solution_index"] = *r.solution_index;
     j["plan"] = ToJson(r.plan);

@@ -42,6 +42,9 @@ struct CcspResult {
   std::vector<ViolationMode> modes;  // ranked; also on success (the failures before k)
   CcspStatistics statistics;
   CcspTiming timing;
+  // Why the round stopped before its budget without a feasible plan (a run of timeouts, the
+  // round's wall-clock budget), as a model-readable paragraph; empty when it did not.
+  std::string stopped;
   // Guided and CEM: pre-physics rejections (draws never simulated) over the counted samples,
   // the narrowing applied ({"narrowed": [...], "ignored": [...], "checks": [...]}), and the
   // CEM generations run.
@@ -51,7 +54,8 @@ struct CcspResult {
   // With CcspOptions::keep_samples: samples 0 .. samples_used-1, plans included (not in JSON).
   std::vector<SampleOutcome> samples;
 
-  // The model-facing feedback: empty on success, else FeedbackText(modes, options).
+  // The model-facing feedback: empty on success, else `stopped` (when set) followed by
+  // FeedbackText(modes, options).
   std::string Feedback(const FeedbackOptions& options = {}) const;
 };
 

@@ -14,6 +14,7 @@
 #include "ccsp/rejection_strategy.h"
 #include "constraints/printer.h"
 #include "core/check.h"
+#include "program/program_error.h"
 
 namespace ifl::ccsp {
 
@@ -45,6 +46,10 @@ Status ValidateOptions(const CcspOptions& o) {
   if (o.ground_batch <= 0) {
     return MakeError(ErrorCode::kInvalidArgument,
                      fmt::format("ground_batch must be positive, got {}", o.ground_batch));
+  }
+  if (o.max_consecutive_timeouts < 0 || !(o.round_seconds >= 0.0)) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "max_consecutive_timeouts and round_seconds must not be negative");
   }
   if (o.progress_every < 0 || o.top_k < 0) {
     return MakeError(ErrorCode::kInvalidArgument, "progress_every and top_k must not be negative");
@@ -126,18 +131,30 @@ class Run {
         options_(options),
         outcomes_(static_cast<std::size_t>(options.budget)),
         best_(options.budget),
+        cut_(options.budget),
+        timed_out_(options.max_consecutive_timeouts > 0 ? std::size_t(options.budget) : 0),
         progress_every_(options.progress_every > 0
                             ? options.progress_every
-                            : std::max<std::int64_t>(1, options.budget / 100)) {}
+                            : std::max<std::int64_t>(1, options.budget / 100)),
+        deadline_(options.round_seconds > 0.0
+                      ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(options.round_seconds))
+                      : Clock::time_point::max()) {}
 
   void Work(Worker& w) {
     const SeedBase seeds{options_.episode_seed, options_.round};
     const bool stop = options_.stop_at_first_feasible;
     while (true) {
+      if (Clock::now() >= deadline_) {
+        out_of_time_.store(true);
+        return;
+      }
       const std::int64_t first = next_.fetch_add(options_.ground_batch);
       if (first >= options_.budget) return;
-      // every later claim is higher still, and nothing above `best` is ever counted
+      // every later claim is higher still, and nothing above `best` (or the end of a run of
+      // timeouts) is ever counted
       if (stop && first > best_.load()) return;
+      if (first > cut_.load()) return;
       const std::int64_t count =
           std::min<std::int64_t>(options_.ground_batch, options_.budget - first);
       const Clock::time_point t0 = Clock::now();
@@ -149,12 +166,16 @@ class Run {
                 "strategy returned {} proposals for {} samples", proposals.size(), count);
       for (std::int64_t k = 0; k < count; ++k) {
         const std::int64_t i = first + k;
-        if (stop && i > best_.load()) break;
+        if ((stop && i > best_.load()) || i > cut_.load()) break;
         Proposal& p = proposals[static_cast<std::size_t>(k)];
         SampleOutcome o;
+        bool timed_out = false;
         if (!p.plan) {
           o.status = SampleStatus::kProgramError;
           o.error = p.plan.error().ToString();
+          const program::ProgramErrorKind kind = program::KindOf(p.plan.error());
+          timed_out = kind == program::ProgramErrorKind::kTimeout ||
+                      kind == program::ProgramErrorKind::kMemory;
         } else {
           const Clock::time_point s0 = Clock::now();
           Plan kept;
@@ -169,13 +190,18 @@ class Run {
         const bool feasible = o.status == SampleStatus::kFeasible;
         outcomes_[static_cast<std::size_t>(i)] = std::move(o);
         ++w.evaluated;
-        if (feasible) LowerBest(i);
+        if (feasible) LowerTo(best_, i);
+        if (timed_out) MarkTimeout(i);
         if (options_.on_progress) Report(completed_.fetch_add(1) + 1);
       }
     }
   }
 
   std::int64_t best() const { return best_.load(); }
+  // The last sample of the first run of max_consecutive_timeouts timeouts (budget: none).
+  std::int64_t cut() const { return cut_.load(); }
+  std::int64_t claimed() const { return std::min(next_.load(), options_.budget); }
+  bool out_of_time() const { return out_of_time_.load(); }
   std::vector<SampleOutcome>& outcomes() { return outcomes_; }
 
   void ReportFinal(std::int64_t counted, bool feasible) {
@@ -185,10 +211,25 @@ class Run {
   }
 
  private:
-  void LowerBest(std::int64_t i) {
-    std::int64_t cur = best_.load();
-    while (i < cur && !best_.compare_exchange_weak(cur, i)) {
+  static void LowerTo(std::atomic<std::int64_t>& v, std::int64_t i) {
+    std::int64_t cur = v.load();
+    while (i < cur && !v.compare_exchange_weak(cur, i)) {
     }
+  }
+
+  // Sample i timed out: if it completes a run of K flagged samples, the first K-window of that
+  // run ends the counted samples. Flags are sequentially consistent, so of two neighbours
+  // flagged at once at least one sees the other, and the writer of a window's last flag sees
+  // the whole window: the final cut is the end of the lowest window whatever the thread count.
+  void MarkTimeout(std::int64_t i) {
+    const int k = options_.max_consecutive_timeouts;
+    if (k <= 0) return;
+    timed_out_[std::size_t(i)].store(true);
+    std::int64_t lo = i;
+    while (lo > 0 && timed_out_[std::size_t(lo - 1)].load()) --lo;
+    std::int64_t hi = i;
+    while (hi + 1 < options_.budget && timed_out_[std::size_t(hi + 1)].load()) ++hi;
+    if (hi - lo + 1 >= k) LowerTo(cut_, lo + k - 1);
   }
 
   void Report(std::int64_t completed) {
@@ -205,11 +246,21 @@ class Run {
   std::vector<SampleOutcome> outcomes_;  // slot i is written by the one worker that claimed i
   std::atomic<std::int64_t> next_{0};
   std::atomic<std::int64_t> best_;
+  std::atomic<std::int64_t> cut_;
+  std::vector<std::atomic<bool>> timed_out_;
+  std::atomic<bool> out_of_time_{false};
   std::atomic<std::int64_t> completed_{0};
   const std::int64_t progress_every_;
   std::mutex progress_mutex_;
   std::int64_t last_reported_ = 0;
+  const Clock::time_point deadline_;
 };
+
+double MeanGroundSeconds(const std::vector<Worker>& workers, std::int64_t samples) {
+  double total = 0.0;
+  for (const Worker& w : workers) total += w.ground_seconds;
+  return samples > 0 ? total / double(samples) : 0.0;
+}
 
 Result<CcspResult> Execute(const SamplingStrategy& strategy, std::vector<Worker>& workers,
                            const CcspOptions& options) {
@@ -227,9 +278,15 @@ Result<CcspResult> Execute(const SamplingStrategy& strategy, std::vector<Worker>
   r.strategy = std::string(strategy.name());
   r.budget = options.budget;
   r.parameters = strategy.parameters();
-  const std::int64_t best = run.best();
+  const std::int64_t cut = run.cut();
+  const std::int64_t claimed = run.claimed();
+  // Without a stop every sample below `end` was evaluated.
+  std::int64_t end = options.budget;
+  if (cut < end) end = cut + 1;
+  if (run.out_of_time() && claimed < end) end = claimed;
+  const std::int64_t best = run.best() < end ? run.best() : options.budget;
   r.feasible = best < options.budget;
-  r.samples_used = (r.feasible && options.stop_at_first_feasible) ? best + 1 : options.budget;
+  r.samples_used = (r.feasible && options.stop_at_first_feasible) ? best + 1 : end;
   std::vector<SampleOutcome>& outcomes = run.outcomes();
   if (r.feasible) {
     SampleOutcome& s = outcomes[static_cast<std::size_t>(best)];
@@ -242,6 +299,21 @@ Result<CcspResult> Execute(const SamplingStrategy& strategy, std::vector<Worker>
       r.parameters, options.top_k);
   r.modes = std::move(agg.modes);
   r.statistics = std::move(agg.statistics);
+  if (!r.feasible && end < options.budget) {
+    if (cut + 1 == end) {
+      r.stopped = fmt::format(
+          "The sampler stopped after sample {}: gen_plan exceeded its time or memory limit on {} "
+          "consecutive samples ({} to {}), so it would on the rest of the {} samples too. Make "
+          "gen_plan return quickly: no unbounded loops, no large allocations.",
+          cut, options.max_consecutive_timeouts, cut - options.max_consecutive_timeouts + 1, cut,
+          options.budget);
+    } else {
+      r.stopped = fmt::format(
+          "The sampler stopped after {} of {} samples: the round's wall-clock budget of {} s ran "
+          "out (gen_plan took {:.2f} s per call on average). Make gen_plan faster.",
+          end, options.budget, options.round_seconds, MeanGroundSeconds(workers, end));
+    }
+  }
   for (std::int64_t i = 0; i < r.samples_used; ++i) {
     r.redraws += outcomes[static_cast<std::size_t>(i)].redraws;
   }

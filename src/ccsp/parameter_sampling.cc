@@ -104,6 +104,14 @@ Status ValidateDomain(const program::ParameterDomain& domain) {
             ErrorCode::kInvalidArgument,
             fmt::format("ContinuousSampler min {} is greater than max {}", c->min, c->max), where);
       }
+      if (!std::isfinite(c->max - c->min)) {
+        return MakeError(
+            ErrorCode::kInvalidArgument,
+            fmt::format("ContinuousSampler({}, {}) is too wide to sample: its width is "
+                        "not a finite number",
+                        c->min, c->max),
+            where);
+      }
     } else if (const auto* d = std::get_if<program::DiscreteSampler>(&spec.sampler)) {
       if (d->values.empty()) {
         return MakeError(ErrorCode::kInvalidArgument, "DiscreteSampler has no values", where);

@@ -41,14 +41,13 @@ Result<std::unique_ptr<TaskProblem>> TaskProblem::Load(
   p->instance_ = std::move(instance);
   p->api_ = p->instance_->MakeProgramApi();
   p->runtime_ = std::make_unique<program::ProgramRuntime>(std::move(runtime));
-  // A model reply has fenced code; a .py file is bare Python.
-  auto loaded = reply.find("```") != std::string_view::npos
-                    ? p->runtime_->Load(reply, p->api_)
-                    : p->runtime_->LoadCode(std::string(reply), p->api_);
+  // One extraction rule for model replies and .py files (program/code_extraction.h).
+  auto loaded = p->runtime_->Load(reply, p->api_);
   if (!loaded) return std::unexpected(loaded.error().ToError());
   p->first_ = std::move(*loaded);
   p->domain_ = p->first_->domain();
   p->code_ = p->first_->code();
+  p->note_ = p->first_->note();
   return p;
 }
 

@@ -20,11 +20,11 @@ namespace ifl::ccsp {
 
 class TaskProblem {
  public:
-  // Loads `reply` against instance.MakeProgramApi(). A model reply has fenced code,
-  // extracted as the protocol does; text without a ``` fence is taken as bare Python (a .py
-  // file). Errors: any load error of the program (syntax, a bad domain, ...), whose message
-  // is the runtime's located diagnostic. This overload borrows `instance`, which must
-  // outlive the problem (an episode's instance, the methods' EpisodeSpec::instance).
+  // Loads `reply` against instance.MakeProgramApi(), extracted by the one rule of
+  // program/code_extraction.h (fenced code as the protocol does; an unfenced .py file whole).
+  // Errors: any load error of the program (syntax, a bad domain, ...), whose message is the
+  // runtime's located diagnostic. This overload borrows `instance`, which must outlive the problem
+  // (an episode's instance, the methods' EpisodeSpec::instance).
   static Result<std::unique_ptr<TaskProblem>> Create(const domains::TaskInstance& instance,
                                                      std::string_view reply,
                                                      program::RuntimeOptions runtime = {});
@@ -53,6 +53,9 @@ class TaskProblem {
   const domains::ProgramApi& api() const { return api_; }
   const program::ParameterDomain& domain() const { return domain_; }
   const std::string& code() const { return code_; }
+  // The code extraction's remark (an unfenced file, a ```py fence, a corrected second
+  // version), or empty.
+  const std::string& note() const { return note_; }
   const std::string& load_error() const { return load_error_; }
 
   // The paper's "real" run of a found plan: instance().Execute (blocks: full physics with
@@ -78,6 +81,7 @@ class TaskProblem {
   std::unique_ptr<program::PythonProgram> first_;
   program::ParameterDomain domain_;
   std::string code_;
+  std::string note_;
   std::string load_error_;
 };
 

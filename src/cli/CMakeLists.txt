@@ -4,6 +4,7 @@ add_executable(instructflow
   commands.cc
   scene_source.cc
   twin_option.cc
+  numeric_options.cc
   command_scene.cc
   command_check.cc
   command_llm.cc

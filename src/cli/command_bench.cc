@@ -70,6 +70,7 @@ struct BenchArgs {
   int jobs = 1;
   int llm_concurrency = 0;
   std::string run_store = "results.sqlite";
+  std::string store_config = "match";
   std::string shard;
   std::string pose_noise = "0";
   std::string feedback_noise = "none";
@@ -254,8 +255,18 @@ int RunBench() {
                               {"embodied", !args.planar},
                               {"ycb_dir", args.ycb_dir}};
 
+  auto config_mode = eval::ParseStoreConfigMode(args.store_config);
+  if (!config_mode) return Fail("bench: " + config_mode.error().ToString());
   auto store = eval::ResultsStore::Open(args.run_store);
   if (!store) return Fail(store.error().ToString());
+  // The store's configuration: what the record keeps of the options, and the version; not the
+  // sampler, which is part of the episode key (one store holds both samplers' episodes).
+  Json configuration = bench_options;
+  configuration.erase("sampler");
+  configuration["version"] = kInstructflowVersion;
+  if (auto adopted = eval::AdoptConfiguration(*store, configuration, *config_mode); !adopted) {
+    return Fail("bench: " + adopted.error().ToString());
+  }
   const auto keys = grid->Keys(shard);
 
   RuntimePool runtimes;
@@ -385,6 +396,12 @@ Command BenchCommand() {
                          "model requests in flight across all jobs (0: no limit)")
             ->capture_default_str();
         bench->add_option("--store", args.run_store, "results store (SQLite)")
+            ->capture_default_str();
+        bench
+            ->add_option("--store-config", args.store_config,
+                         "match: the store's recorded configuration (model, budget, rounds, "
+                         "reasoning, twin, version) must be this run's; new: the store must hold "
+                         "no episodes; extend: also record options the store does not have yet")
             ->capture_default_str();
         bench->add_option("--shard", args.shard, "i/N: run only this machine's share of the grid");
         bench

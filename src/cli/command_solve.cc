@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
 
 #include "ccsp/guided_strategy.h"
@@ -24,9 +25,12 @@
 #include "cli/commands.h"
 #include "cli/scene_source.h"
 #include "cli/twin_option.h"
+#include "core/bounded_read.h"
 #include "constraints/evaluator.h"
 #include "core/json.h"
+#include "core/terminal_text.h"
 #include "domains/task_catalog.h"
+#include "program/code_extraction.h"
 #include "methods/constraint_evidence.h"
 
 namespace ifl::cli {
@@ -94,7 +98,7 @@ int Run() {
   auto instance =
       args.source.ResolveInstance(WithTwin({.ycb_mesh_dir = args.ycb_dir}, args.planar));
   if (!instance) return Fail(instance.error().ToString());
-  auto text = ReadFile(args.program);
+  auto text = ReadBoundedFile(args.program, program::kMaxProgramBytes, "program");
   if (!text) return Fail(text.error().ToString());
   auto problem = ccsp::TaskProblem::Create(
       std::unique_ptr<const domains::TaskInstance>(std::move(*instance)), *text);
@@ -107,6 +111,12 @@ int Run() {
   }
   ccsp::TaskProblem& p = **problem;
   const domains::TaskInfo& info = p.info();
+  // A .py file is meant to be taken whole; any other remark of the extraction is printed.
+  const bool whole_py_file = std::filesystem::path(args.program).extension() == ".py" &&
+                             p.note().starts_with("no fenced code block;");
+  if (!p.note().empty() && !whole_py_file) {
+    fmt::print(stderr, "instructflow: note: {}: {}\n", args.program, p.note());
+  }
 
   ccsp::CcspOptions options;
   auto sampler = ccsp::ParseSampler(args.sampler);
@@ -162,6 +172,7 @@ int Run() {
     if (info.domain == "drawing") j["twin"] = args.planar ? "planar" : "embodied";
     j["seed"] = args.source.seed;
     j["ccsp"] = ccsp::ToJson(r);
+    if (!p.note().empty() && !whole_py_file) j["note"] = p.note();
     j["feedback"] = r.Feedback(feedback);
     if (exec) {
       j["execution"] = {{"violations", ccsp::ViolationCount(*exec)},
@@ -202,14 +213,14 @@ int Run() {
       }
       fmt::print("Plan:\n");
       for (std::size_t i = 0; i < r.plan.size(); ++i) {
-        fmt::print("  {}. {}\n", i, r.plan[i].ToString());
+        fmt::print("  {}. {}\n", i, EscapeControl(r.plan[i].ToString()));
       }
     } else {
       fmt::print("CCSP: no feasible plan in {} samples\nFeedback:\n{}\n", r.samples_used,
-                 r.Feedback(feedback));
+                 EscapeControl(r.Feedback(feedback)));
       fmt::print("Modes:\n");
       for (std::size_t i = 0; i < r.modes.size(); ++i) {
-        fmt::print("  {:>3}. {} x {}\n", i + 1, r.modes[i].count, r.modes[i].Text());
+        fmt::print("  {:>3}. {} x {}\n", i + 1, r.modes[i].count, EscapeControl(r.modes[i].Text()));
       }
     }
     fmt::print(
@@ -218,7 +229,8 @@ int Run() {
     if (exec) {
       for (std::size_t i = 0; i < exec->step_violations.size(); ++i) {
         for (const Violation& v : exec->step_violations[i]) {
-          fmt::print("Execution step {}, Action {}, Violation: {}\n", i, r.plan[i].name, v.message);
+          fmt::print("Execution step {}, Action {}, Violation: {}\n", i,
+                     EscapeControl(r.plan[i].name), v.message);
         }
       }
       fmt::print("Goal ({}): {}: {}\n", info.name, exec->goal.met ? "met" : "not met",

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "core/terminal_text.h"
+
 namespace ifl::cli {
 
 // Command factories, one per file (command_<name>.cc).
@@ -19,14 +21,14 @@ Command TasksCommand();   // command_tasks.cc
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
-      SceneCommand(), CheckCommand(), SolveCommand(), RunCommand(),
-      DemoCommand(),  BenchCommand(), ReportCommand(), LlmCommand(), TasksCommand(),
+      SceneCommand(), CheckCommand(),  SolveCommand(), RunCommand(),   DemoCommand(),
+      BenchCommand(), ReportCommand(), LlmCommand(),   TasksCommand(),
   };
   return commands;
 }
 
 int Fail(const std::string& message) {
-  fmt::print(stderr, "instructflow: error: {}\n", message);
+  fmt::print(stderr, "instructflow: error: {}\n", EscapeControl(message));
   return 2;
 }
 

@@ -22,4 +22,7 @@ const std::vector<Command>& Commands();
 // Prints "instructflow: error: <message>" to stderr and returns the exit code 2.
 int Fail(const std::string& message);
 
+// The program version (--version, and the configuration a results store records).
+inline constexpr const char* kInstructflowVersion = "0.1.0";
+
 }  // namespace ifl::cli

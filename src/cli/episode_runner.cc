@@ -89,9 +89,19 @@ int RunEpisodeCommand(const EpisodeArgs& args, const domains::TaskInstance& inst
   provider_options.cache = !no_cache;
   auto provider = llm::MakeProvider(provider_spec, provider_options);
   if (!provider) return Fail(provider.error().ToString());
+  return RunEpisodeCommand(args, instance, seed, provider_spec, **provider);
+}
+
+int RunEpisodeCommand(const EpisodeArgs& args, const domains::TaskInstance& instance,
+                      std::uint64_t seed, const std::string& provider_spec,
+                      llm::Provider& provider) {
+  auto options = args.ToMethodOptions();
+  if (!options) return Fail(options.error().ToString());
+  auto method = methods::MakeMethod(args.method, *options);
+  if (!method) return Fail(method.error().ToString());
   program::ProgramRuntime runtime;
   methods::TextTrace trace(stdout, args.progress_bar && isatty(fileno(stdout)) != 0);
-  methods::MethodServices services{provider->get(), &runtime, &trace, {}};
+  methods::MethodServices services{&provider, &runtime, &trace, {}};
   methods::EpisodeSpec spec{&instance, seed, provider_spec};
   if (const std::string twin = TwinLine(instance.info(), args.planar); !twin.empty()) {
     fmt::print("{}\n", twin);

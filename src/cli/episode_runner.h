@@ -51,5 +51,9 @@ inline constexpr RecordedOption kRecordedOptions[] = {{"method", "--method"},
 // (0 success, 1 goal not reached, 2 error).
 int RunEpisodeCommand(const EpisodeArgs& args, const domains::TaskInstance& instance,
                       std::uint64_t seed, const std::string& provider_spec, bool no_cache);
+// The same with a provider already built (`provider_spec` is what the record names).
+int RunEpisodeCommand(const EpisodeArgs& args, const domains::TaskInstance& instance,
+                      std::uint64_t seed, const std::string& provider_spec,
+                      llm::Provider& provider);
 
 }  // namespace ifl::cli

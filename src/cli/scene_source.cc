@@ -126,7 +126,7 @@ Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ResolveInstance(
   std::unique_ptr<domains::TaskInstance> instance;
   if (!scene_file.empty()) {
     IFL_ASSIGN_OR_RETURN(instance, domains::LoadInstance(task, scene_file, options));
-    if (!goal.empty() || !predicates.empty()) IFL_TRY(ValidateLoadedScene(*instance));
+    IFL_TRY(ValidateLoadedScene(*instance));
   } else {
     IFL_ASSIGN_OR_RETURN(instance, domains::MakeInstance(task, seed, options));
   }
@@ -134,7 +134,11 @@ Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ResolveInstance(
 }
 
 Result<sim::Scene> SceneSource::Resolve(const domains::Task* t) const {
-  if (!scene_file.empty()) return domains::LoadSceneFile(scene_file);
+  if (!scene_file.empty()) {
+    IFL_ASSIGN_OR_RETURN(sim::Scene scene, domains::LoadSceneFile(scene_file));
+    IFL_TRY(domains::ValidateTabletopScene(scene, scene_file));
+    return scene;
+  }
   if (t == nullptr) {
     return MakeError(ErrorCode::kInvalidArgument,
                      fmt::format("give --task NAME (with --seed N) or --scene FILE (valid tasks: "

@@ -7,8 +7,9 @@
 #include <vector>
 
 #include "constraints/parser.h"
-#include "core/json_candidates.h"
+#include "constraints/printer.h"
 #include "core/json.h"
+#include "core/json_candidates.h"
 
 namespace ifl::constraints {
 namespace {
@@ -137,10 +138,65 @@ bool HasStructure(const Constraint& c) {
   return false;
 }
 
+// A numeric constant term's value (a number or a negated number).
+std::optional<double> ConstantValue(const Term& t) {
+  if (t.kind == TermKind::kNumber) return t.number;
+  if (t.kind == TermKind::kNegate && t.args.size() == 1) {
+    if (auto v = ConstantValue(t.args[0])) return -*v;
+  }
+  return std::nullopt;
+}
+
+// The first interval with constant ends that holds no value ([0.04, 0], (0.1, 0.1]).
+const Term* EmptyInterval(const Term& t) {
+  if (t.kind == TermKind::kInterval && t.args.size() == 2) {
+    const auto lo = ConstantValue(t.args[0]);
+    const auto hi = ConstantValue(t.args[1]);
+    if (lo && hi && (*lo > *hi || (*lo == *hi && (t.lower_open || t.upper_open)))) return &t;
+  }
+  for (const Term& a : t.args) {
+    if (const Term* e = EmptyInterval(a)) return e;
+  }
+  return nullptr;
+}
+
+// A constraint the planner can act on is short: a few atoms that explain one failure. A huge
+// one would only inflate every later prompt.
+Status CheckUsable(const Constraint& c, std::string_view source) {
+  if (c.atoms.size() > kMaxConstraintAtoms) {
+    return MakeError(ErrorCode::kParse,
+                     fmt::format("the constraint has {} atoms; at most {} are accepted: give the "
+                                 "few conditions that explain the failure",
+                                 c.atoms.size(), kMaxConstraintAtoms),
+                     std::string(source));
+  }
+  for (std::size_t i = 0; i < c.atoms.size(); ++i) {
+    for (const Term* side : {&c.atoms[i].lhs, &c.atoms[i].rhs}) {
+      if (const Term* e = EmptyInterval(*side)) {
+        return MakeError(
+            ErrorCode::kParse,
+            fmt::format("atom {} ({}) uses the empty interval {}: its lower bound must "
+                        "be below its upper bound",
+                        i + 1, Print(c.atoms[i]), Print(*e)),
+            std::string(source));
+      }
+    }
+  }
+  return {};
+}
+
 Result<ConstraintReply> FromText(std::string text, std::string explanation, bool from_json,
                                  std::string_view source) {
+  if (text.size() > kMaxConstraintBytes) {
+    return MakeError(ErrorCode::kParse,
+                     fmt::format("the constraint is {} bytes long; at most {} are accepted: give "
+                                 "the few conditions that explain the failure",
+                                 text.size(), kMaxConstraintBytes),
+                     std::string(source));
+  }
   auto parsed = ParseConstraint(text, source);
   if (!parsed) return std::unexpected(parsed.error().WithContext("the constraint does not parse"));
+  IFL_TRY(CheckUsable(*parsed, source));
   ConstraintReply reply;
   reply.text = std::move(text);
   reply.constraint = std::move(*parsed);

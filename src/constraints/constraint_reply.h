@@ -18,8 +18,14 @@ struct ConstraintReply {
   bool from_json = false;
 };
 
-// Errors say what was expected; a constraint that does not parse keeps the parser's location,
-// prefixed with where it was found ("SymbolicConstraint:1:17", "reply line 4:9").
+// The largest constraint the reader accepts (a longer one is an error fit for a re-ask).
+inline constexpr std::size_t kMaxConstraintAtoms = 64;
+inline constexpr std::size_t kMaxConstraintBytes = 8192;
+
+// Errors say what was expected; an empty interval with constant ends ("∈ [0.04, 0]") and a
+// constraint over the size limits are errors too; a constraint that does not parse keeps the
+// parser's location, prefixed with where it was found ("SymbolicConstraint:1:17", "reply line
+// 4:9").
 Result<ConstraintReply> ParseConstraintReply(std::string_view reply);
 
 }  // namespace ifl::constraints

@@ -25,9 +25,18 @@ Vec3 Overlap(const ObjectBox& a, const ObjectBox& b) {
   return d;
 }
 
+// A coordinate in metres for a message: millimetres, or 4 significant digits when it is huge.
+std::string Metres(double v) {
+  return std::abs(v) < 1e6 ? fmt::format("{:.3f}", v) : fmt::format("{:.4g}", v);
+}
+
 }  // namespace
 
 Status ValidateTabletopScene(const sim::Scene& scene, std::string_view where) {
+  if (scene.objects.empty()) {
+    return MakeError(ErrorCode::kInvalidArgument, "the scene has no objects",
+                     fmt::format("{}.objects", where));
+  }
   if (int(scene.objects.size()) > kMaxSceneObjects) {
     return MakeError(
         ErrorCode::kInvalidArgument,
@@ -44,11 +53,11 @@ Status ValidateTabletopScene(const sim::Scene& scene, std::string_view where) {
     }
     if (p.x() < sim::kTableXMin || p.x() > sim::kTableXMax || p.y() < sim::kTableYMin ||
         p.y() > sim::kTableYMax) {
-      return std::unexpected(SceneError(
-          where, i,
-          fmt::format("{} at ({:.3f}, {:.3f}) is off the table (x in [{}, {}], y in [{}, {}])",
-                      o.name, p.x(), p.y(), sim::kTableXMin, sim::kTableXMax, sim::kTableYMin,
-                      sim::kTableYMax)));
+      return std::unexpected(
+          SceneError(where, i,
+                     fmt::format("{} at ({}, {}) is off the table (x in [{}, {}], y in [{}, {}])",
+                                 o.name, Metres(p.x()), Metres(p.y()), sim::kTableXMin,
+                                 sim::kTableXMax, sim::kTableYMin, sim::kTableYMax)));
     }
     boxes.push_back(BoxOf(o.kind, o.pose));
     if (boxes.back().center.z() - boxes.back().half_extents.z() <
@@ -99,9 +108,11 @@ Status ValidateTabletopScene(const sim::Scene& scene, std::string_view where) {
     if (!supported) {
       return std::unexpected(SceneError(
           where, i,
-          fmt::format("{} floats: its bottom is {:.4f} m above the table with nothing under it "
+          fmt::format("{} floats: its bottom is {} m above the table with nothing under it "
                       "(refused; rest it on the table or on another object)",
-                      scene.objects[i].name, bottom - sim::kTableTopZ)));
+                      scene.objects[i].name,
+                      std::abs(bottom) < 1e6 ? fmt::format("{:.4f}", bottom - sim::kTableTopZ)
+                                             : Metres(bottom - sim::kTableTopZ))));
     }
   }
   return {};

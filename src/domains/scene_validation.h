@@ -1,5 +1,5 @@
 // Checks of a user's scene before anything reaches the twin, each a located one-line error:
-// non-finite numbers, objects off the table, too many objects, interpenetrating objects (names
+// no objects at all, non-finite numbers, objects off the table or under it, too many objects, interpenetrating objects (names
 // and depth), floating objects (refused: the twin would let them fall before the first step);
 // drawing: obstacles that leave the canvas. Unknown categories and colours and duplicate names
 // are refused by the scene readers (scene_json.h, drawing/turtle_state.h).

@@ -8,6 +8,8 @@
 #include <ctime>
 #include <map>
 
+#include "core/check.h"
+
 namespace ifl::eval {
 
 namespace {
@@ -67,6 +69,10 @@ CREATE TEMP VIEW episodes AS
          completion_tokens, ccsp_samples, ccsp_seconds, record, finished_at
   FROM main.episodes;
 )sql";
+
+constexpr const char* kConfigurationTable =
+    "CREATE TABLE IF NOT EXISTS configuration (id INTEGER PRIMARY KEY CHECK (id = 1), json TEXT "
+    "NOT NULL)";
 
 std::string SqliteMessage(sqlite3* db) { return db ? sqlite3_errmsg(db) : "out of memory"; }
 
@@ -236,6 +242,34 @@ Result<ResultsStore> ResultsStore::Open(const std::filesystem::path& path, bool 
   return store;
 }
 
+Result<std::optional<Json>> ResultsStore::Configuration() {
+  std::lock_guard lock(*mutex_);
+  {
+    Statement exists(db_,
+                     "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = "
+                     "'configuration'");
+    IFL_TRY(exists.Prepared("reading the store configuration"));
+    if (exists.Step() != SQLITE_ROW || exists.Int(0) == 0) return std::optional<Json>();
+  }
+  Statement st(db_, "SELECT json FROM configuration WHERE id = 1");
+  IFL_TRY(st.Prepared("reading the store configuration"));
+  if (st.Step() != SQLITE_ROW) return std::optional<Json>();
+  IFL_ASSIGN_OR_RETURN(Json j, ParseJson(st.Text(0), path_.string() + ":configuration"));
+  return std::optional<Json>(std::move(j));
+}
+
+Status ResultsStore::SetConfiguration(const Json& configuration) {
+  IFL_CHECK(configuration.is_object(), "a store configuration is a JSON object");
+  std::lock_guard lock(*mutex_);
+  IFL_TRY(Exec(kConfigurationTable));
+  Statement st(db_, "INSERT OR REPLACE INTO configuration (id, json) VALUES (1, ?)");
+  IFL_TRY(st.Prepared("writing the store configuration"));
+  st.Bind(1, configuration.dump());
+  if (st.Step() != SQLITE_DONE)
+    return MakeError(ErrorCode::kIo, SqliteMessage(db_), path_.string());
+  return {};
+}
+
 Status ResultsStore::Exec(const char* sql) {
   char* message = nullptr;
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
@@ -261,6 +295,7 @@ Status ResultsStore::Init(bool read_only) {
         rows = version.Int(0);
         stored = version.Int(1);
       }
+      IFL_TRY(Exec(kConfigurationTable));
       if (rows == 0) {
         // A new store (or an empty version table, which only a new store has).
         IFL_TRY(Exec(fmt::format(kEpisodesTable, "episodes").c_str()));
@@ -442,6 +477,13 @@ Status ResultsStore::Upsert(const StoredEpisode& row) {
   return Exec("COMMIT");
 }
 
+namespace {
+Result<MergeReport> MergeRows(const std::filesystem::path& out,
+                              const std::vector<std::filesystem::path>& inputs,
+                              const std::vector<std::vector<StoredEpisode>>& all_rows,
+                              const std::optional<Json>& configuration);
+}  // namespace
+
 Result<MergeReport> MergeStores(const std::filesystem::path& out,
                                 const std::vector<std::filesystem::path>& inputs) {
   for (const auto& input : inputs) {
@@ -453,13 +495,64 @@ Result<MergeReport> MergeStores(const std::filesystem::path& out,
       return MakeError(ErrorCode::kInvalidArgument, "an input is the output store", input.string());
     }
   }
-  IFL_ASSIGN_OR_RETURN(auto target, ResultsStore::Open(out));
-  MergeReport report;
-  std::map<EpisodeKey, std::string> source_of;  // where the kept row came from
+  // Every input is read before the output is touched, so a bad input creates nothing; an
+  // output this merge created is removed again when writing it fails.
+  std::vector<std::vector<StoredEpisode>> all_rows;
+  std::optional<Json> common;
+  std::string common_from;
+  auto agree = [&](const std::optional<Json>& c, const std::string& from) -> Status {
+    if (!c) return {};
+    if (!common) {
+      common = c;
+      common_from = from;
+      return {};
+    }
+    if (const std::string diff =
+            ConfigurationDifferences(*common, *c, true, "the first has", "the second");
+        !diff.empty()) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("{} and {} hold episodes of different configurations ({}); "
+                                   "merge only stores of one configuration",
+                                   common_from, from, diff));
+    }
+    return {};
+  };
   for (const auto& input : inputs) {
     IFL_ASSIGN_OR_RETURN(auto source, ResultsStore::Open(input, /*read_only=*/true));
     IFL_ASSIGN_OR_RETURN(auto rows, source.All());
-    for (const auto& row : rows) {
+    IFL_ASSIGN_OR_RETURN(auto configuration, source.Configuration());
+    IFL_TRY(agree(configuration, input.string()));
+    all_rows.push_back(std::move(rows));
+  }
+  std::error_code ec;
+  const bool created = !std::filesystem::exists(out, ec);
+  if (!created) {
+    IFL_ASSIGN_OR_RETURN(auto existing, ResultsStore::Open(out, /*read_only=*/true));
+    IFL_ASSIGN_OR_RETURN(auto configuration, existing.Configuration());
+    IFL_TRY(agree(configuration, out.string()));
+  }
+  auto merged = MergeRows(out, inputs, all_rows, common);
+  if (!merged && created) {
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+      std::filesystem::remove(out.string() + suffix, ec);
+    }
+  }
+  return merged;
+}
+
+namespace {
+
+Result<MergeReport> MergeRows(const std::filesystem::path& out,
+                              const std::vector<std::filesystem::path>& inputs,
+                              const std::vector<std::vector<StoredEpisode>>& all_rows,
+                              const std::optional<Json>& configuration) {
+  IFL_ASSIGN_OR_RETURN(auto target, ResultsStore::Open(out));
+  if (configuration) IFL_TRY(target.SetConfiguration(*configuration));
+  MergeReport report;
+  std::map<EpisodeKey, std::string> source_of;  // where the kept row came from
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const auto& input = inputs[k];
+    for (const auto& row : all_rows[k]) {
       const EpisodeKey& key = row.summary.key;
       IFL_ASSIGN_OR_RETURN(auto stored, target.FindRecord(key));
       if (stored && *stored == row.record) {
@@ -482,6 +575,87 @@ Result<MergeReport> MergeStores(const std::filesystem::path& out,
     }
   }
   return report;
+}
+
+}  // namespace
+
+}  // namespace ifl::eval
+
+namespace ifl::eval {
+
+Result<StoreConfigMode> ParseStoreConfigMode(std::string_view text) {
+  if (text == "match") return StoreConfigMode::kMatch;
+  if (text == "new") return StoreConfigMode::kNew;
+  if (text == "extend") return StoreConfigMode::kExtend;
+  return MakeError(ErrorCode::kInvalidArgument,
+                   fmt::format("--store-config must be match, new or extend, not '{}'", text));
+}
+
+std::string ConfigurationDifferences(const Json& stored, const Json& mine, bool missing_differs,
+                                     std::string_view stored_label, std::string_view mine_label) {
+  std::string out;
+  auto add = [&](const std::string& key, const std::string& a, const std::string& b) {
+    out += fmt::format("{}{}: {} {}, {} {}", out.empty() ? "" : "; ", key, stored_label, a,
+                       mine_label, b);
+  };
+  for (const auto& [key, value] : mine.items()) {
+    if (!stored.contains(key)) {
+      if (missing_differs) add(key, "none", value.dump());
+    } else if (stored[key] != value) {
+      add(key, stored[key].dump(), value.dump());
+    }
+  }
+  for (const auto& [key, value] : stored.items()) {
+    if (!mine.contains(key)) add(key, value.dump(), "none");
+  }
+  return out;
+}
+
+Status AdoptConfiguration(ResultsStore& store, const Json& configuration, StoreConfigMode mode) {
+  IFL_ASSIGN_OR_RETURN(std::optional<Json> stored, store.Configuration());
+  IFL_ASSIGN_OR_RETURN(const long long episodes, store.Count());
+  const std::string path = store.path().string();
+  if (mode == StoreConfigMode::kNew) {
+    if (episodes > 0) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("--store-config new: the store already holds {} episode{}; "
+                                   "give a new --store",
+                                   episodes, episodes == 1 ? "" : "s"),
+                       path);
+    }
+    return store.SetConfiguration(configuration);
+  }
+  if (!stored) {
+    if (episodes > 0 && mode != StoreConfigMode::kExtend) {
+      return MakeError(
+          ErrorCode::kInvalidArgument,
+          fmt::format("the store holds {} episodes written before stores recorded their "
+                      "configuration; if they are runs of this configuration, pass "
+                      "--store-config extend to record it, else give another --store",
+                      episodes),
+          path);
+    }
+    return store.SetConfiguration(configuration);
+  }
+  const bool extend = mode == StoreConfigMode::kExtend;
+  if (episodes == 0 && !extend) return store.SetConfiguration(configuration);
+  if (const std::string diff = ConfigurationDifferences(*stored, configuration, !extend);
+      !diff.empty()) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("the store holds episodes of another configuration ({}); give "
+                                 "another --store{}",
+                                 diff,
+                                 extend ? ""
+                                        : " (or --store-config extend for options "
+                                          "the store does not record yet)"),
+                     path);
+  }
+  if (extend) {
+    Json merged = *stored;
+    for (const auto& [key, value] : configuration.items()) merged[key] = value;
+    if (merged != *stored) return store.SetConfiguration(merged);
+  }
+  return {};
 }
 
 }  // namespace ifl::eval

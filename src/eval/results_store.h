@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -74,6 +75,11 @@ class ResultsStore {
   Result<std::optional<std::string>> FindRecord(const EpisodeKey& key);
   // Writes `row` as given (replacing any row with its key), keeping its finished_at; for merge.
   Status Upsert(const StoredEpisode& row);
+  // The configuration of the runs whose episodes the store holds (StoreConfiguration below),
+  // or nullopt when none was recorded (a new store, or one written before configurations).
+  Result<std::optional<Json>> Configuration();
+  // Records `configuration` (an object), replacing any recorded one.
+  Status SetConfiguration(const Json& configuration);
   // PRAGMA integrity_check; "ok" on a sound database.
   Result<std::string> IntegrityCheck();
   int SchemaVersion() const { return schema_version_; }
@@ -90,6 +96,29 @@ class ResultsStore {
   std::unique_ptr<std::mutex> mutex_ = std::make_unique<std::mutex>();
 };
 
+// A store holds the episodes of one configuration: every option that changes results and is
+// not part of the episode key (the model spec, budget, rounds, reasoning mode, twin, YCB
+// meshes, the program version; the sampler is in the key), as one JSON object. A run of another
+// configuration is refused, so a rerun with another model never silently keeps old results.
+enum class StoreConfigMode {
+  kMatch,   // the default: the store's recorded configuration must equal this run's (a store
+            // without episodes takes this run's)
+  kNew,     // the store must hold no episodes yet
+  kExtend,  // as kMatch, but keys the recorded configuration lacks (options newer than the
+            // store, or a store written before configurations) are added to it
+};
+Result<StoreConfigMode> ParseStoreConfigMode(std::string_view text);  // "match", "new", "extend"
+
+// Checks `store` against `configuration` under `mode` and records the configuration when the
+// store takes it. Errors are one line naming the differing options with both values.
+Status AdoptConfiguration(ResultsStore& store, const Json& configuration, StoreConfigMode mode);
+
+// "budget: the store has 0, this run 40; llm: ..." for the keys whose values differ (a key
+// only `mine` has counts when `missing_differs`); empty when none. The labels name the sides.
+std::string ConfigurationDifferences(const Json& stored, const Json& mine, bool missing_differs,
+                                     std::string_view stored_label = "the store has",
+                                     std::string_view mine_label = "this run");
+
 struct MergeReport {
   long long inserted = 0;   // rows new to the output
   long long identical = 0;  // rows already present with the same record
@@ -98,7 +127,9 @@ struct MergeReport {
   std::vector<std::string> conflicts;
 };
 
-// Merges every row of `inputs` into `out` (created when absent). A conflict never aborts the
+// Merges every row of `inputs` into `out` (created when absent). Inputs (and an existing
+// output) of different configurations are refused before anything is written; the output
+// records the common one. A conflict never aborts the
 // merge. Deterministic: the same inputs in any order give the same output rows.
 Result<MergeReport> MergeStores(const std::filesystem::path& out,
                                 const std::vector<std::filesystem::path>& inputs);

@@ -125,6 +125,11 @@ Result<ChatResponse> ExchangeProvider::Chat(const std::vector<Message>& messages
       RenderPromptMarkdown(number, messages, options, response_path.filename().string())));
   IFL_TRY(WriteFileAtomic(dir_ / (stem + ".request.json"), request.dump(2) + "\n"));
   const auto deadline = start + options_.timeout;
+  if (options_.on_wait) {
+    options_.on_wait(fmt::format("waiting for {} (prompt: {}; or write {} to fail the call)",
+                                 response_path.string(), (dir_ / (stem + ".prompt.md")).string(),
+                                 error_path.filename().string()));
+  }
   for (;;) {
     std::error_code ec;
     if (std::filesystem::exists(response_path, ec)) {

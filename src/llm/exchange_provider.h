@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 
@@ -16,6 +17,9 @@ struct ExchangeOptions {
   std::chrono::milliseconds timeout{std::chrono::hours(1)};
   std::chrono::milliseconds poll_interval{200};
   std::string model = "exchange";  // the name recorded for its answers
+  // Told once per request, before the wait starts, where the answer is expected ("waiting for
+  // DIR/0003.response.md (prompt: DIR/0003.prompt.md)"); MakeProvider prints it on stderr.
+  std::function<void(const std::string&)> on_wait;
 };
 
 class ExchangeProvider final : public Provider {

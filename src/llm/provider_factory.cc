@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <cstdlib>
 
 #include "llm/limited_provider.h"
@@ -24,7 +25,13 @@ Result<std::shared_ptr<Provider>> MakeBase(const ProviderSpec& spec, const Provi
     return std::shared_ptr<Provider>(std::move(p));
   }
   if (spec.kind == "exchange") {
-    IFL_ASSIGN_OR_RETURN(auto p, ExchangeProvider::Open(spec.argument, options.exchange));
+    ExchangeOptions exchange = options.exchange;
+    if (!exchange.on_wait) {
+      exchange.on_wait = [](const std::string& line) {
+        std::fprintf(stderr, "instructflow: %s\n", line.c_str());
+      };
+    }
+    IFL_ASSIGN_OR_RETURN(auto p, ExchangeProvider::Open(spec.argument, std::move(exchange)));
     return std::shared_ptr<Provider>(std::move(p));
   }
   if (spec.kind == "command") {

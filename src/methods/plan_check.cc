@@ -164,8 +164,13 @@ Result<PlanCheck> CheckProgram(std::string_view code, const domains::TaskInstanc
   const ccsp::CcspResult& result = *check.ccsp;
   if (!result.feasible) {
     const bool program_error =
-        !result.modes.empty() && result.modes.front().kind == ccsp::ModeKind::kProgramError;
+        !result.stopped.empty() ||
+        (!result.modes.empty() && result.modes.front().kind == ccsp::ModeKind::kProgramError);
     check.outcome = program_error ? CheckOutcome::kProgramError : CheckOutcome::kInfeasible;
+    if (!result.stopped.empty()) {
+      check.feedback = result.Feedback();  // one program error, not a sampling report
+      return check;
+    }
     check.feedback = fmt::format(
         "The sampler tried {} parameter combinations from gen_domain; none gave a plan that "
         "passes the simulation checks. The most frequent failures:\n{}",

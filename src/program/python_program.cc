@@ -166,6 +166,11 @@ ProgramResult<std::unique_ptr<PythonProgram>> ProgramRuntime::Load(std::string_v
 
 ProgramResult<std::unique_ptr<PythonProgram>> ProgramRuntime::LoadCode(
     std::string code, const domains::ProgramApi& api, std::string note) {
+  if (code.size() > kMaxProgramBytes) {
+    return std::unexpected(MakeProgramError(
+        ProgramErrorKind::kInvalid, fmt::format("the program is {} bytes long; the limit is {}",
+                                                code.size(), kMaxProgramBytes)));
+  }
   auto worker = TakeWorker();
   if (!worker) return std::unexpected(worker.error());
   std::unique_ptr<PythonProgram> program(new PythonProgram());
@@ -294,7 +299,12 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
         ProgramError e =
             ErrorFromJson(item.is_object() && item.contains("error") ? item["error"] : Json());
         const std::string printed = item.is_object() ? item.value("stdout", "") : "";
-        if (!printed.empty()) e.traceback = e.FeedbackText() + "\nThe program printed:\n" + printed;
+        // The printed text goes first: the last line of the text is the failure's headline
+        // (ccsp::ErrorSummaryLine), which must be the exception, not a line the program printed.
+        if (!printed.empty()) {
+          e.traceback = "The program printed:\n" + printed + (printed.ends_with('\n') ? "" : "\n") +
+                        e.FeedbackText();
+        }
         out[i] = std::unexpected(std::move(e));
         continue;
       }

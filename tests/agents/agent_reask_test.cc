@@ -177,5 +177,44 @@ TEST(AgentReask, ConstraintReplyIsParsed) {
   EXPECT_THAT(prompt, HasSubstr("ClearOf"));
 }
 
+TEST(AgentReask, AThinkSectionIsIgnoredAndNoted) {
+  Fixture f;
+  // the thoughts hold a draft graph with a dangling input; the answer after them is used
+  f.provider.Add("planner", std::string("<think>First draft:\n") + kBadGraph +
+                                "\nNo, n7 does not exist.</think>\n" + kGoodGraph);
+  auto r = ConstructGraph(f.context, f.inputs);
+  ASSERT_TRUE(r) << r.error().ToString();
+  EXPECT_EQ(r->graph.Subgoals().size(), 2u);
+  ASSERT_EQ(f.provider.calls().size(), 1u);
+  bool noted = false;
+  for (const auto& w : r->warnings) noted |= w.message.starts_with("ignored the reply's <think>");
+  EXPECT_TRUE(noted);
+
+  auto g = graph::ParseGraphReply(kGoodGraph);
+  ASSERT_TRUE(g);
+  f.provider.Add("codegen",
+                 "<THINK>```python\ndef gen_plan(initial):\n    return []\n```</THINK>\n"
+                 "```python\ndef gen_plan(initial, x):\n    plan = []\n    # Subgoal 1: pick\n"
+                 "    # Subgoal 2: place\n    return plan\n\ndef gen_domain(initial):\n"
+                 "    return {\"x\": ContinuousSampler(0, 1)}\n```");
+  auto p = GenerateProgram(f.context, f.inputs, g->graph);
+  ASSERT_TRUE(p) << p.error().ToString();
+  EXPECT_THAT(p->code, HasSubstr("gen_plan(initial, x)"));
+  ASSERT_EQ(p->warnings.size(), 1u);
+  EXPECT_THAT(p->warnings[0], HasSubstr("<think> section"));
+}
+
+TEST(AgentReask, AConstraintAboutAnObjectNotInTheSceneIsReasked) {
+  Fixture f;
+  f.provider.Add("constraints", R"j({"SymbolicConstraint": "ClearOf(gripper, object_9)"})j");
+  f.provider.Add("constraints", R"j({"SymbolicConstraint": "ClearOf(gripper, object_3)"})j");
+  auto r = InduceConstraint(f.context, f.inputs, {"code", "1 occurrences: collision", "diag"});
+  ASSERT_TRUE(r) << r.error().ToString();
+  EXPECT_EQ(r->printed, "ClearOf(gripper, object_3)");
+  ASSERT_EQ(f.log.size(), 2u);
+  EXPECT_THAT(f.log[0].error, HasSubstr("names object_9, which is not an object of this scene "
+                                        "(its objects: object_1, object_3)"));
+}
+
 }  // namespace
 }  // namespace ifl::agents

@@ -4,6 +4,7 @@
 ifl_add_test(NAME ccsp_test
   SRCS
     ccsp_solver_test.cc
+    ccsp_stop_test.cc
     gaussian_strategy_test.cc
     guided_strategy_test.cc
     parameter_sampling_test.cc

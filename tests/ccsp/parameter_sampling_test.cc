@@ -65,6 +65,12 @@ TEST(ParameterSamplingTest, ValidateDomainLocatesProblems) {
   EXPECT_FALSE(ValidateDomain({{"x", ContinuousSampler{0, 1}}, {"x", ContinuousSampler{0, 1}}}));
   EXPECT_FALSE(ValidateDomain({{"x", ContinuousSampler{0, std::numbers::pi / 0.0}}}));
   EXPECT_TRUE(ValidateDomain({{"x", ContinuousSampler{0, 1}}, {"g", GraspSampler{}}}));
+  // finite bounds whose width overflows would make every draw inf or nan
+  auto wide = ValidateDomain({{"x", ContinuousSampler{-1e308, 1e308}}});
+  ASSERT_FALSE(wide);
+  EXPECT_EQ(wide.error().where, "gen_domain[x]");
+  EXPECT_NE(wide.error().message.find("too wide"), std::string::npos) << wide.error().message;
+  EXPECT_TRUE(ValidateDomain({{"x", ContinuousSampler{-1e307, 1e307}}}));
 }
 
 }  // namespace

@@ -100,7 +100,10 @@ TEST(CliGoals, CheckWithAFreeGoalOnACatalogScene) {
 
 Json ReadRecord(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().extension() == ".json") return *ReadJsonFile(e.path());
+    // (not the options file of the transcript `run` keeps beside the record)
+    if (e.path().extension() == ".json" && !e.path().string().ends_with(".options.json")) {
+      return *ReadJsonFile(e.path());
+    }
   }
   ADD_FAILURE() << "no record in " << dir;
   return {};

@@ -144,5 +144,36 @@ TEST(CliDrawingTwinTest, BenchRecordsTheEmbodiedTwinUnlessPlanar) {
   EXPECT_EQ(embodied_of("--planar", "planar.sqlite"), false);
 }
 
+TEST(CliNumericOptionsTest, OutOfRangeValuesAreOneLineErrorsNotSilentDefaults) {
+  // Each would once have wrapped, saturated, clamped or meant the default.
+  const std::string solve = "solve --task unstack --program /nonexistent.py ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {solve + "--seed -1",
+       "--seed: expected a whole number from 0 to 18446744073709551615, got '-1'"},
+      {solve + "--seed 99999999999999999999999", "got '99999999999999999999999'"},
+      {solve + "--seed 1e3", "got '1e3'"},
+      {solve + "--budget -5", "--budget: expected a sample budget"},
+      {solve + "--budget 1000000000000", "from 0 to 1000000"},
+      {solve + "--noise nan", "--noise: expected a finite number >= 0, got 'nan'"},
+      {solve + "--noise -0.1", "got '-0.1'"},
+      {solve + "--threads 100000", "--threads: expected a thread count from 1 to 256"},
+      {solve + "--threads 0", "got '0'"},
+      {solve + "--batch 0", "--batch: expected a batch size from 1"},
+      {"run --task unstack --seed -3 --llm replay:/nonexistent", "--seed: expected a whole number"},
+      {"run --task unstack --threads 100000 --llm replay:/nonexistent", "--threads"},
+      {"check --task unstack --noise inf --plan /nonexistent", "--noise: expected a finite number"},
+      {"bench --tasks unstack --budget -5 --llm replay:/nonexistent", "--budget"},
+      {"solve --task unstack --program p.py --seed abc", "--seed: expected a whole number"},
+  };
+  for (const auto& [args, fragment] : cases) {
+    SCOPED_TRACE(args);
+    ExpectOneLineError(RunCli(args), fragment);
+  }
+  // --help still exits 0 with its text
+  const RunResult help = RunCli("solve --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_THAT(help.out, HasSubstr("--seed"));
+}
+
 }  // namespace
 }  // namespace ifl

@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -82,6 +83,35 @@ TEST(ConstraintReplyTest, NoConstraintSaysWhatWasExpected) {
   auto wrong_type = ParseConstraintReply(R"j({"SymbolicConstraint": 3})j");
   ASSERT_FALSE(wrong_type);
   EXPECT_THAT(wrong_type.error().message, HasSubstr("must be a string"));
+}
+
+TEST(ConstraintReplyTest, AnEmptyIntervalIsAnError) {
+  auto r = ParseConstraintReply(
+      R"j({"SymbolicConstraint": "ClearOf(gripper, object_5) ∧ Distance(?b) ∈ [0.04, 0]"})j");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().where, "SymbolicConstraint");
+  EXPECT_THAT(r.error().message, HasSubstr("atom 2"));
+  EXPECT_THAT(r.error().message, HasSubstr("empty interval [0.04, 0]"));
+  EXPECT_FALSE(ParseConstraintReply("Constraint: offset_z ∈ [-0.01, -0.02]"));
+  EXPECT_FALSE(ParseConstraintReply("Constraint: offset_z ∈ (0.1, 0.1]"));
+  // a point interval and intervals with symbolic ends are fine
+  EXPECT_TRUE(ParseConstraintReply("Constraint: offset_z ∈ [0.1, 0.1]"));
+  EXPECT_TRUE(ParseConstraintReply("Constraint: offset_z ∈ [-0.02, -0.01]"));
+  EXPECT_TRUE(ParseConstraintReply("Constraint: Distance(?b) ∈ [0, δ_safe]"));
+}
+
+TEST(ConstraintReplyTest, AHugeConstraintIsRefused) {
+  std::string many;
+  for (int i = 0; i < 5000; ++i)
+    many += fmt::format("{}ClearOf(gripper, object_{})", i ? " ∧ " : "", i);
+  auto huge = ParseConstraintReply(fmt::format(R"j({{"SymbolicConstraint": "{}"}})j", many));
+  ASSERT_FALSE(huge);
+  EXPECT_THAT(huge.error().message, HasSubstr("bytes long; at most 8192"));
+  std::string seventeen;  // 65 short atoms, under the byte limit
+  for (int i = 0; i < 65; ++i) seventeen += fmt::format("{}On(a{}, b)", i ? " ∧ " : "", i);
+  auto atoms = ParseConstraintReply(fmt::format(R"j({{"SymbolicConstraint": "{}"}})j", seventeen));
+  ASSERT_FALSE(atoms);
+  EXPECT_THAT(atoms.error().message, HasSubstr("65 atoms; at most 64"));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@ ifl_use_pch(eval_store_writer lib)
 ifl_add_test(NAME eval_test
   SRCS
     episode_summary_test.cc
+    store_configuration_test.cc
     grid_test.cc
     metrics_test.cc
     noise_test.cc

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <fstream>
 #include <set>
 
 #include "test_records.h"
@@ -267,6 +268,16 @@ TEST(ResultsStore, MergeCombinesShardsAndResolvesConflictsDeterministically) {
   EXPECT_EQ(again->inserted, 0);
   EXPECT_FALSE(MergeStores(a, {a, b}));
   EXPECT_FALSE(MergeStores(dir.path() / "c.sqlite", {dir.path() / "nope.sqlite"}));
+  // A failed merge leaves no output store behind: an input that is not a store at all.
+  const auto junk = dir.path() / "junk.sqlite";
+  std::ofstream(junk) << "this is not an SQLite database, just text long enough to look like one"
+                      << std::string(200, '.');
+  EXPECT_FALSE(MergeStores(dir.path() / "d.sqlite", {a, junk}));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "d.sqlite"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "d.sqlite-wal"));
+  // ... and an existing output is kept as it was.
+  EXPECT_FALSE(MergeStores(dir.path() / "ab.sqlite", {junk}));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "ab.sqlite"));
 }
 
 }  // namespace

@@ -8,7 +8,7 @@ ifl_use_pch(llm_test_support test)
 
 ifl_add_test(NAME llm_test
   SRCS openai_provider_test.cc transcript_test.cc response_cache_test.cc sha256_test.cc
-       exchange_provider_test.cc provider_factory_test.cc
+       exchange_provider_test.cc provider_factory_test.cc resume_provider_test.cc
   DEPS ifl::llm llm_test_support)
 
 # The real third-party server: npm installs @dwmkerr/mock-llm into build/npm in a CTest

@@ -57,6 +57,11 @@ TEST(ExchangeProvider, RoundTripWithAHelperThreadAnswering) {
   ChatOptions options;
   options.role = "planner";
   options.episode = "blocks/1";
+  auto announced = std::make_shared<std::vector<std::string>>();
+  auto told = Fast();
+  told.on_wait = [announced](const std::string& line) { announced->push_back(line); };
+  provider = ExchangeProvider::Open(dir, told);
+  ASSERT_TRUE(provider.has_value());
   auto a =
       (*provider)->Chat({Message::System("Be brief."), Message::User("first ```x```")}, options);
   auto b = (*provider)->Chat({Message::User("second")}, {});
@@ -74,6 +79,11 @@ TEST(ExchangeProvider, RoundTripWithAHelperThreadAnswering) {
   EXPECT_THAT(seen_prompt, HasSubstr("Be brief."));
   EXPECT_THAT(seen_prompt, HasSubstr("````text\nfirst ```x```\n````"));  // longer fence
   EXPECT_THAT(seen_prompt, HasSubstr("0001.response.md"));
+  // Said once per request (not per poll): where it waits and for which file.
+  ASSERT_EQ(announced->size(), 2u);
+  EXPECT_THAT((*announced)[0], HasSubstr("waiting for " + (dir / "0001.response.md").string()));
+  EXPECT_THAT((*announced)[0], HasSubstr("0001.prompt.md"));
+  EXPECT_THAT((*announced)[1], HasSubstr("0002.response.md"));
 }
 
 TEST(ExchangeProvider, ErrorFileFailsTheCallAndTimeoutIsReported) {

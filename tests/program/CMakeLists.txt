@@ -2,6 +2,7 @@ ifl_add_test(NAME program_test
   SRCS
     code_extraction_test.cc
     runtime_test.cc
+    bad_program_test.cc
     hostile_test.cc
     zygote_test.cc
     worker_start_test.cc

@@ -6,11 +6,14 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "program/python_program.h"
 #include "test_scene.h"
@@ -86,6 +89,53 @@ TEST_P(WorkerStartTest, ASpareKilledWhileIdleIsReplacedTransparently) {
   ASSERT_TRUE(second.has_value()) << second.error().FeedbackText();
   EXPECT_NE((*second)->WorkerPid(), spare);
   ExpectGrounds(**second);
+}
+
+// Issue 16's stress: several runtimes (episodes) loading programs at once, each forking its
+// workers, while busy threads oversubscribe the CPU. Every load gets a worker that grounds;
+// none reports "worker did not start". CI-sized: 4 runtimes x 4 loads (2 with fork + exec).
+TEST_P(WorkerStartTest, ConcurrentRuntimesUnderACpuHogAllStartTheirWorkers) {
+  const int loads = GetParam() == WorkerStart::kZygote ? 4 : 2;
+  constexpr int kRuntimes = 4;
+  std::atomic<bool> stop{false};
+  std::vector<std::jthread> hogs;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  // One busy thread per core: with the workers' own work, the CPU is oversubscribed about
+  // twice (more would starve the tests ctest runs beside this one).
+  for (unsigned i = 0; i < cores; ++i) {
+    hogs.emplace_back([&stop] {
+      volatile double sink = 0.0;
+      while (!stop.load(std::memory_order_relaxed)) sink = sink + 1.0;
+    });
+  }
+  std::atomic<int> loaded{0};
+  std::vector<std::string> failures(kRuntimes);
+  {
+    std::vector<std::jthread> episodes;
+    for (int r = 0; r < kRuntimes; ++r) {
+      episodes.emplace_back([&, r] {
+        RuntimeOptions options = testing::TestOptions();
+        options.start = GetParam();
+        ProgramRuntime runtime(options);
+        for (int k = 0; k < loads; ++k) {
+          auto program = runtime.LoadCode(kProgram, testing::UnstackApi());
+          if (!program) {
+            failures[std::size_t(r)] += program.error().FeedbackText() + "; ";
+            continue;
+          }
+          auto plan = (*program)->GroundDetailed(testing::MidParams((*program)->domain()), 1);
+          if (!plan) {
+            failures[std::size_t(r)] += plan.error().FeedbackText() + "; ";
+            continue;
+          }
+          ++loaded;
+        }
+      });
+    }
+  }
+  stop = true;
+  for (int r = 0; r < kRuntimes; ++r) EXPECT_EQ(failures[std::size_t(r)], "") << "runtime " << r;
+  EXPECT_EQ(loaded.load(), kRuntimes * loads);
 }
 
 INSTANTIATE_TEST_SUITE_P(Start, WorkerStartTest,

@@ -1,5 +1,6 @@
 # Worker-private helpers of the program runtime (never shown to models). Executed once in a
 # private namespace before lockdown; the C++ worker calls these functions.
+import copy
 import linecache
 import traceback
 import typing
@@ -43,7 +44,72 @@ def format_exception(exc, tb=None):
             if f.filename == "<program>":
                 line = f.lineno or 0
     message = only.strip().splitlines()[-1] if only.strip() else type(exc).__name__
-    return message, text, line
+    return _utf8(message), _utf8(text), line
+
+
+def _utf8(text):
+    """`text` with lone surrogates (not encodable as UTF-8) written as \\udXXX escapes."""
+    return text.encode("utf-8", "backslashreplace").decode("utf-8")
+
+
+_CONTAINERS = (list, dict, set, bytearray)
+_ABSENT = object()
+
+
+def snapshot_state(ns):
+    """The module state every gen_plan call starts from: the namespace's bindings, and deep
+    copies of its plain containers (lists, dicts, sets, bytearrays, numpy arrays)."""
+    import numpy
+    saved = dict(ns)
+    copies = {}
+    for name, value in saved.items():
+        if type(value) in _CONTAINERS or type(value) is numpy.ndarray:
+            try:
+                copies[name] = copy.deepcopy(value)
+            except Exception:
+                pass
+    return saved, copies
+
+
+def _same(a, b):
+    import numpy
+    try:
+        if type(a) is numpy.ndarray:
+            return a.shape == b.shape and a.dtype == b.dtype and bool(numpy.array_equal(a, b))
+        return bool(a == b)
+    except Exception:
+        return False
+
+
+def restore_state(ns, snap):
+    """Puts the module state back as it was after loading, so that no call sees what an earlier
+    call did (results must not depend on which worker ran which sample); returns the names
+    that gen_plan had changed."""
+    saved, copies = snap
+    changed = []
+    for name in set(ns) | set(saved):
+        if ns.get(name, _ABSENT) is not saved.get(name, _ABSENT):
+            changed.append(name)
+    if changed:
+        ns.clear()
+        ns.update(saved)
+    for name, kept in copies.items():
+        value = saved[name]
+        if _same(value, kept):
+            continue
+        changed.append(name)
+        try:
+            fresh = copy.deepcopy(kept)
+            if isinstance(value, (list, bytearray)):
+                value[:] = fresh
+            elif isinstance(value, (dict, set)):
+                value.clear()
+                value.update(fresh)
+            else:
+                value[...] = fresh
+        except Exception:
+            ns[name] = copy.deepcopy(kept)
+    return sorted(set(changed))
 
 
 def _is_collection_annotation(annotation):

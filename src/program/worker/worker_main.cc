@@ -456,6 +456,7 @@ class Worker {
         entries.push_back(std::move(entry));
       }
       arity_ = py::len(names);
+      state_ = helper_["snapshot_state"](ns_);
       loaded_ = true;
       response["ok"] = true;
       response["domain"] = std::move(entries);
@@ -589,18 +590,28 @@ class Worker {
                            Py_TYPE(a.ptr())->tp_name + ", not an Action",
                        "", 0};
       }
-      py::object name = a.attr("name");
-      if (!PyUnicode_Check(name.ptr())) {
+      py::object name_object = a.attr("name");
+      if (!PyUnicode_Check(name_object.ptr())) {
         return Failure{"bad_return",
                        "action " + std::to_string(i) + " has a name that is not a string", "", 0};
       }
+      Py_ssize_t name_size = 0;
+      const char* name_utf8 = PyUnicode_AsUTF8AndSize(name_object.ptr(), &name_size);
+      if (name_utf8 == nullptr) {
+        PyErr_Clear();
+        return Failure{"bad_return",
+                       "action " + std::to_string(i) +
+                           " has a name that is not valid UTF-8 text (a lone surrogate such as "
+                           "'\\ud800')",
+                       "", 0};
+      }
+      const std::string name(name_utf8, static_cast<std::size_t>(name_size));
       py::object params = a.attr("params");
       if (!PyList_Check(params.ptr()) && !PyTuple_Check(params.ptr()) &&
           !py::isinstance(params, np_ndarray_)) {
         return Failure{"bad_return",
-                       "action " + std::to_string(i) + " ('" + name.cast<std::string>() +
-                           "') has params of type " + Py_TYPE(params.ptr())->tp_name +
-                           "; expected a list",
+                       "action " + std::to_string(i) + " ('" + name + "') has params of type " +
+                           Py_TYPE(params.ptr())->tp_name + "; expected a list",
                        "", 0};
       }
       Json jparams = Json::array();
@@ -611,14 +622,14 @@ class Worker {
         if (!value) {
           return Failure{"bad_return",
                          "parameter " + std::to_string(k) + " of action " + std::to_string(i) +
-                             " ('" + name.cast<std::string>() + "') is " + why +
+                             " ('" + name + "') is " + why +
                              "; expected a number, a string or a pose",
                          "", 0};
         }
         jparams.push_back(std::move(*value));
         ++k;
       }
-      plan.push_back(Json{{"name", name.cast<std::string>()}, {"params", std::move(jparams)}});
+      plan.push_back(Json{{"name", name}, {"params", std::move(jparams)}});
       ++i;
     }
     return std::nullopt;
@@ -666,10 +677,21 @@ class Worker {
       } catch (const std::exception& e) {
         r = Json{{"ok", false}, {"error", ToJson({"internal", e.what(), "", 0})}};
       }
+      RestoreState();
       results.push_back(std::move(r));
     }
     response["ok"] = true;
     response["results"] = std::move(results);
+  }
+
+  // Every call starts from the module state the load left (runtime_helper.restore_state): a
+  // module-level counter or list a call changes is put back, so a sample's result never
+  // depends on which calls the same worker ran before it (--threads, --batch).
+  void RestoreState() {
+    try {
+      (void)helper_["restore_state"](ns_, state_);
+    } catch (py::error_already_set&) {
+    }
   }
 
   CappedWriter out_;
@@ -682,6 +704,7 @@ class Worker {
   py::object initial_ = py::none();
   py::object pose_from_host_ = py::none();
   py::object gen_plan_ = py::none();
+  py::object state_ = py::none();  // snapshot_state() after the load
   std::size_t arity_ = 0;
   bool loaded_ = false;
   bool uses_random_ = false;

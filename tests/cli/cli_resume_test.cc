@@ -1,0 +1,92 @@
+// `run` keeps its transcript beside the record and `run --resume` continues an interrupted
+// episode: the answers already paid for are replayed, and only the missing ones are asked
+// (the `command:` fixture server tests/data/fixtures/serve_fixture.py; hand-written replies,
+// not model output).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cli_runner.h"
+#include "core/json.h"
+
+namespace ifl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing_support::RunResult;
+
+fs::path Dir() { return testing_support::ScratchDir("cli_resume"); }
+RunResult Cli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
+
+// The lines [begin, end) of the collision-repair fixture (planner, codegen, constraints,
+// planner, codegen) as a fixture file of their own.
+fs::path FixturePart(const std::string& name, std::size_t begin, std::size_t end) {
+  std::ifstream in("tests/data/fixtures/collision_repair.fixture.jsonl");
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) {
+    if (!l.empty()) lines.push_back(l);
+  }
+  EXPECT_EQ(lines.size(), 5u);
+  const fs::path p = Dir() / name;
+  std::ofstream out(p);
+  for (std::size_t i = begin; i < end && i < lines.size(); ++i) out << lines[i] << "\n";
+  return p;
+}
+
+std::string Model(const fs::path& fixture, const fs::path& state) {
+  return "\"command:python3 tests/data/fixtures/serve_fixture.py " + fixture.string() + " " +
+         state.string() + "\"";
+}
+
+TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
+  const fs::path out = Dir() / "runs";
+  fs::remove_all(out);
+  fs::remove_all(Dir() / "state1");
+  fs::remove_all(Dir() / "state2");
+  const std::string episode =
+      "run --task unstack --seed 7 --scene tests/data/fixtures/covered_unstack.scene.json "
+      "--budget 40 --no-cache --out " +
+      out.string();
+  // The model answers the first three requests, then fails: the episode ends as llm_error.
+  RunResult first =
+      Cli(episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), Dir() / "state1"));
+  ASSERT_EQ(first.code, 1) << first.out << first.err;
+  EXPECT_THAT(first.out, HasSubstr("llm_error"));
+  const fs::path transcript = out / "instructflow-unstack-seed7.transcript.jsonl";
+  ASSERT_TRUE(fs::exists(transcript));
+  ASSERT_TRUE(fs::exists(transcript.string() + ".options.json"));
+  {
+    std::ifstream in(transcript);
+    int lines = 0;
+    for (std::string l; std::getline(in, l);) lines += l.empty() ? 0 : 1;
+    EXPECT_EQ(lines, 3);  // every answer paid for is kept
+  }
+  // Starting it again from scratch is refused: it would pay for the same answers again.
+  RunResult again =
+      Cli(episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), Dir() / "state1"));
+  testing_support::ExpectOneLineError(again, "is the transcript of an interrupted episode");
+  // Resumed with a model that has only the two missing answers: the episode completes.
+  RunResult resumed = Cli("run --resume " + transcript.string() + " --no-cache --llm " +
+                          Model(FixturePart("rest.jsonl", 3, 5), Dir() / "state2"));
+  ASSERT_EQ(resumed.code, 0) << resumed.out << resumed.err;
+  EXPECT_THAT(resumed.out, HasSubstr("Resuming " + transcript.string() + " (3 answers kept)"));
+  EXPECT_THAT(resumed.out, HasSubstr("== Result: SUCCESS (success) after 1 feedback round"));
+  EXPECT_THAT(resumed.out,
+              HasSubstr("Resumed: 3 answers from the transcript, then the live model"));
+  EXPECT_TRUE(fs::exists(out / "instructflow-unstack-seed7.json"));
+  // the live model was asked exactly the two missing questions
+  EXPECT_EQ(testing_support::Slurp(Dir() / "state2" / "planner.count"), "1");
+  EXPECT_EQ(testing_support::Slurp(Dir() / "state2" / "codegen.count"), "1");
+  EXPECT_FALSE(fs::exists(Dir() / "state2" / "constraints.count"));
+  // Options of the interrupted run are not given again.
+  testing_support::ExpectOneLineError(Cli("run --resume " + transcript.string() + " --budget 5"),
+                                      "run --resume takes --budget from the interrupted run's");
+}
+
+}  // namespace
+}  // namespace ifl
