@@ -1,3 +1,4 @@
 ifl_add_module(NAME core
-  SRCS action.cc concurrency_limit.cc error.cc json.cc json_candidates.cc pose.cc rng.cc violation.cc
-  LIBS fmt::fmt Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+  SRCS action.cc concurrency_limit.cc error.cc json.cc json_candidates.cc pose.cc rng.cc sha256.cc
+       violation.cc
+  LIBS fmt::fmt Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads OpenSSL::Crypto)

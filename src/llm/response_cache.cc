@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <ctime>
 
-#include "llm/sha256.h"
+#include "core/sha256.h"
 
 namespace ifl::llm {
 namespace {

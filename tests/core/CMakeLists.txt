@@ -1,4 +1,4 @@
 ifl_add_test(NAME core_test
   SRCS rng_test.cc pose_test.cc json_test.cc json_candidates_test.cc action_test.cc error_test.cc
-       concurrency_limit_test.cc
+       concurrency_limit_test.cc sha256_test.cc
   DEPS ifl::core)

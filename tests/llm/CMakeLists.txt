@@ -7,7 +7,7 @@ target_include_directories(llm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ifl_use_pch(llm_test_support test)
 
 ifl_add_test(NAME llm_test
-  SRCS openai_provider_test.cc transcript_test.cc response_cache_test.cc sha256_test.cc
+  SRCS openai_provider_test.cc transcript_test.cc response_cache_test.cc
        exchange_provider_test.cc provider_factory_test.cc
   DEPS ifl::llm llm_test_support)
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <string_view>
 
-namespace ifl::llm {
+namespace ifl {
 
 std::string Sha256Hex(std::string_view data);
 
-}  // namespace ifl::llm
+}  // namespace ifl

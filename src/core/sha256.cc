@@ -1,10 +1,10 @@
-#include "llm/sha256.h"
+#include "core/sha256.h"
 
 #include <openssl/evp.h>
 
 #include "core/check.h"
 
-namespace ifl::llm {
+namespace ifl {
 
 std::string Sha256Hex(std::string_view data) {
   unsigned char digest[EVP_MAX_MD_SIZE];
@@ -23,4 +23,4 @@ std::string Sha256Hex(std::string_view data) {
   return out;
 }
 
-}  // namespace ifl::llm
+}  // namespace ifl

@@ -1,12 +1,12 @@
 // Sha256Hex (OpenSSL libcrypto's EVP SHA-256): the FIPS 180-4 / NIST example vectors and the
 // padding boundaries, as lowercase hex.
-#include "llm/sha256.h"
+#include "core/sha256.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-namespace ifl::llm {
+namespace ifl {
 namespace {
 
 TEST(Sha256, MatchesTheNistVectors) {
@@ -38,4 +38,4 @@ TEST(Sha256, HashesEveryByteIncludingNulAndHighBytes) {
 }
 
 }  // namespace
-}  // namespace ifl::llm
+}  // namespace ifl
