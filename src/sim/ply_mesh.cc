@@ -251,48 +251,4 @@ Vec3 VolumeCentroid(const TriangleMesh& mesh) {
   return moment / volume;
 }
 
-int AutomaticPieceCount(const TriangleMesh& mesh) {
-  Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
-  for (const auto& v : mesh.vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  const Vec3 e = hi - lo;
-  const double ratio = std::max(e.x(), e.y()) / std::max(1e-9, std::min(e.x(), e.y()));
-  if (ratio <= 1.4) return 1;
-  return std::clamp(static_cast<int>(std::ceil(ratio)), 2, 4);
-}
-
-std::vector<std::vector<Vec3>> SplitIntoPieces(const TriangleMesh& mesh, int pieces) {
-  pieces = std::max(1, pieces);
-  Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
-  for (const auto& v : mesh.vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  const int axis = (hi.x() - lo.x()) >= (hi.y() - lo.y()) ? 0 : 1;
-  const double len = std::max(1e-12, hi[axis] - lo[axis]);
-  std::vector<std::vector<char>> used(pieces, std::vector<char>(mesh.vertices.size(), 0));
-  for (const auto& t : mesh.triangles) {
-    const double c =
-        (mesh.vertices[t[0]][axis] + mesh.vertices[t[1]][axis] + mesh.vertices[t[2]][axis]) / 3.0;
-    const int slab = std::clamp(static_cast<int>((c - lo[axis]) / len * pieces), 0, pieces - 1);
-    for (int v : t) used[slab][v] = 1;
-  }
-  std::vector<std::vector<Vec3>> out;
-  for (int s = 0; s < pieces; ++s) {
-    std::vector<Vec3> pts;
-    Vec3 plo = Vec3::Constant(1e9), phi = Vec3::Constant(-1e9);
-    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-      if (!used[s][v]) continue;
-      pts.push_back(mesh.vertices[v]);
-      plo = plo.cwiseMin(mesh.vertices[v]);
-      phi = phi.cwiseMax(mesh.vertices[v]);
-    }
-    if (pts.size() < 4 || ((phi - plo).array() < 1e-3).any()) continue;
-    out.push_back(std::move(pts));
-  }
-  return out;
-}
-
 }  // namespace ifl::sim

@@ -68,6 +68,11 @@ struct Fixture {
 struct Scene {
   std::vector<SceneObject> objects;
   std::vector<Fixture> fixtures;
+  // The geometry of the YCB objects: empty = the primitive compounds (ycb_objects.h); else
+  // the real meshes under this dataset folder (<id>_<name>/google_16k/nontextured.ply), read
+  // and decomposed once per process (ycb_shapes.h). Twin, scene generation, program API,
+  // grasp sampler and goal checks all take their geometry from here.
+  std::string ycb_mesh_dir;
 
   const SceneObject* Find(const std::string& name) const {
     for (const auto& o : objects) {

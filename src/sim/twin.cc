@@ -16,8 +16,9 @@
 #include <stdexcept>
 
 #include "core/check.h"
-#include "sim/ply_mesh.h"
+#include "sim/convex_hull.h"
 #include "sim/ycb_objects.h"
+#include "sim/ycb_shapes.h"
 
 namespace ifl::sim {
 namespace {
@@ -155,15 +156,16 @@ void AppendBowlGeoms(std::string& x, const std::string& name, const Rgba& rgba) 
   }
 }
 
-// Convex pieces of the real meshes, per YCB kind present in the scene (--ycb-dir).
-using MeshPieces = std::map<ObjectKind, std::vector<std::vector<Vec3>>>;
+// The shape of each YCB kind present in the scene (ycb_shapes.h).
+using MeshPieces = std::map<ObjectKind, std::shared_ptr<const YcbShape>>;
 
 void AppendYcbGeoms(std::string& x, const SceneObject& o, const MeshPieces& meshes) {
   const YcbObjectInfo& info = YcbInfo(o.kind);
+  const YcbShape& shape = *meshes.at(o.kind);
   const std::string name = XmlEscape(o.name);
   // The object frame is the mesh centroid (protocol §3.2): the inertial frame sits there, with
-  // the documented mass and the inertia of a solid box of the measured extents.
-  const Vec3& e = info.extents;
+  // the documented mass and the inertia of a solid box of the shape's extents.
+  const Vec3& e = shape.extents;
   const double m = info.mass;
   x += fmt::format("      <inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"{} {} {}\"/>\n", Num(m),
                    Num(m / 12 * (e.y() * e.y() + e.z() * e.z())),
@@ -171,15 +173,12 @@ void AppendYcbGeoms(std::string& x, const SceneObject& o, const MeshPieces& mesh
                    Num(m / 12 * (e.x() * e.x() + e.y() * e.y())));
   const std::string common =
       fmt::format("rgba=\"{}\" friction=\"{} 0.005 0.0001\"", RgbaStr(o.rgba), Num(kYcbFriction));
-  if (auto it = meshes.find(o.kind); it != meshes.end()) {
-    for (std::size_t k = 0; k < it->second.size(); ++k) {
-      x += fmt::format("      <geom name=\"{}/{}\" type=\"mesh\" mesh=\"{}/{}\" {}/>\n", name, k,
-                       info.category, k, common);
-    }
-    return;
+  for (std::size_t k = 0; k < shape.hulls.size(); ++k) {
+    x += fmt::format("      <geom name=\"{}/{}\" type=\"mesh\" mesh=\"{}/{}\" {}/>\n", name, k,
+                     info.category, k, common);
   }
-  for (std::size_t k = 0; k < info.pieces.size(); ++k) {
-    const YcbPiece& p = info.pieces[k];
+  for (std::size_t k = 0; k < shape.primitives.size(); ++k) {
+    const YcbPiece& p = shape.primitives[k];
     if (p.shape == YcbPiece::Shape::kSphere) {
       x += fmt::format("      <geom name=\"{}/{}\" type=\"sphere\" size=\"{}\" pos=\"{}\" {}/>\n",
                        name, k, Num(p.half_extents.x()), Vec(p.position), common);
@@ -204,9 +203,11 @@ std::string GenerateMjcf(const Scene& scene, const MeshPieces& meshes) {
   x += fmt::format("    <geom condim=\"3\" solref=\"{} 1\" solimp=\"0.95 0.99 0.001\"/>\n",
                    Num(kContactTimeConst));
   x += "  </default>\n";
-  if (!meshes.empty()) {
+  if (std::any_of(meshes.begin(), meshes.end(),
+                  [](const auto& m) { return m.second->from_mesh(); })) {
     x += "  <asset>\n";
-    for (const auto& [kind, pieces] : meshes) {
+    for (const auto& [kind, shape] : meshes) {
+      const auto& pieces = shape->hulls;
       for (std::size_t k = 0; k < pieces.size(); ++k) {
         std::string verts;
         for (const Vec3& v : pieces[k]) {
@@ -346,25 +347,12 @@ Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
     return MakeError(ErrorCode::kInvalidArgument, "invalid twin options");
   }
 
+  // Every YCB object's shape, from the scene's geometry source (primitives or meshes).
   MeshPieces meshes;
-  if (!options.ycb_mesh_dir.empty()) {
-    for (const auto& o : scene.objects) {
-      if (!IsYcb(o.kind) || meshes.contains(o.kind)) continue;
-      const YcbObjectInfo& info = YcbInfo(o.kind);
-      const std::filesystem::path file = std::filesystem::path(options.ycb_mesh_dir) /
-                                         std::string(info.folder) / "google_16k" /
-                                         "nontextured.ply";
-      IFL_ASSIGN_OR_RETURN(TriangleMesh mesh, ReadPly(file));
-      const Vec3 centroid = VolumeCentroid(mesh);
-      for (Vec3& v : mesh.vertices) v -= centroid;
-      const int n =
-          options.ycb_mesh_pieces > 0 ? options.ycb_mesh_pieces : AutomaticPieceCount(mesh);
-      auto pieces = SplitIntoPieces(mesh, n);
-      if (pieces.empty()) {
-        return MakeError(ErrorCode::kInvalidArgument, "the mesh encloses no volume", file.string());
-      }
-      meshes.emplace(o.kind, std::move(pieces));
-    }
+  for (const auto& o : scene.objects) {
+    if (!IsYcb(o.kind) || meshes.contains(o.kind)) continue;
+    IFL_ASSIGN_OR_RETURN(auto shape, LoadYcbShape(scene.ycb_mesh_dir, o.kind));
+    meshes.emplace(o.kind, std::move(shape));
   }
   std::shared_ptr<TwinModel> tm(new TwinModel());
   tm->scene_ = scene;
@@ -410,6 +398,23 @@ Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
   tm->mocap_wrist3_ = mocap("robot/wrist3");
   tm->mocap_gripper_ = mocap("robot/gripper");
   tm->qpos_init_.assign(m->qpos0, m->qpos0 + m->nq);
+  // The pieces' planes in the object (body) frame: a ray section through a convex piece is
+  // one clip against them, much cheaper than MuJoCo's ray test against every hull triangle.
+  tm->geom_hull_.assign(m->ngeom, -1);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& o = scene.objects[i];
+    if (!IsYcb(o.kind)) continue;
+    const YcbShape& shape = *meshes.at(o.kind);
+    for (std::size_t k = 0; k < shape.hulls.size(); ++k) {
+      const int g = tm->layout_[i].geom_begin + static_cast<int>(k);
+      IFL_CHECK(g < tm->layout_[i].geom_end && m->geom_type[g] == mjGEOM_MESH,
+                "mesh geom {} of {} missing", k, o.name);
+      const auto hull = ComputeHull(shape.hulls[k]);
+      IFL_CHECK(hull.has_value(), "piece {} of {} has no volume", k, o.name);
+      tm->geom_hull_[g] = static_cast<int>(tm->hull_planes_.size());
+      tm->hull_planes_.push_back(hull->planes);
+    }
+  }
   return std::shared_ptr<const TwinModel>(std::move(tm));
 }
 
@@ -753,6 +758,35 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
           const Vec3 c(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
           const Vec3 rel = c - o;
           if ((rel - rel.dot(ay) * ay).norm() > m->geom_rbound[g]) continue;
+          if (const int h = model_->geom_hull_[g]; h >= 0) {
+            // A convex piece: clip the row (o + t ay, |t| <= kFar) against its planes in the
+            // body frame.
+            const int b = m->geom_bodyid[g];
+            const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rb(d->xmat +
+                                                                                    9 * b);
+            const Vec3 pb(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+            const Vec3 lo_o = rb.transpose() * (o - pb), lo_d = rb.transpose() * ay;
+            double t0 = -kFar, t1 = kFar;
+            for (const auto& pl : model_->hull_planes_[h]) {
+              const double dist = pl[0] * lo_o.x() + pl[1] * lo_o.y() + pl[2] * lo_o.z() + pl[3];
+              const double den = pl[0] * lo_d.x() + pl[1] * lo_d.y() + pl[2] * lo_d.z();
+              if (std::abs(den) < 1e-12) {
+                if (dist > 0) t0 = kFar + 1;  // parallel and outside: no section
+                continue;
+              }
+              const double t = -dist / den;
+              if (den < 0) {
+                t0 = std::max(t0, t);
+              } else {
+                t1 = std::min(t1, t);
+              }
+              if (t0 > t1) break;
+            }
+            if (t0 > t1 || t1 <= -half || t0 >= half) continue;
+            span.hi = std::max(span.hi, t1);
+            span.lo = std::min(span.lo, t0);
+            continue;
+          }
           const auto cast = [&](const Vec3& from, const Vec3& dir) {
             const mjtNum pnt[3] = {from.x(), from.y(), from.z()};
             const mjtNum vec[3] = {dir.x(), dir.y(), dir.z()};

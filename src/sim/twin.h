@@ -7,6 +7,7 @@
 // of one thread. Every sample starts from the complete initial state via Reset().
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,10 +57,6 @@ struct TwinOptions {
   double grip_force = 20.0;           // N per pad (Robotiq 2F-85 minimum grip force)
   double pad_friction = 0.7;          // Coulomb coefficient, pad on object
   double min_torsion_radius = 0.002;  // m, soft-pad patch radius for a point-like contact
-  // When set, YCB objects are built from the convex pieces of the real meshes in
-  // DIR/<id>_<name>/google_16k/nontextured.ply instead of the primitive compounds.
-  std::string ycb_mesh_dir;
-  int ycb_mesh_pieces = 0;  // convex pieces per mesh; 0 = by aspect ratio (1-4)
 };
 
 struct ObjectState {
@@ -134,6 +131,10 @@ class TwinModel {
   std::vector<CheckerGeom> robot_geoms_;
   int mocap_wrist2_ = -1, mocap_wrist3_ = -1, mocap_gripper_ = -1;
   std::vector<double> qpos_init_;  // initial qpos (objects at their scene poses)
+  // Mesh geoms (convex pieces of YCB meshes): the facet planes (n, d), inside n . x + d <= 0,
+  // in the body frame, for the grasp test's ray sections; index by geom id, -1 = none.
+  std::vector<int> geom_hull_;
+  std::vector<std::vector<std::array<double, 4>>> hull_planes_;
   Scene scene_;
   TwinOptions options_;
   std::string mjcf_;

@@ -17,3 +17,10 @@ if(IFL_BUILD_TESTS)
                              ${PROJECT_SOURCE_DIR}/tests/program)
   ifl_use_pch(ifl_test_support lib)
 endif()
+
+# Generated stand-ins for the YCB google_16k meshes (tests and the YCB benchmarks; built also
+# with IFL_BUILD_TESTS=OFF).
+add_library(ifl_ycb_standins STATIC ycb_standin_meshes.cc)
+target_link_libraries(ifl_ycb_standins PUBLIC ifl::sim PRIVATE ifl_build_flags)
+target_include_directories(ifl_ycb_standins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+ifl_use_pch(ifl_ycb_standins lib)
