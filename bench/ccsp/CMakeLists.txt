@@ -9,6 +9,6 @@ add_dependencies(bench_ccsp instructflow-worker)
 # YCB grasp draws and pick + place samples through CCSP (see docs/ycb.md).
 ifl_add_bench(NAME bench_ccsp_ycb
   SRCS ycb_ccsp_bench.cc
-  DEPS ifl::ccsp ifl::program ifl::domains ifl::sim ifl_fake_world)
+  DEPS ifl::ccsp ifl::program ifl::domains ifl::sim ifl_fake_world ifl_ycb_standins)
 target_compile_definitions(bench_ccsp_ycb PRIVATE IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_ccsp_ycb instructflow-worker)

@@ -2,10 +2,14 @@
 // simulator's grasp source, as CCSP calls it) and of one feasible pick + place sample solved by
 // SolveCcsp on the YCB-Stacking scene (grasp draw + twin pick + place with settle), with the
 // program in C++ (no sandbox) and as the Python fixture in the sandbox. Per-sample costs are
-// reported as the counter ms_per_sample (CPU-independent of thread count: threads = 1).
+// reported as the counter ms_per_sample (CPU-independent of thread count: threads = 1). The
+// *Meshes variants build the objects from the generated google_16k stand-ins (--ycb-dir).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "ccsp/ccsp_solver.h"
@@ -16,12 +20,28 @@
 #include "fake_world.h"
 #include "program/python_program.h"
 #include "sim/simulator.h"
+#include "ycb_standin_meshes.h"
 
 namespace ifl::ccsp {
 namespace {
 
-std::unique_ptr<domains::TaskInstance> Stacking() {
-  auto inst = domains::MakeInstance("ycb-stacking", 1);
+// The generated stand-ins for the six google_16k meshes (≈ 30k triangles each), written once
+// to a temporary folder; their convex pieces are cached beside them.
+const std::string& StandInDir() {
+  static const std::string dir = [] {
+    const auto d = std::filesystem::temp_directory_path() /
+                   fmt::format("ifl_bench_ycb_standins_{}", ::getpid());
+    const Status written = ycb_standin::WriteStandInDataset(d);
+    IFL_CHECK(written.has_value(), "{}", written.error().ToString());
+    ::setenv("IFL_YCB_PIECE_CACHE", (d / "pieces").c_str(), 1);
+    return d.string();
+  }();
+  return dir;
+}
+
+std::unique_ptr<domains::TaskInstance> Stacking(bool meshes = false) {
+  auto inst = domains::MakeInstance(
+      "ycb-stacking", 1, domains::InstanceOptions{.ycb_mesh_dir = meshes ? StandInDir() : ""});
   IFL_CHECK(inst.has_value(), "{}", inst.error().ToString());
   return std::move(*inst);
 }
@@ -46,8 +66,8 @@ const program::ParameterDomain kDomain{{"grasp", program::GraspSampler{"object_0
                                        {"dy", program::ContinuousSampler{-0.01, 0.01}},
                                        {"yaw", program::ContinuousSampler{-3.14159, 3.14159}}};
 
-void BM_GraspDrawThroughCcsp(benchmark::State& state) {
-  const auto inst = Stacking();
+void GraspDraws(benchmark::State& state, bool meshes) {
+  const auto inst = Stacking(meshes);
   auto sim = inst->MakeSimulator();
   const program::ParameterDomain domain{
       {"g", program::GraspSampler{fmt::format("object_{}", state.range(0))}}};
@@ -63,7 +83,15 @@ void BM_GraspDrawThroughCcsp(benchmark::State& state) {
   state.counters["failed_fraction"] =
       static_cast<double>(failed) / static_cast<double>(std::max<std::uint64_t>(1, i));
 }
+void BM_GraspDrawThroughCcsp(benchmark::State& state) { GraspDraws(state, false); }
 BENCHMARK(BM_GraspDrawThroughCcsp)
+    ->ArgName("object")
+    ->DenseRange(0, 5)
+    ->Unit(benchmark::kMicrosecond);
+
+// The same draws with the objects built from the stand-in meshes' convex pieces (--ycb-dir).
+void BM_GraspDrawThroughCcspMeshes(benchmark::State& state) { GraspDraws(state, true); }
+BENCHMARK(BM_GraspDrawThroughCcspMeshes)
     ->ArgName("object")
     ->DenseRange(0, 5)
     ->Unit(benchmark::kMicrosecond);
@@ -90,8 +118,8 @@ void RunSolve(benchmark::State& state, const CcspProblem& problem) {
   state.SetItemsProcessed(samples);
 }
 
-void BM_PickPlaceSampleCpp(benchmark::State& state) {
-  const auto inst = Stacking();
+void PickPlaceCpp(benchmark::State& state, bool meshes) {
+  const auto inst = Stacking(meshes);
   const domains::ProgramApi api = inst->MakeProgramApi();
   CcspProblem p;
   p.make_simulator = [&inst] { return inst->MakeSimulator(); };
@@ -103,7 +131,10 @@ void BM_PickPlaceSampleCpp(benchmark::State& state) {
   };
   RunSolve(state, p);
 }
+void BM_PickPlaceSampleCpp(benchmark::State& state) { PickPlaceCpp(state, false); }
 BENCHMARK(BM_PickPlaceSampleCpp)->Unit(benchmark::kMillisecond);
+void BM_PickPlaceSampleCppMeshes(benchmark::State& state) { PickPlaceCpp(state, true); }
+BENCHMARK(BM_PickPlaceSampleCppMeshes)->Unit(benchmark::kMillisecond);
 
 void BM_PickPlaceSampleSandbox(benchmark::State& state) {
   const auto inst = Stacking();

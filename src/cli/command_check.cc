@@ -57,6 +57,9 @@ int Run() {
   if (const std::string twin = TwinLine(info, args.planar); !twin.empty()) {
     fmt::print("{}\n", twin);
   }
+  if (const std::string geometry = GeometryLine(task); !geometry.empty()) {
+    fmt::print("{}\n", geometry);
+  }
   std::unique_ptr<sim::PlanSimulator> twin = task.MakeSimulator();
   int violations = 0;
   for (std::size_t i = 0; i < plan->size(); ++i) {

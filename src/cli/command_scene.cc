@@ -1,6 +1,7 @@
 // `instructflow scene`: prints a task's scene as the state text a model sees (the blocks
 // belief text, or the drawing TurtleState text), or as JSON.
 //   instructflow scene --task unstack --seed 3 [--json]
+//   instructflow scene --task ycb-stacking --seed 1 --ycb-dir DIR   (real YCB meshes)
 //   instructflow scene --task star --seed 1 [--json]
 //   instructflow scene [--task star] --scene scene.json
 // Without --task a scene file is a blocks scene unless its JSON says "domain": "drawing".
@@ -20,6 +21,7 @@ namespace {
 struct SceneArgs {
   SceneSource source;
   bool json = false;
+  std::string ycb_dir;  // YCB: the objects' geometry (resting heights) from the real meshes
 };
 
 SceneArgs& Args() {
@@ -58,7 +60,7 @@ int Run() {
     }
     return PrintSceneFile(args.source.scene_file, args.json);
   }
-  auto instance = args.source.ResolveInstance();
+  auto instance = args.source.ResolveInstance({.ycb_mesh_dir = args.ycb_dir});
   if (!instance) return Fail(instance.error().ToString());
   if (args.json) {
     fmt::print("{}\n", (*instance)->SceneJson().dump(2));
@@ -79,6 +81,9 @@ Command SceneCommand() {
                 "JSON)");
             Args().source.AddOptions(*c);
             c->add_flag("--json", Args().json, "print the scene as JSON");
+            c->add_option("--ycb-dir", Args().ycb_dir,
+                          "YCB: the objects' geometry from the real meshes under this dataset "
+                          "folder (<id>_<name>/google_16k/nontextured.ply)");
           },
           Run};
 }

@@ -19,10 +19,11 @@
 
 #include "ccsp/task_problem.h"
 #include "cli/commands.h"
-#include "cli/twin_option.h"
 #include "cli/scene_source.h"
+#include "cli/twin_option.h"
 #include "core/json.h"
 #include "domains/task_catalog.h"
+#include "sim/ycb_shapes.h"
 
 namespace ifl::cli {
 
@@ -159,6 +160,10 @@ int Run() {
     j["domain"] = info.domain;
     if (info.domain == "drawing") j["twin"] = args.planar ? "planar" : "embodied";
     j["seed"] = args.seed;
+    if (const sim::Scene* scene = p.instance().ObservedTabletopScene();
+        scene && info.domain == "ycb") {
+      j["ycb_geometry"] = sim::YcbGeometryRecord(*scene);
+    }
     j["ccsp"] = ccsp::ToJson(r);
     j["feedback"] = r.Feedback(feedback);
     if (exec) {
@@ -177,6 +182,9 @@ int Run() {
                t.threads == 1 ? "" : "s");
     if (const std::string twin = TwinLine(info, args.planar); !twin.empty()) {
       fmt::print("{}\n", twin);
+    }
+    if (const std::string geometry = GeometryLine(p.instance()); !geometry.empty()) {
+      fmt::print("{}\n", geometry);
     }
     if (r.feasible) {
       fmt::print("CCSP: feasible plan at sample {} ({} samples used)\n", *r.solution_index,

@@ -90,6 +90,9 @@ int RunEpisodeCommand(const EpisodeArgs& args, const domains::TaskInstance& inst
   if (const std::string twin = TwinLine(instance.info(), args.planar); !twin.empty()) {
     fmt::print("{}\n", twin);
   }
+  if (const std::string geometry = GeometryLine(instance); !geometry.empty()) {
+    fmt::print("{}\n", geometry);
+  }
   auto outcome = (*method)->RunEpisode(spec, services);
   if (!outcome) return Fail(outcome.error().ToString());
   if (!args.no_record) {

@@ -21,5 +21,8 @@ domains::InstanceOptions WithTwin(domains::InstanceOptions options, bool planar)
 // "Drawing twin: embodied (UR5e holding the pen)" or "Drawing twin: planar (--planar)" for a
 // drawing task; empty for the other domains (which have one twin).
 std::string TwinLine(const domains::TaskInfo& info, bool planar);
+// "YCB geometry: primitive compounds" or "YCB geometry: meshes under DIR (banana 8 pieces,
+// volume ratio 0.998; ...)" for an instance with YCB objects (--ycb-dir); empty otherwise.
+std::string GeometryLine(const domains::TaskInstance& instance);
 
 }  // namespace ifl::cli

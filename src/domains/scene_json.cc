@@ -117,6 +117,9 @@ OrderedJson SceneToJson(const sim::Scene& scene) {
   OrderedJson out;
   out["objects"] = std::move(objects);
   out["fixtures"] = std::move(fixtures);
+  // The YCB objects' geometry source (sim::Scene::ycb_mesh_dir), only when it is not the
+  // primitive compounds.
+  if (!scene.ycb_mesh_dir.empty()) out["ycb_mesh_dir"] = scene.ycb_mesh_dir;
   return out;
 }
 
@@ -147,6 +150,13 @@ Result<sim::Scene> SceneFromJson(const Json& j, std::string_view source) {
       IFL_ASSIGN_OR_RETURN(sim::Fixture f, FixtureFromJson((*fixtures)[i], where));
       scene.fixtures.push_back(std::move(f));
     }
+  }
+  if (auto dir = j.find("ycb_mesh_dir"); dir != j.end()) {
+    if (!dir->is_string()) {
+      return MakeError(ErrorCode::kParse, "'ycb_mesh_dir' must be a string",
+                       root + ":ycb_mesh_dir");
+    }
+    scene.ycb_mesh_dir = dir->get<std::string>();
   }
   return scene;
 }

@@ -63,10 +63,17 @@ struct Task {
   // sim::Twin (blocks); YCB adds its grasp source (ycb::YcbSimulator).
   std::function<std::unique_ptr<sim::PlanSimulator>(std::shared_ptr<const sim::TwinModel>)>
       make_simulator = {};
+  // YCB tasks: the same draw with the objects' geometry (resting heights, footprints) from the
+  // meshes under `ycb_mesh_dir` (sim/ycb_shapes.h); empty dir = `generate`. Unset elsewhere.
+  std::function<Result<sim::Scene>(Rng& rng, const std::string& ycb_mesh_dir)>
+      generate_with_geometry = {};
 
-  // The scene for an episode seed: generate(Rng(seed)).
-  Result<sim::Scene> SceneForSeed(std::uint64_t seed) const {
+  // The scene for an episode seed: generate(Rng(seed)), with the YCB objects' geometry from
+  // `ycb_mesh_dir` where the task has YCB objects.
+  Result<sim::Scene> SceneForSeed(std::uint64_t seed, const std::string& ycb_mesh_dir = {}) const {
     Rng rng(seed);
+    if (generate_with_geometry && !ycb_mesh_dir.empty())
+      return generate_with_geometry(rng, ycb_mesh_dir);
     return generate(rng);
   }
 };

@@ -22,7 +22,7 @@ CatalogEntry TabletopEntry(const Task& task) {
   e.tabletop = &task;
   e.instantiate = [&task](std::uint64_t seed,
                           const InstanceOptions& options) -> Result<std::unique_ptr<TaskInstance>> {
-    auto scene = task.SceneForSeed(seed);
+    auto scene = task.SceneForSeed(seed, options.ycb_mesh_dir);
     if (!scene)
       return std::unexpected(scene.error().WithContext(fmt::format("task {}", task.name)));
     return blocks::MakeTabletopInstance(task, std::move(*scene), seed, options);

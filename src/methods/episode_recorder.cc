@@ -5,6 +5,7 @@
 #include "core/check.h"
 #include "methods/episode_observer.h"
 #include "methods/episode_record.h"
+#include "sim/ycb_shapes.h"
 
 namespace ifl::methods {
 
@@ -29,6 +30,15 @@ EpisodeRecorder::EpisodeRecorder(const EpisodeSpec& spec, std::string_view metho
   const OrderedJson observed = instance.ObservedSceneJson();
   record_["scene"] = Json::parse(truth.dump());
   if (observed != truth) record_["observed_scene"] = Json::parse(observed.dump());
+  // Which geometry the YCB objects had: the primitive compounds or the meshes (file, SHA-256,
+  // decomposition fidelity per object).
+  if (const sim::Scene* scene = instance.ObservedTabletopScene()) {
+    for (const sim::SceneObject& o : scene->objects) {
+      if (!sim::IsYcb(o.kind)) continue;
+      record_["ycb_geometry"] = sim::YcbGeometryRecord(*scene);
+      break;
+    }
+  }
   record_["rounds"] = Json::array();
 }
 

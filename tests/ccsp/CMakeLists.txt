@@ -10,6 +10,6 @@ ifl_add_test(NAME ccsp_test
     ccsp_integration_test.cc
     ccsp_drawing_test.cc
     ycb_ccsp_test.cc
-  DEPS ifl::ccsp ifl::program ifl::domains ifl::sim ifl_fake_world
+  DEPS ifl::ccsp ifl::program ifl::domains ifl::sim ifl_fake_world ifl_ycb_standins
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NEEDS instructflow-worker)

@@ -17,9 +17,9 @@
 #include "core/json.h"
 #include "domains/task_catalog.h"
 #include "program/python_program.h"
-#include "sim/ycb_objects.h"
-
 #include "program_fixtures.h"
+#include "sim/ycb_objects.h"
+#include "ycb_standin_meshes.h"
 
 namespace ifl::ccsp {
 namespace {
@@ -36,10 +36,11 @@ struct YcbProblem {
   std::string code;
   std::unique_ptr<program::ProgramRuntime> runtime;
 
-  YcbProblem(const std::string& task, std::uint64_t seed, std::string program_code)
+  YcbProblem(const std::string& task, std::uint64_t seed, std::string program_code,
+             const std::string& ycb_mesh_dir = {})
       : code(std::move(program_code)),
         runtime(std::make_unique<program::ProgramRuntime>(LoadedMachineOptions())) {
-    auto made = domains::MakeInstance(task, seed);
+    auto made = domains::MakeInstance(task, seed, {.ycb_mesh_dir = ycb_mesh_dir});
     IFL_CHECK(made.has_value(), "{}", made.error().ToString());
     instance = std::move(*made);
     api = instance->MakeProgramApi();
@@ -63,13 +64,25 @@ Json WithoutTiming(const CcspResult& r) {
   return j;
 }
 
+// The geometry a fixture test runs on: the primitive compounds, the generated stand-ins for
+// the google_16k meshes, or the real meshes where IFL_YCB_DIR names a YCB folder.
+std::vector<std::string> Geometries() {
+  std::vector<std::string> g{"primitives"};
+  for (const std::string& dir : ycb_standin::MeshDatasetsForTests()) g.push_back(dir);
+  return g;
+}
+
+// (task, geometry)
 class YcbFixtureTest : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
 TEST_P(YcbFixtureTest, FoundPlanExecutesAndMeetsTheGoal) {
-  const auto& [task, file] = GetParam();
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    SCOPED_TRACE(fmt::format("{} seed {}", task, seed));
-    YcbProblem p(task, seed, Fixture(file));
+  const auto& [task, geometry] = GetParam();
+  const std::string file =
+      task == "ycb-packing" ? "ycb_packing.fixture.py" : "ycb_stacking.fixture.py";
+  const std::string mesh_dir = geometry == "primitives" ? "" : geometry;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE(fmt::format("{} seed {} on {}", task, seed, geometry));
+    YcbProblem p(task, seed, Fixture(file), mesh_dir);
     EXPECT_EQ(p.api.domain, "ycb");
     CcspOptions options;
     options.budget = 400;
@@ -78,8 +91,10 @@ TEST_P(YcbFixtureTest, FoundPlanExecutesAndMeetsTheGoal) {
     ASSERT_TRUE(r.has_value()) << r.error().ToString();
     ASSERT_TRUE(r->feasible) << r->Feedback();
     EXPECT_EQ(r->statistics.program_errors, 0);
-    std::printf("%s seed %llu: feasible at sample %lld\n", task.c_str(),
-                static_cast<unsigned long long>(seed), static_cast<long long>(*r->solution_index));
+    EXPECT_EQ(p.instance->ObservedTabletopScene()->ycb_mesh_dir, mesh_dir);
+    std::printf("%s seed %llu on %s: feasible at sample %lld\n", task.c_str(),
+                static_cast<unsigned long long>(seed), geometry.c_str(),
+                static_cast<long long>(*r->solution_index));
     // Every grasp value is a top-down RavenGrasp of its object that the pick accepted.
     ASSERT_FALSE(r->plan.empty());
     for (const Action& a : r->plan) {
@@ -99,13 +114,15 @@ TEST_P(YcbFixtureTest, FoundPlanExecutesAndMeetsTheGoal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tasks, YcbFixtureTest,
-                         ::testing::Values(std::make_tuple("ycb-packing", "ycb_packing.fixture.py"),
-                                           std::make_tuple("ycb-stacking",
-                                                           "ycb_stacking.fixture.py")),
+                         ::testing::Combine(::testing::Values("ycb-packing", "ycb-stacking"),
+                                            ::testing::ValuesIn(Geometries())),
                          [](const auto& param_info) {
                            std::string n = std::get<0>(param_info.param);
                            std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
+                           const std::string& g = std::get<1>(param_info.param);
+                           return n + (g == "primitives"                       ? "_primitives"
+                                       : g == ycb_standin::StandInDatasetDir() ? "_standins"
+                                                                               : "_real");
                          });
 
 TEST(YcbCcspTest, OneAndTwoThreadsGiveIdenticalResultsWithGraspDraws) {

@@ -15,4 +15,5 @@ ifl_add_test(NAME domains_test
     ycb/ycb_twin_test.cc
     ycb/ycb_goal_test.cc
     ycb/ycb_program_api_test.cc
-  DEPS ifl::domains)
+    ycb/ycb_mesh_test.cc
+  DEPS ifl::domains ifl_ycb_standins)

@@ -100,13 +100,17 @@ domains::TaskInfo TabletopInfo(const domains::Task& task) {
   return domains::TaskInfo{task.name, task.domain, std::move(suites), task.goal, task.budget};
 }
 
-Result<std::unique_ptr<domains::TaskInstance>> MakeTabletopInstance(const domains::Task& task,
-                                                                    sim::Scene scene,
-                                                                    std::uint64_t seed,
-                                                                    const domains::InstanceOptions& options) {
+Result<std::unique_ptr<domains::TaskInstance>> MakeTabletopInstance(
+    const domains::Task& task, sim::Scene scene, std::uint64_t seed,
+    const domains::InstanceOptions& options) {
   IFL_CHECK(static_cast<bool>(task.program_api), "task {} has no program API", task.name);
   sim::TwinOptions twin_options = task.twin_options;
-  twin_options.ycb_mesh_dir = options.ycb_mesh_dir;
+  // --ycb-dir: the YCB objects' geometry comes from the meshes (the scene keeps the source).
+  if (!options.ycb_mesh_dir.empty()) {
+    for (const sim::SceneObject& o : scene.objects) {
+      if (sim::IsYcb(o.kind)) scene.ycb_mesh_dir = options.ycb_mesh_dir;
+    }
+  }
   auto model = sim::TwinModel::Build(scene, twin_options);
   if (!model) return std::unexpected(model.error().WithContext(fmt::format("task {}", task.name)));
   return std::make_unique<TabletopInstance>(task, std::move(scene), std::move(*model), seed);

@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "sim/ycb_objects.h"
+#include "sim/ycb_shapes.h"
 
 namespace ifl::ycb {
 
@@ -23,8 +23,9 @@ Result<Pose> GraspSampler::Sample(const std::string& object, Rng& rng, int tries
   // The footprint to draw grasp positions from, in the object frame.
   Vec3 lo(-sim::kBlockSize / 2, -sim::kBlockSize / 2, 0), hi = -lo;
   if (sim::IsYcb(o->kind)) {
-    lo = sim::YcbInfo(o->kind).bounds_min;
-    hi = sim::YcbInfo(o->kind).bounds_max;
+    const auto shape = sim::YcbShapeOf(model_->scene(), o->kind);
+    lo = shape->bounds_min;
+    hi = shape->bounds_max;
   }
   twin_.Reset();
   for (int i = 0; i < tries; ++i) {

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "sim/ycb_objects.h"
+#include "sim/ycb_shapes.h"
 
 namespace ifl::ycb {
 
@@ -13,8 +13,9 @@ Json ProgramInitialState(const sim::Scene& scene) {
     Vec3 lo = Vec3::Constant(-sim::kBlockSize / 2);
     Vec3 hi = Vec3::Constant(sim::kBlockSize / 2);
     if (sim::IsYcb(o.kind)) {
-      lo = sim::YcbInfo(o.kind).bounds_min;
-      hi = sim::YcbInfo(o.kind).bounds_max;
+      const auto shape = sim::YcbShapeOf(scene, o.kind);
+      lo = shape->bounds_min;
+      hi = shape->bounds_max;
     }
     const Vec3 extent = hi - lo;
     objects.push_back(

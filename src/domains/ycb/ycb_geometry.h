@@ -6,6 +6,7 @@
 
 #include "core/pose.h"
 #include "sim/scene.h"
+#include "sim/ycb_shapes.h"
 
 namespace ifl::ycb {
 
@@ -15,13 +16,16 @@ struct Aabb {
   bool Overlaps(const Aabb& o, double margin) const;
 };
 
-// One box per piece of the kind's compound (sim/ycb_objects.h) at `pose`.
-std::vector<Aabb> PieceBoxes(sim::ObjectKind kind, const Pose& pose);
-
+// One box per piece of the shape (primitive compound or convex mesh pieces) at `pose`.
+std::vector<Aabb> PieceBoxes(const sim::YcbShape& shape, const Pose& pose);
 // The box around all pieces.
-Aabb ObjectBox(sim::ObjectKind kind, const Pose& pose);
+Aabb ObjectBox(const sim::YcbShape& shape, const Pose& pose);
+// The lowest z of the shape at `pose` (exact for boxes, spheres and hulls).
+double LowestPoint(const sim::YcbShape& shape, const Pose& pose);
 
-// The lowest z of the compound at `pose` (exact for boxes and spheres).
+// The same for the kind's primitive compound (sim/ycb_objects.h).
+std::vector<Aabb> PieceBoxes(sim::ObjectKind kind, const Pose& pose);
+Aabb ObjectBox(sim::ObjectKind kind, const Pose& pose);
 double LowestPoint(sim::ObjectKind kind, const Pose& pose);
 
 }  // namespace ifl::ycb

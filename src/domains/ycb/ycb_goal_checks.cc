@@ -52,7 +52,7 @@ domains::GoalResult CheckPackingYcb(const sim::Scene& scene, const sim::WorldSta
     if (!settled->Touching(o.name, "table")) {
       return {false, fmt::format("{} is inside the square but does not rest on the table (its "
                                  "bottom is {:.3f} m above it)",
-                                 Label(o), LowestPoint(o.kind, s->pose))};
+                                 Label(o), LowestPoint(*sim::YcbShapeOf(scene, o.kind), s->pose))};
     }
     offsets +=
         fmt::format("{}{} dx {:+.3f} dy {:+.3f}", offsets.empty() ? "" : ", ", o.name, dx, dy);
@@ -70,7 +70,7 @@ domains::GoalResult CheckStackingYcb(const sim::Scene& scene, const sim::WorldSt
     const sim::ObjectState* before = state.Find(o.name);
     const sim::ObjectState* after = settled->state.Find(o.name);
     if (before == nullptr || after == nullptr) continue;
-    const double lift = LowestPoint(o.kind, after->pose) - sim::kTableTopZ;
+    const double lift = LowestPoint(*sim::YcbShapeOf(scene, o.kind), after->pose) - sim::kTableTopZ;
     const double moved = (after->pose.position - before->pose.position).norm();
     std::string support;
     for (const sim::SceneObject& b : scene.objects) {

@@ -10,28 +10,38 @@
 
 namespace ifl::ycb {
 
-sim::SceneObject MakeYcbObject(int index, const YcbSpec& spec, double x, double y, double yaw) {
+sim::SceneObject MakeYcbObject(int index, const YcbSpec& spec, double x, double y, double yaw,
+                               const sim::YcbShape* shape) {
+  const double com_height =
+      shape != nullptr ? shape->com_height : sim::PrimitiveYcbShape(spec.kind)->com_height;
   sim::SceneObject o;
   o.name = fmt::format("object_{}", index);
   o.kind = spec.kind;
   o.color = spec.color;
   if (auto rgba = blocks::ColorRgba(spec.color)) o.rgba = *rgba;
-  o.pose =
-      Pose::FromXyzRpy(x, y, sim::kTableTopZ + sim::YcbInfo(spec.kind).com_height, 0.0, 0.0, yaw);
+  o.pose = Pose::FromXyzRpy(x, y, sim::kTableTopZ + com_height, 0.0, 0.0, yaw);
   return o;
 }
 
-Result<sim::Scene> GenerateYcbScene(const std::vector<YcbSpec>& specs, const Aabb& region,
-                                    Rng& rng) {
+Result<sim::Scene> GenerateYcbScene(const std::vector<YcbSpec>& specs, const Aabb& region, Rng& rng,
+                                    const std::string& ycb_mesh_dir) {
+  std::vector<std::shared_ptr<const sim::YcbShape>> shapes;
+  for (const YcbSpec& spec : specs) {
+    IFL_ASSIGN_OR_RETURN(auto shape, sim::LoadYcbShape(ycb_mesh_dir, spec.kind));
+    shapes.push_back(std::move(shape));
+  }
   for (int round = 0; round < kMaxRounds; ++round) {
     sim::Scene scene;
+    scene.ycb_mesh_dir = ycb_mesh_dir;
     std::vector<std::vector<Aabb>> boxes;
     bool ok = true;
     for (std::size_t i = 0; i < specs.size(); ++i) {
       const double yaw = rng.Uniform(-std::numbers::pi, std::numbers::pi);
       // The object's box at this yaw with its centroid at the origin.
-      const sim::SceneObject at_origin = MakeYcbObject(static_cast<int>(i), specs[i], 0, 0, yaw);
-      const Aabb box = ObjectBox(specs[i].kind, at_origin.pose);
+      const sim::YcbShape& shape = *shapes[i];
+      const sim::SceneObject at_origin =
+          MakeYcbObject(static_cast<int>(i), specs[i], 0, 0, yaw, &shape);
+      const Aabb box = ObjectBox(shape, at_origin.pose);
       const Vec3 extent = box.hi - box.lo;
       const Vec3 mid = 0.5 * (box.lo + box.hi);
       const double x0 = region.lo.x() + kOverhang * extent.x();
@@ -45,8 +55,8 @@ Result<sim::Scene> GenerateYcbScene(const std::vector<YcbSpec>& specs, const Aab
       }
       const double cx = rng.Uniform(x0, x1), cy = rng.Uniform(y0, y1);
       sim::SceneObject o =
-          MakeYcbObject(static_cast<int>(i), specs[i], cx - mid.x(), cy - mid.y(), yaw);
-      std::vector<Aabb> pieces = PieceBoxes(o.kind, o.pose);
+          MakeYcbObject(static_cast<int>(i), specs[i], cx - mid.x(), cy - mid.y(), yaw, &shape);
+      std::vector<Aabb> pieces = PieceBoxes(shape, o.pose);
       for (const auto& other : boxes) {
         for (const Aabb& a : pieces) {
           for (const Aabb& b : other) ok = ok && !a.Overlaps(b, kSpawnClearance);
@@ -62,7 +72,7 @@ Result<sim::Scene> GenerateYcbScene(const std::vector<YcbSpec>& specs, const Aab
                                kMaxRounds));
 }
 
-Result<sim::Scene> GeneratePackingYcbScene(Rng& rng) {
+Result<sim::Scene> GeneratePackingYcbScene(Rng& rng, const std::string& ycb_mesh_dir) {
   using K = sim::ObjectKind;
   const double sx = 0.8 * (sim::kTableXMax - sim::kTableXMin) / 2;
   const double sy = 0.8 * (sim::kTableYMax - sim::kTableYMin) / 2;
@@ -71,7 +81,7 @@ Result<sim::Scene> GeneratePackingYcbScene(Rng& rng) {
   IFL_ASSIGN_OR_RETURN(
       sim::Scene scene,
       GenerateYcbScene({{K::kBanana, "yellow"}, {K::kStrawberry, "red"}, {K::kStrawberry, "red"}},
-                       region, rng));
+                       region, rng, ycb_mesh_dir));
   sim::Fixture square;
   square.name = kPackingSquareName;
   square.pose = Pose::Translation(Vec3(kTableCenterX, kTableCenterY, 0.0005));
@@ -82,7 +92,7 @@ Result<sim::Scene> GeneratePackingYcbScene(Rng& rng) {
   return scene;
 }
 
-Result<sim::Scene> GenerateStackingYcbScene(Rng& rng) {
+Result<sim::Scene> GenerateStackingYcbScene(Rng& rng, const std::string& ycb_mesh_dir) {
   using K = sim::ObjectKind;
   const Aabb region{Vec3(sim::kTableXMin, sim::kTableYMin, 0),
                     Vec3(sim::kTableXMax, sim::kTableYMax, 0)};
@@ -92,7 +102,7 @@ Result<sim::Scene> GenerateStackingYcbScene(Rng& rng) {
                            {K::kPear, "green"},
                            {K::kPowerDrill, "orange"},
                            {K::kBanana, "yellow"}},
-                          region, rng);
+                          region, rng, ycb_mesh_dir);
 }
 
 }  // namespace ifl::ycb

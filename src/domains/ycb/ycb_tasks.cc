@@ -52,7 +52,7 @@ std::vector<domains::Task> YcbTasks() {
        "Place all of the items within 0.06 of the center of the table in a square region",
        {1000, 1000, 20},
        YcbTwinOptions(),
-       GeneratePackingYcbScene,
+       [](Rng& rng) { return GeneratePackingYcbScene(rng); },
        CheckPackingYcb,
        ValidateYcbPlan},
       {"ycb-stacking",
@@ -61,10 +61,12 @@ std::vector<domains::Task> YcbTasks() {
        "Stack any object on any other object",
        {250, 1000, 20},
        YcbTwinOptions(),
-       GenerateStackingYcbScene,
+       [](Rng& rng) { return GenerateStackingYcbScene(rng); },
        CheckStackingYcb,
        ValidateYcbPlan},
   };
+  tasks[0].generate_with_geometry = GeneratePackingYcbScene;
+  tasks[1].generate_with_geometry = GenerateStackingYcbScene;
   for (domains::Task& t : tasks) {
     t.program_api = MakeProgramApi;
     t.make_simulator = [](std::shared_ptr<const sim::TwinModel> model) {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -324,15 +325,16 @@ void WritePlyBox(const std::filesystem::path& file, const Vec3& lo, const Vec3& 
 TEST(YcbMeshTest, RealMeshDirectoryBuildsConvexPiecesInTheCentroidFrame) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("ifl_ycb_mesh_" + std::to_string(::getpid()));
+  ::setenv("IFL_YCB_PIECE_CACHE", (dir / "cache").c_str(), 1);
   // The "apple": a 0.05 x 0.05 x 0.08 box whose mesh origin is off its centroid, like YCB's.
   WritePlyBox(dir / "013_apple/google_16k/nontextured.ply", Vec3(-0.01, -0.02, 0.0),
               Vec3(0.04, 0.03, 0.08), false);
-  // The "banana": a long binary box, cut into pieces by its aspect ratio.
+  // The "banana": a long binary box; convex, so one piece.
   WritePlyBox(dir / "011_banana/google_16k/nontextured.ply", Vec3(0, 0, 0), Vec3(0.03, 0.16, 0.03),
               true);
-  sim::TwinOptions opt = YcbTwinOptions();
-  opt.ycb_mesh_dir = dir.string();
+  const sim::TwinOptions opt = YcbTwinOptions();
   sim::Scene s;
+  s.ycb_mesh_dir = dir.string();
   s.objects.push_back(MakeYcbObject(0, {ObjectKind::kApple, "red"}, 0.0, -0.5, 0.0));
   s.objects[0].pose.position.z() = 0.04;  // the stand-in rests with its centroid at 0.04
   s.objects.push_back(MakeYcbObject(1, {ObjectKind::kBanana, "yellow"}, 0.15, -0.5, 0.0));
@@ -341,8 +343,15 @@ TEST(YcbMeshTest, RealMeshDirectoryBuildsConvexPiecesInTheCentroidFrame) {
   ASSERT_TRUE(model) << model.error().message;
   const std::string& xml = (*model)->mjcf();
   EXPECT_THAT(xml, HasSubstr("type=\"mesh\" mesh=\"apple/0\""));
-  EXPECT_THAT(xml, HasSubstr("mesh=\"banana/3\""));  // 0.16 / 0.03 -> 4 pieces
+  EXPECT_THAT(xml, HasSubstr("mesh=\"banana/0\""));
   EXPECT_THAT(xml, ::testing::Not(HasSubstr("mesh=\"apple/1\"")));
+  EXPECT_THAT(xml, ::testing::Not(HasSubstr("mesh=\"banana/1\"")));
+  // The shape says the same as the mesh: bounds about the centroid, resting height.
+  const auto apple = sim::YcbShapeOf(s, ObjectKind::kApple);
+  EXPECT_NEAR(apple->com_height, 0.04, 1e-9);
+  EXPECT_NEAR(apple->extents.x(), 0.05, 1e-6);
+  EXPECT_NEAR(apple->bounds_min.y(), -0.025, 1e-9);
+  EXPECT_NEAR(LowestPoint(*apple, s.objects[0].pose), 0.0, 1e-6);
   // Resting where the centroid frame says: nothing moves while settling.
   sim::WorldState state;
   for (const auto& o : s.objects) state.objects.push_back({o.name, o.pose});
@@ -359,20 +368,23 @@ TEST(YcbMeshTest, RealMeshDirectoryBuildsConvexPiecesInTheCentroidFrame) {
   EXPECT_TRUE(twin.Step(Pick("object_0", MakeGrasp(0, 0, 0)), 0).empty());
 
   // Errors name the file.
-  opt.ycb_mesh_dir = (dir / "missing").string();
+  s.ycb_mesh_dir = (dir / "missing").string();
   auto missing = sim::TwinModel::Build(s, opt);
   ASSERT_FALSE(missing);
   EXPECT_THAT(missing.error().message + missing.error().where, HasSubstr("013_apple"));
+  const auto broken = dir / "broken";
   {
-    std::ofstream bad(dir / "013_apple/google_16k/nontextured.ply");
+    std::filesystem::create_directories(broken / "013_apple/google_16k");
+    std::ofstream bad(broken / "013_apple/google_16k/nontextured.ply");
     bad << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
            "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
            "end_header\n0 0 0\n1 0 0\n";
   }
-  opt.ycb_mesh_dir = dir.string();
+  s.ycb_mesh_dir = broken.string();
   auto truncated = sim::TwinModel::Build(s, opt);
   ASSERT_FALSE(truncated);
   EXPECT_THAT(truncated.error().message, HasSubstr("truncated"));
+  ::unsetenv("IFL_YCB_PIECE_CACHE");
   std::filesystem::remove_all(dir);
 }
 
