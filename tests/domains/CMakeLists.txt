@@ -16,4 +16,6 @@ ifl_add_test(NAME domains_test
     ycb/ycb_goal_test.cc
     ycb/ycb_program_api_test.cc
     ycb/ycb_mesh_test.cc
-  DEPS ifl::domains ifl_ycb_standins)
+    twin_fidelity_test.cc
+  DEPS ifl::domains ifl_ycb_standins
+  DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
