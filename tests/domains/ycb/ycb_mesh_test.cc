@@ -5,7 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 
 #include "domains/task_catalog.h"
@@ -91,9 +91,9 @@ TEST_P(YcbMeshDatasetTest, GraspDrawsHoldOnTheMeshes) {
       const auto shape = sim::YcbShapeOf(*scene, o.kind);
       for (std::uint64_t draw = 0; draw < 8; ++draw) {
         Rng rng = Rng::Derive({seed, draw, 0x6d65});
-        const auto t0 = std::chrono::steady_clock::now();
+        const std::clock_t t0 = std::clock();
         auto g = sampler.Sample(o.name, rng);
-        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        seconds += static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
         if (!g) {
           ++failed;
           continue;
@@ -109,7 +109,7 @@ TEST_P(YcbMeshDatasetTest, GraspDrawsHoldOnTheMeshes) {
       }
     }
   }
-  std::printf("%s: %d holding grasps, %d draws without one, %.3f ms per draw (wall)\n", dir.c_str(),
+  std::printf("%s: %d holding grasps, %d draws without one, %.3f ms CPU per draw\n", dir.c_str(),
               holds, failed, 1e3 * seconds / (holds + failed));
   EXPECT_LE(failed, 1);
 }
