@@ -32,6 +32,7 @@
 #include "domains/task_catalog.h"
 #include "program/code_extraction.h"
 #include "methods/constraint_evidence.h"
+#include "sim/ycb_shapes.h"
 
 namespace ifl::cli {
 
@@ -171,6 +172,10 @@ int Run() {
     j["domain"] = info.domain;
     if (info.domain == "drawing") j["twin"] = args.planar ? "planar" : "embodied";
     j["seed"] = args.source.seed;
+    if (const sim::Scene* scene = p.instance().ObservedTabletopScene();
+        scene && info.domain == "ycb") {
+      j["ycb_geometry"] = sim::YcbGeometryRecord(*scene);
+    }
     j["ccsp"] = ccsp::ToJson(r);
     if (!p.note().empty() && !whole_py_file) j["note"] = p.note();
     j["feedback"] = r.Feedback(feedback);
@@ -190,6 +195,9 @@ int Run() {
                t.threads, t.threads == 1 ? "" : "s");
     if (const std::string twin = TwinLine(info, args.planar); !twin.empty()) {
       fmt::print("{}\n", twin);
+    }
+    if (const std::string geometry = GeometryLine(p.instance()); !geometry.empty()) {
+      fmt::print("{}\n", geometry);
     }
     if (!r.guidance.is_null()) {
       for (const Json& n : r.guidance["narrowed"]) {
