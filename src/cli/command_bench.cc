@@ -22,6 +22,7 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -46,6 +47,7 @@
 #include "eval/runner.h"
 #include "llm/limited_provider.h"
 #include "llm/provider_factory.h"
+#include "llm/resume_provider.h"
 #include "methods/method_registry.h"
 #include "methods/task_file.h"
 #include "program/python_program.h"
@@ -53,6 +55,18 @@
 namespace ifl::cli {
 
 namespace {
+
+// Where an episode of the store keeps its answers while it runs:
+// STORE.transcripts/<task>_<method>_<seed>[_<condition>]-<hash>.jsonl.
+std::filesystem::path BenchTranscriptPath(const std::string& store, const eval::EpisodeKey& key) {
+  std::string name = key.ToString();
+  for (char& c : name) {
+    const bool plain = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-';
+    if (!plain) c = '_';
+  }
+  return std::filesystem::path(store + ".transcripts") /
+         fmt::format("{}-{:08x}.jsonl", name, key.StableHash() & 0xffffffffu);
+}
 
 struct BenchArgs {
   CLI::App* merge = nullptr;
@@ -268,6 +282,18 @@ int RunBench() {
     return Fail("bench: " + adopted.error().ToString());
   }
   const auto keys = grid->Keys(shard);
+  // A replay needs no transcript: its answers are a file already.
+  const bool keep_transcripts = !spec->starts_with("replay:");
+  // Transcripts of episodes stored since they were written (a kill between the store's commit
+  // and the removal) are finished: removed, so they cannot resume anything.
+  if (keep_transcripts) {
+    auto done = store->DoneKeys();
+    if (!done) return Fail(done.error().ToString());
+    for (const eval::EpisodeKey& key : keys) {
+      std::error_code ec;
+      if (done->contains(key)) std::filesystem::remove(BenchTranscriptPath(args.run_store, key), ec);
+    }
+  }
 
   RuntimePool runtimes;
   llm::ProviderOptions provider_options;
@@ -293,7 +319,21 @@ int RunBench() {
     }
     const domains::TaskInstance& instance = noisy ? *noisy : *truth;
     IFL_ASSIGN_OR_RETURN(auto method, methods::MakeMethod(key.method, method_options));
-    IFL_ASSIGN_OR_RETURN(auto base, llm::MakeProvider(llm_spec, provider_options));
+    // The episode's answers go to a transcript beside the store as they arrive; an episode that
+    // was interrupted (killed, or its provider failed) resumes from it: the answers already
+    // paid for are replayed, and the live model is asked only from the first missing one.
+    const std::filesystem::path transcript = BenchTranscriptPath(args.run_store, key);
+    std::shared_ptr<llm::Provider> base;
+    if (!keep_transcripts) {
+      IFL_ASSIGN_OR_RETURN(base, llm::MakeProvider(llm_spec, provider_options));
+    } else if (std::error_code ec; std::filesystem::exists(transcript, ec)) {
+      IFL_ASSIGN_OR_RETURN(base, llm::OpenResumed(transcript, llm_spec, provider_options));
+    } else {
+      std::filesystem::create_directories(transcript.parent_path(), ec);
+      IFL_ASSIGN_OR_RETURN(base, llm::MakeProvider(fmt::format("record:{}={}", transcript.string(),
+                                                               llm_spec),
+                                                   provider_options));
+    }
     // Every call holds a slot of the runner's LLM limit, shared by all episodes
     // (--llm-concurrency; cache hits hold it for the lookup only).
     IFL_CHECK(env.llm_limit != nullptr, "the runner passes every episode its LLM limit");
@@ -324,6 +364,9 @@ int RunBench() {
     }
     Json record = std::move(outcome.record);
     record["bench"] = bench_options;
+    if (const auto* resumed = dynamic_cast<const llm::ResumeProvider*>(base.get())) {
+      record["bench"]["resumed_answers"] = resumed->replayed();
+    }
     return record;
   };
 
@@ -337,7 +380,13 @@ int RunBench() {
   eval::RunnerOptions runner_options{.jobs = args.jobs,
                                      .llm_concurrency = args.llm_concurrency,
                                      .progress = args.no_progress ? nullptr : stderr,
-                                     .max_errors = args.max_errors};
+                                     .max_errors = args.max_errors,
+                                     .on_stored = [&](const eval::EpisodeKey& key) {
+                                       if (!keep_transcripts) return;
+                                       std::error_code ec;
+                                       std::filesystem::remove(
+                                           BenchTranscriptPath(args.run_store, key), ec);
+                                     }};
   auto report = eval::RunGrid(keys, *store, run, runner_options);
   if (!report) return Fail(report.error().ToString());
   fmt::print("bench: {} stored ({} successful), {} already in {}, {} could not run{}\n",

@@ -122,18 +122,15 @@ int Resume() {
   instance = args.source.ApplyGoal(std::move(*instance));
   if (!instance) return Fail(instance.error().ToString());
   // A SIGKILL during the write of an answer leaves a partial last line: that answer is lost.
-  auto cut = llm::TrimPartialLastLine(transcript);
-  if (!cut) return Fail(cut.error().ToString());
-  auto replay = llm::ReplayProvider::Open(transcript);
-  if (!replay) return Fail(replay.error().ToString());
   llm::ProviderOptions provider_options;
   provider_options.cache = !args.no_cache;
-  auto live = llm::MakeProvider(fmt::format("record:{}={}", transcript, *spec), provider_options);
-  if (!live) return Fail(live.error().ToString());
-  const std::size_t paid = (*replay)->size();
-  llm::ResumeProvider provider(std::move(*replay), std::move(*live));
+  std::size_t cut = 0;
+  auto resumed = llm::OpenResumed(transcript, *spec, provider_options, &cut);
+  if (!resumed) return Fail(resumed.error().ToString());
+  llm::ResumeProvider& provider = **resumed;
+  const std::size_t paid = provider.kept();
   fmt::print("Resuming {} ({} answer{} kept{}) with {}\n", transcript, paid, paid == 1 ? "" : "s",
-             *cut > 0 ? ", a partial last line dropped" : "", args.episode.CommandLineText());
+             cut > 0 ? ", a partial last line dropped" : "", args.episode.CommandLineText());
   const int code = RunEpisodeCommand(args.episode, **instance, args.source.seed, *spec, provider);
   fmt::print("Resumed: {} answer{} from the transcript, {}\n", provider.replayed(),
              provider.replayed() == 1 ? "" : "s",

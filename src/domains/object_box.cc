@@ -1,6 +1,9 @@
 #include "domains/object_box.h"
 
+#include <limits>
+
 #include "domains/ycb/ycb_geometry.h"
+#include "sim/ycb_shapes.h"
 
 namespace ifl::domains {
 
@@ -30,6 +33,17 @@ ObjectBox BoxOf(sim::ObjectKind kind, const Pose& pose) {
       return box;
     }
   }
+}
+
+ObjectBox BoxOf(const sim::Scene& scene, sim::ObjectKind kind, const Pose& pose) {
+  if (scene.ycb_mesh_dir.empty() || !sim::IsYcb(kind)) return BoxOf(kind, pose);
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -lo;
+  for (const auto& [piece_lo, piece_hi] : sim::YcbShapeOf(scene, kind)->PieceBoxes(pose)) {
+    lo = lo.cwiseMin(piece_lo);
+    hi = hi.cwiseMax(piece_hi);
+  }
+  return {.center = (lo + hi) / 2, .half_extents = (hi - lo) / 2};
 }
 
 }  // namespace ifl::domains

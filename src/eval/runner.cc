@@ -111,6 +111,7 @@ Result<RunReport> RunGrid(const std::vector<EpisodeKey>& keys, ResultsStore& sto
         if (!store_error) store_error = inserted.error();
         return;
       }
+      if (options.on_stored) options.on_stored(key);
       progress.Finished(key.method, summary->success);
       std::lock_guard lock(report_mutex);
       ++report.stored;

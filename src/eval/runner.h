@@ -32,6 +32,9 @@ struct RunnerOptions {
   std::FILE* progress = stderr;  // null: no progress line
   // Stop scheduling new episodes after this many run errors (0 = never stop).
   int max_errors = 0;
+  // Called (from the episode's worker thread) once an episode's record is committed to the
+  // store: what the episode kept for a resume can go.
+  std::function<void(const EpisodeKey&)> on_stored;
 };
 
 struct EpisodeFailure {

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <fmt/core.h>
+
 namespace ifl::llm {
 
 Result<ChatResponse> ResumeProvider::Chat(const std::vector<Message>& messages,
@@ -46,6 +48,18 @@ Result<std::size_t> TrimPartialLastLine(const std::filesystem::path& path) {
                      path.string());
   }
   return text.size() - keep;
+}
+
+Result<std::unique_ptr<ResumeProvider>> OpenResumed(const std::filesystem::path& transcript,
+                                                    const std::string& spec,
+                                                    const ProviderOptions& options,
+                                                    std::size_t* dropped) {
+  IFL_ASSIGN_OR_RETURN(const std::size_t cut, TrimPartialLastLine(transcript));
+  if (dropped != nullptr) *dropped = cut;
+  IFL_ASSIGN_OR_RETURN(auto replay, ReplayProvider::Open(transcript.string()));
+  IFL_ASSIGN_OR_RETURN(auto live,
+                       MakeProvider(fmt::format("record:{}={}", transcript.string(), spec), options));
+  return std::make_unique<ResumeProvider>(std::move(replay), std::move(live));
 }
 
 }  // namespace ifl::llm

@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "llm/provider.h"
+#include "llm/provider_factory.h"
 #include "llm/replay_provider.h"
 
 namespace ifl::llm {
@@ -23,7 +24,9 @@ class ResumeProvider final : public Provider {
   std::string Model() const override { return live_->Model(); }
   std::string Describe() const override { return live_->Describe(); }
 
-  // Answers served from the transcript so far, and whether the live provider took over.
+  // Answers the transcript holds; answers served from it so far; whether the live provider took
+  // over.
+  std::size_t kept() const { return replay_->size(); }
   int replayed() const;
   bool live() const;
 
@@ -38,5 +41,13 @@ class ResumeProvider final : public Provider {
 // Makes the transcript at `path` safe to append to after a SIGKILL: a last line without its
 // newline (the write in flight) is cut off. Returns how many bytes were dropped.
 Result<std::size_t> TrimPartialLastLine(const std::filesystem::path& path);
+
+// Continues the episode whose answers `transcript` holds: its partial last line (if any) is cut
+// off, its answers are replayed, and the live model `spec` answers the rest, its answers appended
+// to the same transcript. `dropped`, if given, receives the bytes cut off.
+Result<std::unique_ptr<ResumeProvider>> OpenResumed(const std::filesystem::path& transcript,
+                                                    const std::string& spec,
+                                                    const ProviderOptions& options,
+                                                    std::size_t* dropped = nullptr);
 
 }  // namespace ifl::llm

@@ -140,7 +140,7 @@ constraints::WorldView TabletopView(const sim::Scene& scene) {
   view.points["table_center"] = Vec3(0.0, (sim::kTableYMin + sim::kTableYMax) / 2, sim::kTableTopZ);
   view.table_z = sim::kTableTopZ;
   for (const sim::SceneObject& o : scene.objects) {
-    const domains::ObjectBox box = domains::BoxOf(o.kind, o.pose);
+    const domains::ObjectBox box = domains::BoxOf(scene, o.kind, o.pose);
     view.objects.push_back(constraints::ObjectView{o.name, std::string(sim::ObjectKindName(o.kind)),
                                                    o.color, box.center, box.half_extents,
                                                    std::nullopt});
@@ -153,7 +153,7 @@ constraints::WorldView TabletopView(const sim::Scene& scene, const sim::WorldSta
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const sim::ObjectState* s = state.Find(scene.objects[i].name);
     if (s == nullptr) continue;
-    const domains::ObjectBox box = domains::BoxOf(scene.objects[i].kind, s->pose);
+    const domains::ObjectBox box = domains::BoxOf(scene, scene.objects[i].kind, s->pose);
     view.objects[i].center = box.center;
     view.objects[i].half_extents = box.half_extents;
     view.objects[i].speed = s->linear_velocity.norm();

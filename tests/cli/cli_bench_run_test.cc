@@ -238,6 +238,38 @@ TEST_F(CliBenchRunTest, EpisodesThatCannotRunAreListedAndNotStored) {
   EXPECT_EQ(*opened->Count(), 0);
 }
 
+// A store records the configuration of its episodes: a rerun with another model or budget
+// into it is refused (it would silently keep the old results), --store-config new refuses a
+// store that holds episodes, and --store-config extend accepts an option the store lacks only.
+TEST_F(CliBenchRunTest, ARunOfAnotherConfigurationIsRefusedByTheStore) {
+  const fs::path store = Path("c.sqlite"), log = Path("calls.log");
+  const std::string base = "bench " + kCommon + " --seeds 1 --store " + store.string();
+  const std::string model = " --llm \"" + LlmSpec(log) + "\"";
+  ASSERT_EQ(RunCli(base + model).code, 0);
+  const int calls = Lines(log, "");
+  testing_support::ExpectOneLineError(
+      RunCli("bench --tasks line --methods instructflow --budget 30 --no-cache --no-progress "
+             "--seeds 1 --store " +
+             store.string() + model),
+      "the store holds episodes of another configuration (budget");
+  testing_support::ExpectOneLineError(
+      RunCli(base + " --llm \"command:python3 " + kServer + " " + kFixture + " " +
+             Path("other.log").string() + "\""),
+      "the store holds episodes of another configuration (llm");
+  testing_support::ExpectOneLineError(RunCli(base + " --store-config new" + model),
+                                      "--store-config new: the store already holds 1 episode");
+  testing_support::ExpectOneLineError(
+      RunCli("bench --tasks line --methods instructflow --budget 30 --no-cache --no-progress "
+             "--seeds 1 --store-config extend --store " +
+             store.string() + model),
+      "the store holds episodes of another configuration (budget");
+  EXPECT_EQ(Lines(log, ""), calls);  // no refused run asked the model anything
+  // the same configuration reruns nothing
+  RunResult again = RunCli(base + model);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_THAT(again.out, StartsWith("bench: 0 stored (0 successful), 1 already in "));
+}
+
 TEST_F(CliBenchRunTest, BadOptionsAreOneLineErrors) {
   const std::string store = " --store " + Path("b.sqlite").string() + " --llm command:true";
   testing_support::ExpectOneLineError(RunCli("bench --tasks line --methods nosuch" + store),

@@ -88,5 +88,42 @@ TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
                                       "run --resume takes --budget from the interrupted run's");
 }
 
+// `bench` keeps each episode's answers beside the store while it runs: an episode whose model
+// failed mid-way is resumed by the next bench run, which asks only the missing questions.
+TEST(CliResume, AnInterruptedBenchEpisodeResumesWithoutPayingAgain) {
+  const fs::path store = Dir() / "bench.sqlite";
+  for (const fs::path& p : {store, fs::path(store.string() + ".transcripts"), Dir() / "b1",
+                            Dir() / "b2"}) {
+    fs::remove_all(p);
+  }
+  const std::string grid =
+      "bench --tasks tests/data/fixtures/covered_unstack.task.toml --methods instructflow "
+      "--seeds 7 --budget 40 --no-cache --no-progress --store " +
+      store.string();
+  RunResult first = Cli(grid + " --llm " + Model(FixturePart("b_first.jsonl", 0, 3), Dir() / "b1"));
+  ASSERT_EQ(first.code, 1) << first.out << first.err;
+  EXPECT_THAT(first.out, HasSubstr("0 stored"));
+  std::vector<fs::path> kept;
+  for (const auto& e : fs::directory_iterator(store.string() + ".transcripts")) {
+    kept.push_back(e.path());
+  }
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_THAT(kept[0].filename().string(), ::testing::StartsWith("covered-unstack_instructflow_7-"));
+  {
+    std::ifstream in(kept[0]);
+    int lines = 0;
+    for (std::string l; std::getline(in, l);) lines += l.empty() ? 0 : 1;
+    EXPECT_EQ(lines, 3);  // the three answers paid for
+  }
+  RunResult second = Cli(grid + " --llm " + Model(FixturePart("b_rest.jsonl", 3, 5), Dir() / "b2"));
+  ASSERT_EQ(second.code, 0) << second.out << second.err;
+  EXPECT_THAT(second.out, HasSubstr("1 stored (1 successful)"));
+  // the live model was asked exactly the two missing questions, and the transcript is gone
+  EXPECT_EQ(testing_support::Slurp(Dir() / "b2" / "planner.count"), "1");
+  EXPECT_EQ(testing_support::Slurp(Dir() / "b2" / "codegen.count"), "1");
+  EXPECT_FALSE(fs::exists(Dir() / "b2" / "constraints.count"));
+  EXPECT_FALSE(fs::exists(kept[0]));
+}
+
 }  // namespace
 }  // namespace ifl

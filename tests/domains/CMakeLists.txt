@@ -16,6 +16,7 @@ ifl_add_test(NAME domains_test
     ycb/ycb_goal_test.cc
     ycb/ycb_program_api_test.cc
     ycb/ycb_mesh_test.cc
+    ycb/object_box_test.cc
     twin_fidelity_test.cc
   DEPS ifl::domains ifl_ycb_standins
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
