@@ -34,7 +34,7 @@ struct RunnerOptions {
   int max_errors = 0;
   // Called (from the episode's worker thread) once an episode's record is committed to the
   // store: what the episode kept for a resume can go.
-  std::function<void(const EpisodeKey&)> on_stored;
+  std::function<void(const EpisodeKey&)> on_stored = nullptr;
 };
 
 struct EpisodeFailure {
