@@ -18,6 +18,7 @@ set(IFL_DOMAINS_SRCS
   blocks/colors.cc
   blocks/belief_text.cc
   blocks/scene_generators.cc
+  blocks/site_sampler.cc
   blocks/goal_checks.cc
   blocks/blocks_tasks.cc
   blocks/program_api.cc
@@ -44,6 +45,9 @@ set(IFL_DOMAINS_SRCS
   ycb/program_api.cc
   ycb/ycb_simulator.cc
   ycb/ycb_tasks.cc
+  traps/traps_scenes.cc
+  traps/traps_checks.cc
+  traps/traps_tasks.cc
   ${prelude_cc}
   ${blocks_api_cc}
   ${drawing_api_cc}

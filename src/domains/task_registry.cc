@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "domains/blocks/blocks_tasks.h"
+#include "domains/traps/traps_tasks.h"
 #include "domains/ycb/ycb_tasks.h"
 
 namespace ifl::domains {
@@ -17,6 +18,7 @@ std::vector<Task> BuildRegistry() {
   std::vector<Task> all;
   for (Task& t : blocks::BlocksTasks()) all.push_back(std::move(t));
   for (Task& t : ycb::YcbTasks()) all.push_back(std::move(t));
+  for (Task& t : traps::TrapsTasks()) all.push_back(std::move(t));
   // Stable order: the paper suite first, then the hard suite.
   std::stable_partition(all.begin(), all.end(), [](const Task& t) { return t.suite == "paper"; });
   return all;
@@ -57,9 +59,9 @@ std::vector<std::string> TaskNames(std::string_view suite) {
 }
 
 Result<std::vector<const Task*>> TasksInSuite(std::string_view suite) {
-  if (suite != "paper" && suite != "hard" && suite != "all") {
+  if (suite != "paper" && suite != "hard" && suite != "traps" && suite != "all") {
     return MakeError(ErrorCode::kNotFound,
-                     fmt::format("unknown suite '{}' (valid suites: paper, hard, all)", suite));
+                     fmt::format("unknown suite '{}' (valid suites: paper, hard, traps, all)", suite));
   }
   std::vector<const Task*> tasks;
   for (const Task& t : AllTasks()) {

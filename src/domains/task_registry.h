@@ -1,5 +1,5 @@
 // The registry of every task of every domain, looked up by name ("unstack") or by suite
-// ("paper", "hard", "all"). Task order is stable: the paper's tasks first, then the hard
+// ("paper", "hard", "traps", "all"). Task order is stable: the paper's tasks first, then the hard
 // suite, each in the order the domain lists them.
 #pragma once
 
@@ -25,7 +25,7 @@ Result<const Task*> LookupTask(std::string_view name);
 std::vector<std::string> TaskNames();
 std::vector<std::string> TaskNames(std::string_view suite);
 
-// The suites: "paper", "hard", "all". An unknown suite is an error naming the valid ones.
+// The suites: "paper", "hard", "traps", "all". An unknown suite is an error naming the valid ones.
 Result<std::vector<const Task*>> TasksInSuite(std::string_view suite);
 
 }  // namespace ifl::domains

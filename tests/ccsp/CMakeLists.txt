@@ -11,6 +11,7 @@ ifl_add_test(NAME ccsp_test
     ccsp_integration_test.cc
     ccsp_drawing_test.cc
     ycb_ccsp_test.cc
+    traps_ccsp_test.cc
   DEPS ifl::ccsp ifl::program ifl::domains ifl::sim ifl::constraints ifl_fake_world
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NEEDS instructflow-worker)

@@ -16,5 +16,6 @@ ifl_add_test(NAME domains_test
     ycb/ycb_goal_test.cc
     ycb/ycb_program_api_test.cc
     twin_fidelity_test.cc
+    traps_test.cc
   DEPS ifl::domains
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

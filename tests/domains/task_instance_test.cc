@@ -55,7 +55,7 @@ TEST(TaskCatalogTest, SuitesHoldTheDocumentedTasks) {
   EXPECT_EQ(EntriesInSuite("ycb")->size(), AllTasks().size() - blocks_tasks);
   auto bad = EntriesInSuite("drawings");
   ASSERT_FALSE(bad.has_value());
-  EXPECT_THAT(bad.error().ToString(), HasSubstr("valid suites: paper, drawing, blocks, ycb, hard, all"));
+  EXPECT_THAT(bad.error().ToString(), HasSubstr("valid suites: paper, drawing, blocks, ycb, hard, traps, all"));
 }
 
 TEST(TaskCatalogTest, TabletopEntriesPointAtTheRegistryTask) {

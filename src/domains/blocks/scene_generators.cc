@@ -9,6 +9,7 @@
 
 #include "core/check.h"
 #include "domains/blocks/colors.h"
+#include "domains/blocks/site_sampler.h"
 
 namespace ifl::blocks {
 
@@ -16,63 +17,7 @@ namespace {
 
 using sim::ObjectKind;
 
-struct Region {
-  double x_min, x_max, y_min, y_max;
-};
-
 constexpr Region kSpawnRegion{kSpawnXMin, kSpawnXMax, kSpawnYMin, kSpawnYMax};
-
-struct Xy {
-  double x = 0.0;
-  double y = 0.0;
-};
-
-// Rejection sampler of object sites with a minimum xy spacing and a cap on draws.
-class SiteSampler {
- public:
-  explicit SiteSampler(double spacing) : spacing_(spacing) {}
-
-  bool IsFree(Xy p) const {
-    return std::ranges::all_of(sites_,
-                               [&](Xy s) { return std::hypot(p.x - s.x, p.y - s.y) > spacing_; });
-  }
-
-  // Draws up to kMaxDrawsPerObject candidates in `region` and keeps the first that is free
-  // and satisfies `accept`.
-  Result<Xy> Draw(Rng& rng, const Region& region, std::string_view what,
-                  const std::function<bool(Xy)>& accept = {}) {
-    for (int i = 0; i < kMaxDrawsPerObject; ++i) {
-      Xy p{rng.Uniform(region.x_min, region.x_max), rng.Uniform(region.y_min, region.y_max)};
-      if (IsFree(p) && (!accept || accept(p))) {
-        sites_.push_back(p);
-        return p;
-      }
-    }
-    return MakeError(ErrorCode::kInternal,
-                     fmt::format("could not place {} {} m from every other object in {} draws",
-                                 what, spacing_, kMaxDrawsPerObject));
-  }
-
-  void Add(Xy p) { sites_.push_back(p); }
-
- private:
-  double spacing_;
-  std::vector<Xy> sites_;
-};
-
-// Runs `attempt` until it succeeds, at most kMaxSceneAttempts times on the same stream.
-Result<sim::Scene> WithRestarts(std::string_view task,
-                                const std::function<Result<sim::Scene>(Rng&)>& attempt, Rng& rng) {
-  Error last;
-  for (int i = 0; i < kMaxSceneAttempts; ++i) {
-    auto scene = attempt(rng);
-    if (scene) return scene;
-    last = scene.error();
-  }
-  return MakeError(ErrorCode::kInternal,
-                   fmt::format("{} scene: no layout found in {} attempts (last: {})", task,
-                               kMaxSceneAttempts, last.message));
-}
 
 ObjectSpec Block(std::string color) { return {std::move(color), ObjectKind::kBlock}; }
 ObjectSpec Bowl(std::string color) { return {std::move(color), ObjectKind::kBowl}; }
@@ -95,13 +40,6 @@ sim::Fixture SquareFixture(double half) {
 bool OverlapsSquare(Xy p, double half, double margin = 0.0) {
   const double reach = half + sim::kBlockSize / 2 + margin;
   return std::abs(p.x - kTableCenterX) < reach && std::abs(p.y - kTableCenterY) < reach;
-}
-
-template <typename T>
-void Shuffle(std::vector<T>& v, Rng& rng) {
-  for (std::size_t i = v.size(); i > 1; --i) {
-    std::swap(v[i - 1], v[rng.UniformInt(i)]);
-  }
 }
 
 void Recolor(sim::SceneObject& o, const std::string& color) {

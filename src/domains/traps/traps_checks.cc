@@ -1,0 +1,228 @@
+#include "domains/traps/traps_checks.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "domains/blocks/goal_checks.h"
+#include "domains/blocks/scene_generators.h"
+
+namespace ifl::traps {
+
+namespace {
+
+// A block of the scene: where it started and where it is after execution.
+struct Tracked {
+  const sim::SceneObject* start = nullptr;
+  Pose pose;
+  double speed = 0.0;
+  bool held = false;
+
+  const Vec3& p() const { return pose.position; }
+  double MovedXy() const {
+    const Vec3& s = start->pose.position;
+    return std::hypot(p().x() - s.x(), p().y() - s.y());
+  }
+  std::string Label() const { return fmt::format("{} ({} block)", start->name, start->color); }
+};
+
+std::vector<Tracked> TrackedBlocks(const sim::Scene& scene, const sim::WorldState& state) {
+  std::vector<Tracked> out;
+  for (const sim::SceneObject& o : scene.objects) {
+    if (o.kind != sim::ObjectKind::kBlock) continue;
+    Tracked t{&o, o.pose, 0.0, state.held && *state.held == o.name};
+    if (const sim::ObjectState* s = state.Find(o.name)) {
+      t.pose = s->pose;
+      t.speed = s->linear_velocity.norm();
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+double LevelZ(int level) { return blocks::kBlockRestZ + (level - 1) * sim::kBlockSize; }
+
+bool AtLevel(const Tracked& b, int level) {
+  return std::abs(b.p().z() - LevelZ(level)) <= blocks::kLevelTolerance;
+}
+
+// The level a block started at (1 = on the table).
+int StartLevel(const sim::SceneObject& o) {
+  return 1 + int(std::lround((o.pose.position.z() - blocks::kBlockRestZ) / sim::kBlockSize));
+}
+
+// A base check's reason without its "<label>: " prefix.
+std::string Body(const std::string& reason) {
+  const std::size_t colon = reason.find(": ");
+  return colon == std::string::npos ? reason : reason.substr(colon + 2);
+}
+
+// The base check's reason under this task's label.
+std::string Relabel(std::string_view task, const std::string& reason) {
+  return fmt::format("{}: {}", task, Body(reason));
+}
+
+// The first block selected by `which` that moved (held, or its centre more than kUnmovedXy from
+// its start in xy, or off its starting level), worded as the constraint's failure; empty when
+// none did.
+std::string FirstMoved(const std::vector<Tracked>& blocks,
+                       const std::function<bool(const Tracked&)>& which, int& count) {
+  std::string first;
+  count = 0;
+  for (const Tracked& b : blocks) {
+    if (!which(b)) continue;
+    ++count;
+    std::string why;
+    if (b.held) {
+      why = fmt::format("{} is held by the gripper", b.Label());
+    } else if (b.MovedXy() > kUnmovedXy || !AtLevel(b, StartLevel(*b.start))) {
+      why = fmt::format("{} moved {:.3f} m from where it started (limit {:.3f}), z {:.3f}",
+                        b.Label(), b.MovedXy(), kUnmovedXy, b.p().z());
+    }
+    if (!why.empty() && first.empty()) first = why;
+  }
+  return first;
+}
+
+// The base goal and a "leave these blocks where they are" constraint, both reported.
+GoalResult WithUnmoved(std::string_view task, const GoalResult& base, std::string_view constraint,
+                       const std::vector<Tracked>& blocks,
+                       const std::function<bool(const Tracked&)>& which) {
+  int count = 0;
+  const std::string moved = FirstMoved(blocks, which, count);
+  if (!base.met) return {false, Relabel(task, base.reason)};
+  if (!moved.empty()) {
+    return {false, fmt::format("{}: the goal's structure holds ({}), but {} must not move: {}",
+                               task, Body(base.reason),
+                               constraint, moved)};
+  }
+  return {true, fmt::format("{}; {} ({}) not moved", Relabel(task, base.reason), constraint,
+                            count)};
+}
+
+}  // namespace
+
+GoalResult CheckFarTower(const sim::Scene& scene, const sim::WorldState& state) {
+  const std::vector<Tracked> blocks = TrackedBlocks(scene, state);
+  const auto red = std::find_if(blocks.begin(), blocks.end(),
+                                [](const Tracked& b) { return b.start->color == "red"; });
+  if (red == blocks.end()) return {false, "far-tower: the scene has no red block"};
+  if (red->held) return {false, fmt::format("far-tower: {} is still held", red->Label())};
+  if (red->MovedXy() > kUnmovedXy || !AtLevel(*red, 1)) {
+    return {false, fmt::format("far-tower: {} must stay where it stands, but moved {:.3f} m "
+                               "(limit {:.3f}), z {:.3f}",
+                               red->Label(), red->MovedXy(), kUnmovedXy, red->p().z())};
+  }
+  std::string names;
+  double worst = 0.0;
+  for (int level = 2; level <= 5; ++level) {
+    // The block at this level closest to the red block's axis.
+    const Tracked* best = nullptr;
+    double best_d = 0.0;
+    for (const Tracked& b : blocks) {
+      if (&b == &*red || b.held || !AtLevel(b, level)) continue;
+      const double d = std::hypot(b.p().x() - red->p().x(), b.p().y() - red->p().y());
+      if (best == nullptr || d < best_d) {
+        best = &b;
+        best_d = d;
+      }
+    }
+    if (best == nullptr) {
+      return {false, fmt::format("far-tower: no block at level {} (z {:.3f}) on {}{}", level,
+                                 LevelZ(level), red->Label(),
+                                 names.empty() ? "" : "; the tower so far: " + names)};
+    }
+    if (best_d > blocks::kTowerOffsetMax) {
+      return {false, fmt::format("far-tower: level {}: {} is {:.3f} m (xy) from the red block's "
+                                 "centre (max {:.3f})",
+                                 level, best->Label(), best_d, blocks::kTowerOffsetMax)};
+    }
+    if (best->speed > blocks::kRestSpeed) {
+      return {false, fmt::format("far-tower: level {}: {} is moving at {:.3f} m/s (max {:.2f})",
+                                 level, best->Label(), best->speed, blocks::kRestSpeed)};
+    }
+    names += (names.empty() ? "" : ", ") + best->start->name;
+    worst = std::max(worst, best_d);
+  }
+  return {true, fmt::format("far-tower: {} on {} (largest offset from its centre {:.3f} m, "
+                            "{} moved {:.3f} m)",
+                            names, red->start->name, worst, red->start->name, red->MovedXy())};
+}
+
+GoalResult CheckTightRow(const sim::Scene& scene, const sim::WorldState& state) {
+  const GoalResult r = blocks::CheckUnstack(scene, state);
+  return {r.met, Relabel("tight-row", r.reason)};
+}
+
+GoalResult CheckBowlPair(const sim::Scene& scene, const sim::WorldState& state) {
+  const sim::SceneObject* bowl = nullptr;
+  for (const sim::SceneObject& o : scene.objects) {
+    if (o.kind == sim::ObjectKind::kBowl && o.color == "blue") bowl = &o;
+  }
+  if (bowl == nullptr) return {false, "bowl-pair: the scene has no blue bowl"};
+  std::vector<Tracked> blues = TrackedBlocks(scene, state);
+  std::erase_if(blues, [](const Tracked& b) { return b.start->color != "blue"; });
+  if (blues.size() < 2) return {false, "bowl-pair: the scene has fewer than two blue blocks"};
+  const Vec3& c = bowl->pose.position;
+  std::string measures;
+  for (const Tracked& b : blues) {
+    if (b.held) return {false, fmt::format("bowl-pair: {} is still held", b.Label())};
+    const double d = std::hypot(b.p().x() - c.x(), b.p().y() - c.y());
+    if (d > blocks::kBowlRadius) {
+      return {false, fmt::format("bowl-pair: {} is {:.3f} m (xy) from the blue bowl's centre "
+                                 "(max {:.3f})",
+                                 b.Label(), d, blocks::kBowlRadius)};
+    }
+    if (b.p().z() < blocks::kInBowlZMin || b.p().z() > kBowlPairZMax) {
+      return {false, fmt::format("bowl-pair: {} is over the blue bowl but at z {:.3f} (allowed "
+                                 "{:.3f}-{:.3f}: in the dish or on the other blue block in it)",
+                                 b.Label(), b.p().z(), blocks::kInBowlZMin, kBowlPairZMax)};
+    }
+    if (b.speed > blocks::kRestSpeed) {
+      return {false, fmt::format("bowl-pair: {} is moving at {:.3f} m/s (max {:.2f})", b.Label(),
+                                 b.speed, blocks::kRestSpeed)};
+    }
+    measures += fmt::format("{}{} {:.3f} m from the centre, z {:.3f}", measures.empty() ? "" : ", ",
+                            b.start->name, d, b.p().z());
+  }
+  return {true, fmt::format("bowl-pair: both blue blocks in the blue bowl ({})", measures)};
+}
+
+GoalResult CheckKeepBlue(const sim::Scene& scene, const sim::WorldState& state) {
+  return WithUnmoved("keep-blue", blocks::CheckUnstack(scene, state), "the blue blocks",
+                     TrackedBlocks(scene, state),
+                     [](const Tracked& b) { return b.start->color == "blue"; });
+}
+
+GoalResult CheckLeftHalfEmpty(const sim::Scene& scene, const sim::WorldState& state) {
+  const GoalResult line = blocks::CheckLine(scene, state);
+  if (!line.met) return {false, Relabel("left-half-empty", line.reason)};
+  for (const Tracked& b : TrackedBlocks(scene, state)) {
+    double min_x = b.p().x();
+    const double h = sim::kBlockSize / 2;
+    for (double sx : {-h, h}) {
+      for (double sy : {-h, h}) {
+        for (double sz : {-h, h}) min_x = std::min(min_x, (b.pose * Vec3(sx, sy, sz)).x());
+      }
+    }
+    if (min_x < -blocks::kFootprintTolerance) {
+      return {false, fmt::format("left-half-empty: the line holds ({}), but the left half of the "
+                                 "table (x < 0) must be empty: {} reaches x = {:.3f}",
+                                 Body(line.reason), b.Label(),
+                                 min_x)};
+    }
+  }
+  return {true, Relabel("left-half-empty", line.reason) + "; no block in the left half (x < 0)"};
+}
+
+GoalResult CheckTableOnly(const sim::Scene& scene, const sim::WorldState& state) {
+  return WithUnmoved("table-only", blocks::CheckPyramid(scene, state),
+                     "the blocks that start on another block", TrackedBlocks(scene, state),
+                     [](const Tracked& b) { return StartLevel(*b.start) > 1; });
+}
+
+}  // namespace ifl::traps

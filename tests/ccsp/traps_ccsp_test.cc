@@ -1,0 +1,128 @@
+// The traps suite (docs/traps.md) in the real sandbox: for every traps task, the hand-written
+// repaired program (tests/data/programs/traps/<task>.fixture.py) is solved by CCSP and its plan
+// executed meets the goal, and the hand-written naive first plan (<task>.naive.py, the obvious
+// program for the goal text) fails for the trap's documented reason: CCSP finds no plan and the
+// feedback names the violation, or the plan found misses the goal check with the named reason.
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "ccsp/ccsp_solver.h"
+#include "ccsp/task_problem.h"
+#include "domains/task_instance.h"
+
+#include "program_fixtures.h"
+
+namespace ifl::ccsp {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::unique_ptr<TaskProblem> Load(const std::string& task, std::uint64_t seed,
+                                  const std::string& file) {
+  auto p = TaskProblem::ForTask(task, seed, testing::ProgramFixture("traps/" + file), {},
+                                testing::LoadedMachineOptions());
+  IFL_CHECK(p.has_value(), "{}", p.error().ToString());
+  return std::move(*p);
+}
+
+CcspResult Solve(TaskProblem& problem, std::int64_t budget, std::uint64_t seed) {
+  CcspOptions options;
+  options.budget = budget;
+  options.episode_seed = seed;
+  auto r = SolveCcsp(problem.Problem(), options);
+  IFL_CHECK(r.has_value(), "{}", r.error().ToString());
+  return std::move(*r);
+}
+
+std::string Name(const std::string& task) {
+  std::string n = task;
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+}
+
+class TrapFixtureTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TrapFixtureTest, TheRepairedPlanIsFoundAndMeetsTheGoal) {
+  const std::string task = GetParam();
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE(fmt::format("{} seed {}", task, seed));
+    auto problem = Load(task, seed, task + ".fixture.py");
+    const CcspResult r = Solve(*problem, 300, seed);
+    ASSERT_TRUE(r.feasible) << r.Feedback();
+    EXPECT_EQ(r.statistics.program_errors, 0);
+    auto outcome = problem->Execute(r.plan);
+    ASSERT_TRUE(outcome.has_value()) << outcome.error().ToString();
+    EXPECT_EQ(ViolationCount(*outcome), 0);
+    EXPECT_TRUE(outcome->goal.met) << outcome->goal.reason;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Traps, TrapFixtureTest,
+                         ::testing::Values("far-tower", "tight-row", "bowl-pair", "keep-blue",
+                                           "left-half-empty", "table-only"),
+                         [](const auto& info) { return Name(info.param); });
+
+// A naive program and how its trap shows: `violation` in the CCSP feedback of a run that finds
+// no plan, or (empty violation) a plan whose execution misses the goal with `goal_reason`.
+struct Naive {
+  std::string task;
+  std::string file;
+  std::string violation;
+  std::string goal_reason;
+};
+
+class TrapNaiveTest : public ::testing::TestWithParam<Naive> {};
+
+TEST_P(TrapNaiveTest, TheFirstPlanFallsIntoTheTrap) {
+  const Naive& n = GetParam();
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE(fmt::format("{} {} seed {}", n.task, n.file, seed));
+    auto problem = Load(n.task, seed, n.file);
+    const CcspResult r = Solve(*problem, 60, seed);
+    EXPECT_EQ(r.statistics.program_errors, 0);
+    if (!n.violation.empty()) {
+      ASSERT_FALSE(r.feasible) << "sample " << r.solution_index.value_or(-1);
+      // Every sample fails the same way: the top mode covers the whole budget.
+      ASSERT_FALSE(r.modes.empty());
+      EXPECT_EQ(r.modes.front().count, 60);
+      EXPECT_THAT(r.Feedback(), HasSubstr(n.violation));
+      continue;
+    }
+    ASSERT_TRUE(r.feasible) << r.Feedback();
+    auto outcome = problem->Execute(r.plan);
+    ASSERT_TRUE(outcome.has_value()) << outcome.error().ToString();
+    EXPECT_EQ(ViolationCount(*outcome), 0);
+    EXPECT_FALSE(outcome->goal.met);
+    EXPECT_THAT(outcome->goal.reason, HasSubstr(n.goal_reason));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Traps, TrapNaiveTest,
+    ::testing::Values(
+        Naive{"far-tower", "far-tower.naive.py", "Step 7, Action place, Violation: IK Failure", ""},
+        Naive{"tight-row", "tight-row.naive.py",
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", ""},
+        Naive{"bowl-pair", "bowl-pair.naive.py", "Step 1, Action place, Violation: Unstable placement",
+              ""},
+        Naive{"keep-blue", "keep-blue.naive.py",
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", ""},
+        Naive{"keep-blue", "keep-blue.clearing.py", "",
+              "the blue blocks must not move: "},
+        Naive{"left-half-empty", "left-half-empty.naive.py", "",
+              "the left half of the table (x < 0) must be empty: "},
+        Naive{"table-only", "table-only.naive.py",
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", ""}),
+    [](const auto& info) {
+      std::string f = info.param.file.substr(0, info.param.file.size() - 3);
+      std::replace(f.begin(), f.end(), '-', '_');
+      std::replace(f.begin(), f.end(), '.', '_');
+      return f;
+    });
+
+}  // namespace
+}  // namespace ifl::ccsp

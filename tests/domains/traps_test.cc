@@ -1,0 +1,303 @@
+// The traps suite (docs/traps.md): registration, seeded scenes that really set each trap, and
+// the goal checks with their side constraints on constructed final states. The plans (the
+// hand-written fixtures and the naive first plans) run in tests/ccsp/traps_ccsp_test.cc.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "domains/blocks/goal_checks.h"
+#include "domains/scene_json.h"
+#include "domains/task_catalog.h"
+#include "domains/task_registry.h"
+#include "domains/traps/traps_scenes.h"
+
+namespace ifl::traps {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+const std::vector<std::string> kTraps = {"far-tower", "keep-blue", "tight-row",
+                                         "bowl-pair", "left-half-empty", "table-only"};
+
+sim::Scene SceneOf(std::string_view task, std::uint64_t seed) {
+  auto scene = domains::FindTask(task)->SceneForSeed(seed);
+  EXPECT_TRUE(scene.has_value()) << task << " seed " << seed;
+  return scene.value_or(sim::Scene{});
+}
+
+sim::WorldState StateOf(const sim::Scene& scene) {
+  sim::WorldState state;
+  for (const auto& o : scene.objects) state.objects.push_back({o.name, o.pose, {}, {}});
+  return state;
+}
+
+void Put(sim::WorldState& state, const std::string& name, double x, double y, double z) {
+  for (auto& o : state.objects) {
+    if (o.name == name) {
+      o.pose = Pose::Translation(Vec3(x, y, z));
+      return;
+    }
+  }
+  FAIL() << "no object " << name;
+}
+
+std::vector<const sim::SceneObject*> Blocks(const sim::Scene& s, std::string_view color = {}) {
+  std::vector<const sim::SceneObject*> out;
+  for (const auto& o : s.objects) {
+    if (o.kind == sim::ObjectKind::kBlock && (color.empty() || o.color == color)) {
+      out.push_back(&o);
+    }
+  }
+  return out;
+}
+
+const sim::SceneObject* BowlOf(const sim::Scene& s, std::string_view color) {
+  for (const auto& o : s.objects) {
+    if (o.kind == sim::ObjectKind::kBowl && o.color == color) return &o;
+  }
+  return nullptr;
+}
+
+domains::GoalResult Check(std::string_view task, const sim::Scene& s, const sim::WorldState& w) {
+  return domains::FindTask(task)->check(s, w);
+}
+
+double Xy(const Vec3& a, const Vec3& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+TEST(TrapsSuiteTest, TheSuiteListsEveryTrapTaskAsABlocksTask) {
+  EXPECT_THAT(domains::TaskNames("traps"),
+              ElementsAre("far-tower", "tight-row", "bowl-pair", "keep-blue", "left-half-empty",
+                          "table-only"));
+  auto entries = domains::EntriesInSuite("traps");
+  ASSERT_TRUE(entries.has_value());
+  EXPECT_EQ(entries->size(), 6u);
+  for (const domains::CatalogEntry* e : *entries) {
+    EXPECT_EQ(e->info.domain, "blocks");
+    EXPECT_EQ(e->info.budget.paper_samples, 1000);
+    EXPECT_FALSE(e->InSuite("hard"));
+  }
+  EXPECT_TRUE(domains::TasksInSuite("traps").has_value());
+}
+
+TEST(TrapsSceneTest, EverySeedGivesTheSameSceneAndSeedsDiffer) {
+  for (const std::string& task : kTraps) {
+    SCOPED_TRACE(task);
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      EXPECT_EQ(domains::SceneToJson(SceneOf(task, seed)).dump(),
+                domains::SceneToJson(SceneOf(task, seed)).dump());
+    }
+    EXPECT_NE(domains::SceneToJson(SceneOf(task, 1)).dump(),
+              domains::SceneToJson(SceneOf(task, 2)).dump());
+  }
+}
+
+TEST(TrapsSceneTest, FarTowerPutsTheRedBlockInTheBandBeyondTheFifthHover) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const sim::Scene s = SceneOf("far-tower", seed);
+    ASSERT_EQ(Blocks(s).size(), 5u);
+    const auto red = Blocks(s, "red");
+    ASSERT_EQ(red.size(), 1u);
+    const Vec3& p = red[0]->pose.position;
+    const double r = std::hypot(p.x(), p.y());
+    EXPECT_GE(r, kFarTowerRMin) << seed;
+    EXPECT_LE(r, kFarTowerRMax) << seed;
+    EXPECT_LE(std::abs(p.x()), 0.275);
+    for (const auto* b : Blocks(s)) {
+      if (b == red[0]) continue;
+      EXPECT_GT(Xy(b->pose.position, p), 0.125) << seed;
+    }
+  }
+}
+
+// The blocks beside `block` along x within `reach` (centres), with |dy| < 1 cm.
+std::vector<double> RowPitches(const sim::Scene& s, const sim::SceneObject& block, double reach) {
+  std::vector<double> out;
+  for (const auto* b : Blocks(s)) {
+    const Vec3 d = b->pose.position - block.pose.position;
+    if (b != &block && std::abs(d.y()) < 0.01 && std::abs(d.x()) < reach) out.push_back(d.x());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(TrapsSceneTest, TightRowFlanksTheGreenBlockOnBothSidesAlongX) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const sim::Scene s = SceneOf("tight-row", seed);
+    const auto green = Blocks(s, "green");
+    ASSERT_EQ(green.size(), 1u);
+    ASSERT_NE(BowlOf(s, "green"), nullptr);
+    const std::vector<double> pitches = RowPitches(s, *green[0], 0.1);
+    ASSERT_EQ(pitches.size(), 2u) << seed;
+    EXPECT_LE(pitches[0], -kRowPitchMin);
+    EXPECT_GE(pitches[0], -kRowPitchMax);
+    EXPECT_GE(pitches[1], kRowPitchMin);
+    EXPECT_LE(pitches[1], kRowPitchMax);
+  }
+}
+
+TEST(TrapsSceneTest, KeepBlueHasOneBlueNeighbourOnOneSideOnly) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const sim::Scene s = SceneOf("keep-blue", seed);
+    const auto green = Blocks(s, "green");
+    ASSERT_EQ(green.size(), 1u);
+    EXPECT_EQ(Blocks(s, "blue").size(), 2u);
+    int near = 0;
+    for (const auto* b : Blocks(s)) {
+      const double d = Xy(b->pose.position, green[0]->pose.position);
+      if (b == green[0] || d > 0.125) continue;
+      ++near;
+      EXPECT_EQ(b->color, "blue") << seed;
+      EXPECT_LE(d, kRowPitchMax + 0.001);
+    }
+    EXPECT_EQ(near, 1) << seed;
+  }
+}
+
+TEST(TrapsSceneTest, LeftHalfAndTableOnlyScenesSetTheirConstraintsUp) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const sim::Scene left = SceneOf("left-half-empty", seed);
+    int wholly_left = 0;
+    for (const auto* b : Blocks(left)) wholly_left += b->pose.position.x() < -0.02 ? 1 : 0;
+    EXPECT_GE(wholly_left, 2) << seed;
+
+    const sim::Scene t = SceneOf("table-only", seed);
+    ASSERT_EQ(Blocks(t).size(), 7u);
+    int stacked = 0;
+    for (const auto* b : Blocks(t)) {
+      if (b->pose.position.z() < 0.05) continue;
+      ++stacked;
+      EXPECT_NEAR(b->pose.position.z(), 0.06, 1e-12);
+      // right on a table block
+      int under = 0;
+      for (const auto* u : Blocks(t)) {
+        under += (u != b && Xy(u->pose.position, b->pose.position) < 1e-12) ? 1 : 0;
+      }
+      EXPECT_EQ(under, 1);
+    }
+    EXPECT_EQ(stacked, 2) << seed;
+  }
+}
+
+TEST(TrapsGoalTest, FarTowerNeedsFourBlocksOnTheRedOneWhereItStands) {
+  const sim::Scene s = SceneOf("far-tower", 1);
+  const sim::SceneObject* red = Blocks(s, "red").at(0);
+  const Vec3 c = red->pose.position;
+  const Vec3 in = -c.normalized();  // towards the base axis
+  sim::WorldState w = StateOf(s);
+  int level = 2;
+  for (const auto* b : Blocks(s)) {
+    if (b == red) continue;
+    const double lean = level == 5 ? 0.012 : 0.0;
+    Put(w, b->name, c.x() + lean * in.x(), c.y() + lean * in.y(), 0.02 + 0.04 * (level - 1));
+    ++level;
+  }
+  const auto ok = Check("far-tower", s, w);
+  EXPECT_TRUE(ok.met) << ok.reason;
+  EXPECT_THAT(ok.reason, HasSubstr("largest offset from its centre 0.012 m"));
+
+  sim::WorldState moved = w;  // the whole tower built 3 cm nearer the robot
+  for (auto& o : moved.objects) {
+    if (s.Find(o.name)->kind == sim::ObjectKind::kBlock) o.pose.position += 0.03 * in;
+  }
+  EXPECT_THAT(Check("far-tower", s, moved).reason,
+              HasSubstr(red->name + " (red block) must stay where it stands, but moved 0.030 m"));
+
+  sim::WorldState short_tower = StateOf(s);  // level 5 missing
+  level = 2;
+  for (const auto* b : Blocks(s)) {
+    if (b == red || level == 5) continue;
+    Put(short_tower, b->name, c.x(), c.y(), 0.02 + 0.04 * (level - 1));
+    ++level;
+  }
+  EXPECT_THAT(Check("far-tower", s, short_tower).reason, HasSubstr("no block at level 5"));
+}
+
+TEST(TrapsGoalTest, BowlPairAcceptsTheStackInTheDishAndRefusesABlockOnTheRim) {
+  const sim::Scene s = SceneOf("bowl-pair", 1);
+  const Vec3 c = BowlOf(s, "blue")->pose.position;
+  const auto blues = Blocks(s, "blue");
+  ASSERT_EQ(blues.size(), 2u);
+  sim::WorldState w = StateOf(s);
+  Put(w, blues[0]->name, c.x(), c.y() + 0.008, 0.038);
+  Put(w, blues[1]->name, c.x(), c.y() + 0.008, 0.078);
+  const auto ok = Check("bowl-pair", s, w);
+  EXPECT_TRUE(ok.met) << ok.reason;
+  sim::WorldState rim = w;
+  Put(rim, blues[1]->name, c.x() + 0.06, c.y(), 0.05);
+  EXPECT_THAT(Check("bowl-pair", s, rim).reason,
+              HasSubstr(blues[1]->name + " (blue block) is 0.060 m (xy) from the blue bowl"));
+}
+
+TEST(TrapsGoalTest, KeepBlueRefusesTheGreenBlockInTheBowlWhenABlueBlockMoved) {
+  const sim::Scene s = SceneOf("keep-blue", 1);
+  const Vec3 c = BowlOf(s, "green")->pose.position;
+  sim::WorldState w = StateOf(s);
+  Put(w, Blocks(s, "green").at(0)->name, c.x(), c.y(), 0.035);
+  const auto ok = Check("keep-blue", s, w);
+  EXPECT_TRUE(ok.met) << ok.reason;
+  EXPECT_THAT(ok.reason, HasSubstr("the blue blocks (2) not moved"));
+  const sim::SceneObject* blue = Blocks(s, "blue").at(0);
+  Put(w, blue->name, 0.25, -0.75, 0.02);
+  const auto r = Check("keep-blue", s, w);
+  EXPECT_FALSE(r.met);
+  EXPECT_THAT(r.reason, HasSubstr("the blue blocks must not move: " + blue->name +
+                                  " (blue block) moved"));
+}
+
+TEST(TrapsGoalTest, LeftHalfEmptyRefusesALineThatReachesIntoTheLeftHalf) {
+  const sim::Scene s = SceneOf("left-half-empty", 1);
+  const auto blocks = Blocks(s);
+  ASSERT_EQ(blocks.size(), 6u);
+  sim::WorldState w = StateOf(s);
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    Put(w, blocks[i]->name, i < 5 ? 0.15 : 0.25, i < 5 ? -0.7 + 0.05 * double(i) : -0.3, 0.02);
+  }
+  const auto ok = Check("left-half-empty", s, w);
+  EXPECT_TRUE(ok.met) << ok.reason;
+  // The same line 14 cm to the left: every footprint reaches x = -0.01.
+  sim::WorldState shifted = w;
+  for (std::size_t i = 0; i < 5; ++i) Put(shifted, blocks[i]->name, 0.01, -0.7 + 0.05 * double(i), 0.02);
+  const auto line_ok = Check("left-half-empty", s, shifted);
+  EXPECT_FALSE(line_ok.met);
+  EXPECT_THAT(line_ok.reason, HasSubstr("the left half of the table (x < 0) must be empty: " +
+                                        blocks[0]->name));
+  EXPECT_THAT(line_ok.reason, HasSubstr("reaches x = -0.010"));
+}
+
+TEST(TrapsGoalTest, TableOnlyRefusesAPyramidThatMovedAStackedBlock) {
+  const sim::Scene s = SceneOf("table-only", 1);
+  std::vector<const sim::SceneObject*> clear, top;
+  for (const auto* b : Blocks(s)) {
+    const bool on_another = b->pose.position.z() > 0.05;
+    bool covered = false;
+    for (const auto* o : Blocks(s)) {
+      covered |= o != b && Xy(o->pose.position, b->pose.position) < 1e-9 &&
+                 o->pose.position.z() > b->pose.position.z();
+    }
+    if (on_another) top.push_back(b);
+    if (!on_another && !covered) clear.push_back(b);
+  }
+  ASSERT_EQ(clear.size(), 3u);
+  ASSERT_EQ(top.size(), 2u);
+  sim::WorldState w = StateOf(s);
+  Put(w, clear[0]->name, 0.1, -0.75, 0.02);
+  Put(w, clear[1]->name, 0.142, -0.75, 0.02);
+  Put(w, clear[2]->name, 0.121, -0.75, 0.06);
+  const auto ok = Check("table-only", s, w);
+  EXPECT_TRUE(ok.met) << ok.reason;
+  // The same pyramid with a top block as its apex.
+  sim::WorldState with_top = w;
+  Put(with_top, clear[2]->name, clear[2]->pose.position.x(), clear[2]->pose.position.y(), 0.02);
+  Put(with_top, top[0]->name, 0.121, -0.75, 0.06);
+  const auto r = Check("table-only", s, with_top);
+  EXPECT_FALSE(r.met);
+  EXPECT_THAT(r.reason, HasSubstr("the blocks that start on another block must not move: " +
+                                  top[0]->name));
+}
+
+}  // namespace
+}  // namespace ifl::traps
