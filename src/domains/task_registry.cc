@@ -60,8 +60,9 @@ std::vector<std::string> TaskNames(std::string_view suite) {
 
 Result<std::vector<const Task*>> TasksInSuite(std::string_view suite) {
   if (suite != "paper" && suite != "hard" && suite != "traps" && suite != "all") {
-    return MakeError(ErrorCode::kNotFound,
-                     fmt::format("unknown suite '{}' (valid suites: paper, hard, traps, all)", suite));
+    return MakeError(
+        ErrorCode::kNotFound,
+        fmt::format("unknown suite '{}' (valid suites: paper, hard, traps, all)", suite));
   }
   std::vector<const Task*> tasks;
   for (const Task& t : AllTasks()) {

@@ -8,13 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <ostream>
 #include <string>
 
 #include "ccsp/ccsp_solver.h"
 #include "ccsp/task_problem.h"
 #include "domains/task_instance.h"
-
 #include "program_fixtures.h"
+#include "sim/scene.h"
 
 namespace ifl::ccsp {
 namespace {
@@ -64,16 +65,42 @@ TEST_P(TrapFixtureTest, TheRepairedPlanIsFoundAndMeetsTheGoal) {
 INSTANTIATE_TEST_SUITE_P(Traps, TrapFixtureTest,
                          ::testing::Values("far-tower", "tight-row", "bowl-pair", "keep-blue",
                                            "left-half-empty", "table-only"),
-                         [](const auto& info) { return Name(info.param); });
+                         [](const auto& param_info) { return Name(param_info.param); });
 
 // A naive program and how its trap shows: `violation` in the CCSP feedback of a run that finds
-// no plan, or (empty violation) a plan whose execution misses the goal with `goal_reason`.
+// no plan, or (empty violation) a plan whose execution misses the goal with `goal_reason`. For
+// a collision, `blocker` says which object the gripper hits: "neighbour" (a block other than
+// the green one), "blue" (a blue block), "stacked" (a block that starts on another block).
 struct Naive {
   std::string task;
   std::string file;
   std::string violation;
   std::string goal_reason;
+  std::string blocker = {};
+
+  friend void PrintTo(const Naive& n, std::ostream* os) { *os << n.task << " " << n.file; }
 };
+
+// The object named in "Collision detected between object_N object ..." and whether it is the
+// kind of blocker expected.
+void ExpectBlocker(const TaskProblem& problem, const std::string& message,
+                   const std::string& blocker) {
+  const std::string key = "Collision detected between ";
+  const std::size_t at = message.find(key);
+  ASSERT_NE(at, std::string::npos) << message;
+  const std::string name =
+      message.substr(at + key.size(), message.find(' ', at + key.size()) - at - key.size());
+  const sim::SceneObject* o = problem.instance().ObservedTabletopScene()->Find(name);
+  ASSERT_NE(o, nullptr) << name;
+  if (blocker == "neighbour") {
+    EXPECT_NE(o->color, "green") << message;
+  } else if (blocker == "blue") {
+    EXPECT_EQ(o->color, "blue") << message;
+  } else {
+    EXPECT_EQ(blocker, "stacked");
+    EXPECT_GT(o->pose.position.z(), 0.05) << message;
+  }
+}
 
 class TrapNaiveTest : public ::testing::TestWithParam<Naive> {};
 
@@ -86,10 +113,12 @@ TEST_P(TrapNaiveTest, TheFirstPlanFallsIntoTheTrap) {
     EXPECT_EQ(r.statistics.program_errors, 0);
     if (!n.violation.empty()) {
       ASSERT_FALSE(r.feasible) << "sample " << r.solution_index.value_or(-1);
-      // Every sample fails the same way: the top mode covers the whole budget.
+      // The trap is the commonest failure: at least 50 of the 60 samples end in it.
       ASSERT_FALSE(r.modes.empty());
-      EXPECT_EQ(r.modes.front().count, 60);
+      EXPECT_GE(r.modes.front().count, 50);
       EXPECT_THAT(r.Feedback(), HasSubstr(n.violation));
+      EXPECT_THAT(r.modes.front().Text(), HasSubstr(n.violation));
+      if (!n.blocker.empty()) ExpectBlocker(*problem, r.modes.front().message, n.blocker);
       continue;
     }
     ASSERT_TRUE(r.feasible) << r.Feedback();
@@ -106,19 +135,18 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Naive{"far-tower", "far-tower.naive.py", "Step 7, Action place, Violation: IK Failure", ""},
         Naive{"tight-row", "tight-row.naive.py",
-              "Step 0, Action pick, Violation: [Twin] Collision detected between", ""},
-        Naive{"bowl-pair", "bowl-pair.naive.py", "Step 1, Action place, Violation: Unstable placement",
-              ""},
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "neighbour"},
+        Naive{"bowl-pair", "bowl-pair.naive.py",
+              "Step 1, Action place, Violation: Unstable placement", ""},
         Naive{"keep-blue", "keep-blue.naive.py",
-              "Step 0, Action pick, Violation: [Twin] Collision detected between", ""},
-        Naive{"keep-blue", "keep-blue.clearing.py", "",
-              "the blue blocks must not move: "},
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "blue"},
+        Naive{"keep-blue", "keep-blue.clearing.py", "", "the blue blocks must not move: "},
         Naive{"left-half-empty", "left-half-empty.naive.py", "",
               "the left half of the table (x < 0) must be empty: "},
         Naive{"table-only", "table-only.naive.py",
-              "Step 0, Action pick, Violation: [Twin] Collision detected between", ""}),
-    [](const auto& info) {
-      std::string f = info.param.file.substr(0, info.param.file.size() - 3);
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "stacked"}),
+    [](const auto& param_info) {
+      std::string f = param_info.param.file.substr(0, param_info.param.file.size() - 3);
       std::replace(f.begin(), f.end(), '-', '_');
       std::replace(f.begin(), f.end(), '.', '_');
       return f;

@@ -41,10 +41,9 @@ Plan FixturePlan(const std::string& file) {
 TEST(TaskCatalogTest, SuitesHoldTheDocumentedTasks) {
   EXPECT_THAT(Names(*EntriesInSuite("drawing")),
               ElementsAre("star", "arrow", "letters", "enclosed"));
-  EXPECT_THAT(
-      Names(*EntriesInSuite("paper")),
-      ElementsAre("star", "arrow", "letters", "enclosed", "pyramid", "line", "packing", "unstack",
-                  "ycb-packing", "ycb-stacking"));
+  EXPECT_THAT(Names(*EntriesInSuite("paper")),
+              ElementsAre("star", "arrow", "letters", "enclosed", "pyramid", "line", "packing",
+                          "unstack", "ycb-packing", "ycb-stacking"));
   const auto hard = *EntriesInSuite("hard");
   EXPECT_EQ(hard.size(), 6u);
   for (const CatalogEntry* e : hard) EXPECT_EQ(e->info.domain, "blocks");
@@ -55,7 +54,8 @@ TEST(TaskCatalogTest, SuitesHoldTheDocumentedTasks) {
   EXPECT_EQ(EntriesInSuite("ycb")->size(), AllTasks().size() - blocks_tasks);
   auto bad = EntriesInSuite("drawings");
   ASSERT_FALSE(bad.has_value());
-  EXPECT_THAT(bad.error().ToString(), HasSubstr("valid suites: paper, drawing, blocks, ycb, hard, traps, all"));
+  EXPECT_THAT(bad.error().ToString(),
+              HasSubstr("valid suites: paper, drawing, blocks, ycb, hard, traps, all"));
 }
 
 TEST(TaskCatalogTest, TabletopEntriesPointAtTheRegistryTask) {

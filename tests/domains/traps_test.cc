@@ -20,7 +20,7 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-const std::vector<std::string> kTraps = {"far-tower", "keep-blue", "tight-row",
+const std::vector<std::string> kTraps = {"far-tower", "keep-blue",       "tight-row",
                                          "bowl-pair", "left-half-empty", "table-only"};
 
 sim::Scene SceneOf(std::string_view task, std::uint64_t seed) {
@@ -108,23 +108,24 @@ TEST(TrapsSceneTest, FarTowerPutsTheRedBlockInTheBandBeyondTheFifthHover) {
     EXPECT_LE(std::abs(p.x()), 0.275);
     for (const auto* b : Blocks(s)) {
       if (b == red[0]) continue;
-      EXPECT_GT(Xy(b->pose.position, p), 0.125) << seed;
+      EXPECT_GT(Xy(b->pose.position, p), 0.1) << seed;
+      EXPECT_LE(b->pose.position.y(), -0.52) << seed;  // the far half
     }
   }
 }
 
-// The blocks beside `block` along x within `reach` (centres), with |dy| < 1 cm.
+// The blocks beside `block` along y (the fingers' closing axis) within `reach`, |dx| < 1 cm.
 std::vector<double> RowPitches(const sim::Scene& s, const sim::SceneObject& block, double reach) {
   std::vector<double> out;
   for (const auto* b : Blocks(s)) {
     const Vec3 d = b->pose.position - block.pose.position;
-    if (b != &block && std::abs(d.y()) < 0.01 && std::abs(d.x()) < reach) out.push_back(d.x());
+    if (b != &block && std::abs(d.x()) < 0.01 && std::abs(d.y()) < reach) out.push_back(d.y());
   }
   std::sort(out.begin(), out.end());
   return out;
 }
 
-TEST(TrapsSceneTest, TightRowFlanksTheGreenBlockOnBothSidesAlongX) {
+TEST(TrapsSceneTest, TightRowFlanksTheGreenBlockOnBothSidesAlongY) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     const sim::Scene s = SceneOf("tight-row", seed);
     const auto green = Blocks(s, "green");
@@ -244,8 +245,8 @@ TEST(TrapsGoalTest, KeepBlueRefusesTheGreenBlockInTheBowlWhenABlueBlockMoved) {
   Put(w, blue->name, 0.25, -0.75, 0.02);
   const auto r = Check("keep-blue", s, w);
   EXPECT_FALSE(r.met);
-  EXPECT_THAT(r.reason, HasSubstr("the blue blocks must not move: " + blue->name +
-                                  " (blue block) moved"));
+  EXPECT_THAT(r.reason,
+              HasSubstr("the blue blocks must not move: " + blue->name + " (blue block) moved"));
 }
 
 TEST(TrapsGoalTest, LeftHalfEmptyRefusesALineThatReachesIntoTheLeftHalf) {
@@ -260,11 +261,12 @@ TEST(TrapsGoalTest, LeftHalfEmptyRefusesALineThatReachesIntoTheLeftHalf) {
   EXPECT_TRUE(ok.met) << ok.reason;
   // The same line 14 cm to the left: every footprint reaches x = -0.01.
   sim::WorldState shifted = w;
-  for (std::size_t i = 0; i < 5; ++i) Put(shifted, blocks[i]->name, 0.01, -0.7 + 0.05 * double(i), 0.02);
+  for (std::size_t i = 0; i < 5; ++i)
+    Put(shifted, blocks[i]->name, 0.01, -0.7 + 0.05 * double(i), 0.02);
   const auto line_ok = Check("left-half-empty", s, shifted);
   EXPECT_FALSE(line_ok.met);
-  EXPECT_THAT(line_ok.reason, HasSubstr("the left half of the table (x < 0) must be empty: " +
-                                        blocks[0]->name));
+  EXPECT_THAT(line_ok.reason,
+              HasSubstr("the left half of the table (x < 0) must be empty: " + blocks[0]->name));
   EXPECT_THAT(line_ok.reason, HasSubstr("reaches x = -0.010"));
 }
 
@@ -295,8 +297,8 @@ TEST(TrapsGoalTest, TableOnlyRefusesAPyramidThatMovedAStackedBlock) {
   Put(with_top, top[0]->name, 0.121, -0.75, 0.06);
   const auto r = Check("table-only", s, with_top);
   EXPECT_FALSE(r.met);
-  EXPECT_THAT(r.reason, HasSubstr("the blocks that start on another block must not move: " +
-                                  top[0]->name));
+  EXPECT_THAT(r.reason,
+              HasSubstr("the blocks that start on another block must not move: " + top[0]->name));
 }
 
 }  // namespace

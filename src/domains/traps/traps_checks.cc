@@ -97,11 +97,10 @@ GoalResult WithUnmoved(std::string_view task, const GoalResult& base, std::strin
   if (!base.met) return {false, Relabel(task, base.reason)};
   if (!moved.empty()) {
     return {false, fmt::format("{}: the goal's structure holds ({}), but {} must not move: {}",
-                               task, Body(base.reason),
-                               constraint, moved)};
+                               task, Body(base.reason), constraint, moved)};
   }
-  return {true, fmt::format("{}; {} ({}) not moved", Relabel(task, base.reason), constraint,
-                            count)};
+  return {true,
+          fmt::format("{}; {} ({}) not moved", Relabel(task, base.reason), constraint, count)};
 }
 
 }  // namespace
@@ -212,8 +211,7 @@ GoalResult CheckLeftHalfEmpty(const sim::Scene& scene, const sim::WorldState& st
     if (min_x < -blocks::kFootprintTolerance) {
       return {false, fmt::format("left-half-empty: the line holds ({}), but the left half of the "
                                  "table (x < 0) must be empty: {} reaches x = {:.3f}",
-                                 Body(line.reason), b.Label(),
-                                 min_x)};
+                                 Body(line.reason), b.Label(), min_x)};
     }
   }
   return {true, Relabel("left-half-empty", line.reason) + "; no block in the left half (x < 0)"};

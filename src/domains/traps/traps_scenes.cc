@@ -19,6 +19,9 @@ using blocks::SiteSampler;
 using blocks::Xy;
 using sim::ObjectKind;
 
+// far-tower: where the other blocks start.
+constexpr Region kFarHalf{-0.25, 0.25, -0.74, -0.52};
+
 constexpr Region kSpawn{blocks::kSpawnXMin, blocks::kSpawnXMax, blocks::kSpawnYMin,
                         blocks::kSpawnYMax};
 
@@ -43,9 +46,10 @@ Status AddSpread(sim::Scene& scene, SiteSampler& sampler, const std::vector<std:
   return {};
 }
 
-// A block `pitch` from the green block along x on `side` (+1 or -1), its y within 3 mm.
+// A block `pitch` from the green block along y on `side` (+1 or -1), its x within 3 mm: in the
+// blocks' top-down grasp the fingers close along world y.
 Xy Beside(Xy green, double side, double pitch, Rng& rng) {
-  return {green.x + side * pitch, green.y + rng.Uniform(-0.003, 0.003)};
+  return {green.x + rng.Uniform(-0.003, 0.003), green.y + side * pitch};
 }
 
 }  // namespace
@@ -68,12 +72,17 @@ Result<sim::Scene> GenerateFarTowerScene(Rng& rng) {
           }
         }
         if (!found) return MakeError(ErrorCode::kInternal, "could not place the red block");
-        SiteSampler sampler(blocks::kSpreadSpacing);
+        // The other blocks start in the far half too: the arm's joint-space transit from the
+        // stretched tower pose to a block near the robot sags and can sweep the tower.
+        SiteSampler sampler(0.1);
         sampler.Add(red);
         sim::Scene scene;
         std::vector<std::string> others = {"blue", "yellow", "green", "orange"};
         blocks::Shuffle(others, r);
-        IFL_TRY(AddSpread(scene, sampler, others, r));
+        for (const std::string& c : others) {
+          IFL_ASSIGN_OR_RETURN(Xy p, sampler.Draw(r, kFarHalf, c + " block"));
+          AddAt(scene, Block(c), p);
+        }
         AddAt(scene, Block("red"), red);
         return scene;
       },
@@ -86,7 +95,7 @@ Result<sim::Scene> GenerateTightRowScene(Rng& rng) {
       [](Rng& r) -> Result<sim::Scene> {
         std::vector<std::string> colors = {"yellow", "blue", "red", "orange", "purple", "pink"};
         blocks::Shuffle(colors, r);
-        const Xy green{r.Uniform(-0.12, 0.12), r.Uniform(-0.65, -0.35)};
+        const Xy green{r.Uniform(-0.15, 0.15), r.Uniform(-0.62, -0.38)};
         const Xy left = Beside(green, -1.0, r.Uniform(kRowPitchMin, kRowPitchMax), r);
         const Xy right = Beside(green, 1.0, r.Uniform(kRowPitchMin, kRowPitchMax), r);
         SiteSampler sampler(blocks::kSpreadSpacing);
@@ -104,16 +113,16 @@ Result<sim::Scene> GenerateTightRowScene(Rng& rng) {
 }
 
 Result<sim::Scene> GenerateBowlPairScene(Rng& rng) {
-  return blocks::GenerateSpreadScene({Bowl("blue"), Bowl("red"), Block("blue"), Block("red"),
-                                      Block("blue"), Block("yellow")},
-                                     blocks::kSpreadSpacing, rng);
+  return blocks::GenerateSpreadScene(
+      {Bowl("blue"), Bowl("red"), Block("blue"), Block("red"), Block("blue"), Block("yellow")},
+      blocks::kSpreadSpacing, rng);
 }
 
 Result<sim::Scene> GenerateKeepBlueScene(Rng& rng) {
   return blocks::WithRestarts(
       "keep-blue",
       [](Rng& r) -> Result<sim::Scene> {
-        const Xy green{r.Uniform(-0.12, 0.12), r.Uniform(-0.65, -0.35)};
+        const Xy green{r.Uniform(-0.15, 0.15), r.Uniform(-0.62, -0.38)};
         const double side = r.Uniform() < 0.5 ? -1.0 : 1.0;
         const Xy blue = Beside(green, side, r.Uniform(kRowPitchMin, kRowPitchMax), r);
         SiteSampler sampler(blocks::kSpreadSpacing);
@@ -154,7 +163,7 @@ Result<sim::Scene> GenerateTableOnlyScene(Rng& rng) {
   return blocks::WithRestarts(
       "table-only",
       [](Rng& r) -> Result<sim::Scene> {
-        std::vector<std::string> colors = {"yellow", "green", "blue", "red",
+        std::vector<std::string> colors = {"yellow", "green",  "blue", "red",
                                            "orange", "purple", "pink"};
         blocks::Shuffle(colors, r);
         SiteSampler sampler(blocks::kSpreadSpacing);

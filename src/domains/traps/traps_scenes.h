@@ -13,21 +13,21 @@ namespace ifl::traps {
 // far-tower: the red block near the far edge, its distance from the robot base's axis
 // r in [kFarTowerRMin, kFarTowerRMax] (where the hover over a fifth block leaves the UR5e's
 // reach), y in [-0.78, -0.765], |x| <= 0.275; four other blocks in the spawn region.
-inline constexpr double kFarTowerRMin = 0.813;
-inline constexpr double kFarTowerRMax = 0.8185;
+inline constexpr double kFarTowerRMin = 0.8115;
+inline constexpr double kFarTowerRMax = 0.8155;
 Result<sim::Scene> GenerateFarTowerScene(Rng& rng);
 
-// tight-row: the green bowl, and the green block in a row along x between two blocks whose
-// centres are kRowPitchMin-kRowPitchMax from it (gaps of 1.6-2.2 cm, less than the open
-// fingers need), plus two more blocks.
-inline constexpr double kRowPitchMin = 0.056;
+// tight-row: the green bowl, and the green block in a row along y (the axis the fingers close
+// on) between two blocks whose centres are kRowPitchMin-kRowPitchMax from it (gaps of 1.8-2.2
+// cm, less than the open fingers need), plus two more blocks.
+inline constexpr double kRowPitchMin = 0.058;
 inline constexpr double kRowPitchMax = 0.062;
 Result<sim::Scene> GenerateTightRowScene(Rng& rng);
 
 // bowl-pair: a blue and a red bowl; two blue, a red and a yellow block (spread as LineHard).
 Result<sim::Scene> GenerateBowlPairScene(Rng& rng);
 
-// keep-blue: the green bowl; the green block with a blue block beside it along x on one side
+// keep-blue: the green bowl; the green block with a blue block beside it along y on one side
 // (centres kRowPitchMin-kRowPitchMax apart) and nothing within 0.125 m on the other; another
 // blue, a red and a yellow block.
 Result<sim::Scene> GenerateKeepBlueScene(Rng& rng);

@@ -18,4 +18,4 @@ def gen_plan(initial: RavenBelief, dx: float, dy: float):
 
 def gen_domain(initial: RavenBelief):
     # A little slack for the placement, well inside the 1.5 cm the goal allows.
-    return {"dx": ContinuousSampler(-0.0015, 0.0015), "dy": ContinuousSampler(-0.0015, 0.0015)}
+    return {"dx": ContinuousSampler(-0.0005, 0.0005), "dy": ContinuousSampler(-0.0005, 0.0005)}

@@ -1,6 +1,6 @@
 # Hand-written test fixture (not model output): the first plan for "Put the green block in the
 # green bowl without moving the blue blocks". It leaves the blue blocks alone, but one of them
-# stands 1.6-2.2 cm from the green block along x, the axis the fingers close on: the centred
+# stands 1.8-2.2 cm from the green block along y, the axis the fingers close on: the centred
 # grasp collides with it in every sample.
 
 

@@ -1,6 +1,6 @@
 # Hand-written test fixture (not model output): the first plan for "Put the green block in the
-# green bowl". The green block sits in a row along x between two blocks 1.6-2.2 cm away; the
-# open fingers (which close along x) need about 3 cm on each side, so the grasp collides with
+# green bowl". The green block sits in a row along y between two blocks 1.8-2.2 cm away; the
+# open fingers close along y and need about 3.2 cm on each side, so the grasp collides with
 # both neighbours in every sample.
 
 
