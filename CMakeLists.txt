@@ -25,7 +25,7 @@ endif()
 # Modules, lowest layer first. Each folder declares its target with ifl_add_module(),
 # naming the modules it may depend on; docs/ARCHITECTURE.md explains the layering and the
 # `architecture.layering` test checks that every #include respects it.
-set(IFL_MODULE_ORDER core sim domains program ccsp llm graph constraints agents methods eval report)
+set(IFL_MODULE_ORDER core sim render domains program ccsp llm graph constraints agents methods eval report)
 foreach(module IN LISTS IFL_MODULE_ORDER)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})

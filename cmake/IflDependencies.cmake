@@ -15,6 +15,15 @@ find_package(tomlplusplus REQUIRED)
 find_package(mujoco REQUIRED)
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# Offscreen pictures (src/render): MuJoCo's renderer on OSMesa, PNG by lodepng (no CMake or
+# pkg-config file); the episode report's graphs (src/report): Graphviz's libgvc.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+find_library(LODEPNG_LIBRARY lodepng REQUIRED)
+find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)
+add_library(ifl_lodepng INTERFACE)
+target_link_libraries(ifl_lodepng INTERFACE ${LODEPNG_LIBRARY})
+target_include_directories(ifl_lodepng SYSTEM INTERFACE ${LODEPNG_INCLUDE_DIR})
 
 # Pin Debian's interpreter: the pyenv shims on PATH would otherwise be found first.
 set(PYBIND11_FINDPYTHON ON)

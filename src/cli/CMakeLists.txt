@@ -19,6 +19,7 @@ add_executable(instructflow
   command_bench_slurm.cc
   command_report.cc
   command_tasks.cc
+  command_render.cc
 )
 target_include_directories(instructflow PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(instructflow PRIVATE ifl_build_flags CLI11::CLI11 spdlog::spdlog)

@@ -16,11 +16,12 @@ Command BenchCommand();   // command_bench.cc
 Command ReportCommand();  // command_report.cc
 Command LlmCommand();     // command_llm.cc
 Command TasksCommand();   // command_tasks.cc
+Command RenderCommand();  // command_render.cc
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       SceneCommand(), CheckCommand(), SolveCommand(), RunCommand(),
-      DemoCommand(),  BenchCommand(), ReportCommand(), LlmCommand(), TasksCommand(),
+      DemoCommand(),  BenchCommand(), ReportCommand(), LlmCommand(), TasksCommand(), RenderCommand(),
   };
   return commands;
 }

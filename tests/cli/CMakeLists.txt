@@ -14,6 +14,7 @@ ifl_add_test(NAME cli_test
     cli_options_test.cc
     cli_bench_slurm_test.cc
     cli_goals_test.cc
-  DEPS ifl::eval ifl::domains
+    cli_render_test.cc
+  DEPS ifl::eval ifl::domains ifl::render
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NEEDS instructflow instructflow-worker)

@@ -1,0 +1,122 @@
+// End-to-end tests of `instructflow render`: the scene, a plan one frame per action, an
+// episode record's final state, same pixels for the same input, and clear errors.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "cli_runner.h"
+#include "core/json.h"
+#include "render/image.h"
+
+namespace ifl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing_support::ExpectOneLineError;
+using testing_support::RunResult;
+using testing_support::Slurp;
+
+fs::path Scratch() { return testing_support::ScratchDir("cli_render"); }
+RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, Scratch()); }
+
+render::Image ReadPng(const fs::path& path) {
+  auto image = render::DecodePng(Slurp(path), path.string());
+  EXPECT_TRUE(image) << image.error().ToString();
+  return image ? *image : render::Image{};
+}
+
+TEST(CliRenderTest, DrawsTheSceneAndOneFramePerPlanAction) {
+  const fs::path out = Scratch() / "plan";
+  fs::remove_all(out);
+  const RunResult r = RunCli(
+      "render --task pyramid --seed 1 --plan tests/data/plans/pyramid_seed1.json "
+      "--width 160 --height 120 --out " +
+      out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* view : {"front", "top"}) {
+    EXPECT_TRUE(fs::exists(out / fmt::format("scene-{}.png", view))) << view;
+  }
+  auto plan = ReadJsonFile("tests/data/plans/pyramid_seed1.json");
+  ASSERT_TRUE(plan);
+  const Json& actions = plan->is_array() ? *plan : (*plan)["plan"];
+  ASSERT_FALSE(actions.empty());
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    const std::string name = actions[i]["name"].get<std::string>();
+    const fs::path frame = out / fmt::format("plan-{:02}-{}-front.png", i + 1, name);
+    ASSERT_TRUE(fs::exists(frame)) << frame;
+    const render::Image image = ReadPng(frame);
+    EXPECT_EQ(image.width, 160);
+    EXPECT_EQ(image.height, 120);
+  }
+  EXPECT_THAT(r.out,
+              HasSubstr(fmt::format("Rendered {} images (160x120)", 2 * (actions.size() + 1))));
+  // The plan moves blocks: the last frame is not the scene.
+  EXPECT_NE(Slurp(out / "scene-top.png"),
+            Slurp(out / fmt::format("plan-{:02}-{}-top.png", actions.size(),
+                                    actions.back()["name"].get<std::string>())));
+}
+
+TEST(CliRenderTest, TheSameInputGivesTheSameFiles) {
+  const fs::path a = Scratch() / "same_a", b = Scratch() / "same_b";
+  for (const fs::path& dir : {a, b}) {
+    const RunResult r = RunCli(
+        "render --task unstack --seed 2 --view top --width 200 --height 150 --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  EXPECT_EQ(Slurp(a / "scene-top.png"), Slurp(b / "scene-top.png"));
+  EXPECT_FALSE(fs::exists(a / "scene-front.png"));
+}
+
+TEST(CliRenderTest, DrawsTheFinalStateOfARecordFromItsScene) {
+  // A record as `run` writes it, reduced to what render reads: the scene and a round whose
+  // execution moved object_0 (a block) 10 cm along x.
+  const RunResult scene = RunCli("scene --task unstack --seed 0 --json");
+  ASSERT_EQ(scene.code, 0) << scene.err;
+  Json record;
+  record["scene"] = Json::parse(scene.out);
+  Json state;
+  state["held"] = nullptr;
+  for (const Json& o : record["scene"]["objects"]) {
+    Json pose = o["pose"];
+    if (o["name"] == "object_6") pose[0] = pose[0].get<double>() + 0.1;
+    state["objects"].push_back({{"name", o["name"]}, {"pose", pose}});
+  }
+  record["rounds"] =
+      Json::array({{{"round", 0}, {"check", {{"execution", {{"final_state", state}}}}}},
+                   {{"round", 1}, {"check", {{"execution", nullptr}}}}});
+  const fs::path file = Scratch() / "record.json";
+  std::ofstream(file) << record.dump();
+  const fs::path out = Scratch() / "final";
+  const RunResult r =
+      RunCli("render --state " + file.string() + " --width 160 --height 120 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "final-top.png"));
+  EXPECT_NE(Slurp(out / "final-top.png"), Slurp(out / "scene-top.png"));
+
+  // A record without an executed round says so.
+  record["rounds"] = Json::array({{{"round", 0}, {"check", {{"execution", nullptr}}}}});
+  std::ofstream(file) << record.dump();
+  ExpectOneLineError(RunCli("render --state " + file.string() + " --out " + out.string()),
+                     "no executed final state");
+}
+
+TEST(CliRenderTest, BadInputIsAOneLineError) {
+  const std::string out = " --out " + (Scratch() / "bad").string();
+  ExpectOneLineError(RunCli("render --task star --seed 1" + out), "render draws tabletop scenes");
+  ExpectOneLineError(RunCli("render --task pyramid --seed 1 --view side" + out),
+                     "unknown view 'side'");
+  ExpectOneLineError(RunCli("render" + out), "give --task NAME");
+  ExpectOneLineError(RunCli("render --task pyramid --seed 1 --width 3" + out), "width and height");
+  const fs::path scene = Scratch() / "scene.json";
+  std::ofstream(scene) << RunCli("scene --task pyramid --seed 1 --json").out;
+  ExpectOneLineError(RunCli("render --scene " + scene.string() +
+                            " --plan tests/data/plans/pyramid_seed1.json" + out),
+                     "--plan needs --task");
+}
+
+}  // namespace
+}  // namespace ifl
