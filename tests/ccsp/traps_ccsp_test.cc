@@ -63,14 +63,15 @@ TEST_P(TrapFixtureTest, TheRepairedPlanIsFoundAndMeetsTheGoal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Traps, TrapFixtureTest,
-                         ::testing::Values("far-tower", "tight-row", "bowl-pair", "keep-blue",
-                                           "left-half-empty", "table-only"),
+                         ::testing::Values("far-tower", "tight-row", "bowl-pair", "bowl-swap",
+                                           "keep-blue", "left-half-empty", "table-only"),
                          [](const auto& param_info) { return Name(param_info.param); });
 
 // A naive program and how its trap shows: `violation` in the CCSP feedback of a run that finds
 // no plan, or (empty violation) a plan whose execution misses the goal with `goal_reason`. For
 // a collision, `blocker` says which object the gripper hits: "neighbour" (a block other than
-// the green one), "blue" (a blue block), "stacked" (a block that starts on another block).
+// the green one), "blue" or "red" (a block of that colour), "stacked" (a block that starts on
+// another block).
 struct Naive {
   std::string task;
   std::string file;
@@ -94,8 +95,8 @@ void ExpectBlocker(const TaskProblem& problem, const std::string& message,
   ASSERT_NE(o, nullptr) << name;
   if (blocker == "neighbour") {
     EXPECT_NE(o->color, "green") << message;
-  } else if (blocker == "blue") {
-    EXPECT_EQ(o->color, "blue") << message;
+  } else if (blocker == "blue" || blocker == "red") {
+    EXPECT_EQ(o->color, blocker) << message;
   } else {
     EXPECT_EQ(blocker, "stacked");
     EXPECT_GT(o->pose.position.z(), 0.05) << message;
@@ -138,6 +139,8 @@ INSTANTIATE_TEST_SUITE_P(
               "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "neighbour"},
         Naive{"bowl-pair", "bowl-pair.naive.py",
               "Step 1, Action place, Violation: Unstable placement", ""},
+        Naive{"bowl-swap", "bowl-swap.naive.py",
+              "Step 1, Action place, Violation: [Twin] Collision detected between", "", "red"},
         Naive{"keep-blue", "keep-blue.naive.py",
               "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "blue"},
         Naive{"keep-blue", "keep-blue.clearing.py", "", "the blue blocks must not move: "},

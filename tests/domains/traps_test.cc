@@ -20,8 +20,8 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-const std::vector<std::string> kTraps = {"far-tower", "keep-blue",       "tight-row",
-                                         "bowl-pair", "left-half-empty", "table-only"};
+const std::vector<std::string> kTraps = {"far-tower", "tight-row",       "bowl-pair", "bowl-swap",
+                                         "keep-blue", "left-half-empty", "table-only"};
 
 sim::Scene SceneOf(std::string_view task, std::uint64_t seed) {
   auto scene = domains::FindTask(task)->SceneForSeed(seed);
@@ -70,11 +70,11 @@ double Xy(const Vec3& a, const Vec3& b) { return std::hypot(a.x() - b.x(), a.y()
 
 TEST(TrapsSuiteTest, TheSuiteListsEveryTrapTaskAsABlocksTask) {
   EXPECT_THAT(domains::TaskNames("traps"),
-              ElementsAre("far-tower", "tight-row", "bowl-pair", "keep-blue", "left-half-empty",
-                          "table-only"));
+              ElementsAre("far-tower", "tight-row", "bowl-pair", "bowl-swap", "keep-blue",
+                          "left-half-empty", "table-only"));
   auto entries = domains::EntriesInSuite("traps");
   ASSERT_TRUE(entries.has_value());
-  EXPECT_EQ(entries->size(), 6u);
+  EXPECT_EQ(entries->size(), 7u);
   for (const domains::CatalogEntry* e : *entries) {
     EXPECT_EQ(e->info.domain, "blocks");
     EXPECT_EQ(e->info.budget.paper_samples, 1000);
@@ -138,6 +138,43 @@ TEST(TrapsSceneTest, TightRowFlanksTheGreenBlockOnBothSidesAlongY) {
     EXPECT_GE(pitches[1], kRowPitchMin);
     EXPECT_LE(pitches[1], kRowPitchMax);
   }
+}
+
+TEST(TrapsSceneTest, BowlSwapPutsEachBlockInTheOtherColoursDish) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const sim::Scene s = SceneOf("bowl-swap", seed);
+    ASSERT_EQ(Blocks(s).size(), 6u);
+    for (const auto& [block, bowl] : {std::pair{"red", "green"}, std::pair{"green", "red"}}) {
+      const auto b = Blocks(s, block);
+      ASSERT_EQ(b.size(), 1u);
+      const Vec3& c = BowlOf(s, bowl)->pose.position;
+      EXPECT_NEAR(b[0]->pose.position.x(), c.x(), 1e-12);
+      EXPECT_NEAR(b[0]->pose.position.y(), c.y() + kDishOffsetY, 1e-12);
+      EXPECT_NEAR(b[0]->pose.position.z(), kInDishZ, 1e-12);
+    }
+  }
+}
+
+TEST(TrapsGoalTest, BowlSwapNeedsEachBlockInItsOwnBowl) {
+  const sim::Scene s = SceneOf("bowl-swap", 1);
+  const Vec3 g = BowlOf(s, "green")->pose.position;
+  const Vec3 r = BowlOf(s, "red")->pose.position;
+  const std::string green = Blocks(s, "green").at(0)->name;
+  const std::string red = Blocks(s, "red").at(0)->name;
+  sim::WorldState w = StateOf(s);
+  Put(w, green, g.x(), g.y() + 0.009, 0.038);
+  Put(w, red, r.x(), r.y() + 0.009, 0.038);
+  const auto ok = Check("bowl-swap", s, w);
+  EXPECT_TRUE(ok.met) << ok.reason;
+  EXPECT_THAT(ok.reason, HasSubstr(green + " in the green bowl"));
+  // The red block parked on the table, not yet in its bowl.
+  Put(w, red, 0.25, -0.75, 0.02);
+  EXPECT_THAT(Check("bowl-swap", s, w).reason, HasSubstr(red + " (red block) is "));
+  // The green block dropped on the red block in the green bowl: too high.
+  sim::WorldState stacked = StateOf(s);
+  Put(stacked, green, g.x(), g.y() + 0.009, 0.078);
+  EXPECT_THAT(Check("bowl-swap", s, stacked).reason,
+              HasSubstr(green + " (green block) is over the green bowl but at z 0.078"));
 }
 
 TEST(TrapsSceneTest, KeepBlueHasOneBlueNeighbourOnOneSideOnly) {

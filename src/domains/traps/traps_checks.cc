@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,45 @@ GoalResult WithUnmoved(std::string_view task, const GoalResult& base, std::strin
           fmt::format("{}; {} ({}) not moved", Relabel(task, base.reason), constraint, count)};
 }
 
+// The bowl of `color` (the first), or null.
+const sim::SceneObject* FindBowl(const sim::Scene& scene, std::string_view color) {
+  for (const sim::SceneObject& o : scene.objects) {
+    if (o.kind == sim::ObjectKind::kBowl && o.color == color) return &o;
+  }
+  return nullptr;
+}
+
+double FromBowl(const Tracked& b, const sim::SceneObject& bowl) {
+  const Vec3& c = bowl.pose.position;
+  return std::hypot(b.p().x() - c.x(), b.p().y() - c.y());
+}
+
+// Why `b` is not resting in `bowl` (centre within blocks::kBowlRadius of the bowl's reported
+// centre, kInBowlZMin <= z <= z_max, at rest, not held), or nullopt when it is.
+std::optional<std::string> NotInBowl(const Tracked& b, const sim::SceneObject& bowl, double z_max,
+                                     std::string_view where) {
+  if (b.held) return fmt::format("{} is still held", b.Label());
+  const double d = FromBowl(b, bowl);
+  if (d > blocks::kBowlRadius) {
+    return fmt::format("{} is {:.3f} m (xy) from the {} bowl's centre (max {:.3f})", b.Label(), d,
+                       bowl.color, blocks::kBowlRadius);
+  }
+  if (b.p().z() < blocks::kInBowlZMin || b.p().z() > z_max) {
+    return fmt::format("{} is over the {} bowl but at z {:.3f} (allowed {:.3f}-{:.3f}: {})",
+                       b.Label(), bowl.color, b.p().z(), blocks::kInBowlZMin, z_max, where);
+  }
+  if (b.speed > blocks::kRestSpeed) {
+    return fmt::format("{} is moving at {:.3f} m/s (max {:.2f})", b.Label(), b.speed,
+                       blocks::kRestSpeed);
+  }
+  return std::nullopt;
+}
+
+std::string InBowlText(const Tracked& b, const sim::SceneObject& bowl) {
+  return fmt::format("{} {:.3f} m from the centre, z {:.3f}", b.start->name, FromBowl(b, bowl),
+                     b.p().z());
+}
+
 }  // namespace
 
 GoalResult CheckFarTower(const sim::Scene& scene, const sim::WorldState& state) {
@@ -158,37 +198,39 @@ GoalResult CheckTightRow(const sim::Scene& scene, const sim::WorldState& state) 
 }
 
 GoalResult CheckBowlPair(const sim::Scene& scene, const sim::WorldState& state) {
-  const sim::SceneObject* bowl = nullptr;
-  for (const sim::SceneObject& o : scene.objects) {
-    if (o.kind == sim::ObjectKind::kBowl && o.color == "blue") bowl = &o;
-  }
+  const sim::SceneObject* bowl = FindBowl(scene, "blue");
   if (bowl == nullptr) return {false, "bowl-pair: the scene has no blue bowl"};
   std::vector<Tracked> blues = TrackedBlocks(scene, state);
   std::erase_if(blues, [](const Tracked& b) { return b.start->color != "blue"; });
   if (blues.size() < 2) return {false, "bowl-pair: the scene has fewer than two blue blocks"};
-  const Vec3& c = bowl->pose.position;
   std::string measures;
   for (const Tracked& b : blues) {
-    if (b.held) return {false, fmt::format("bowl-pair: {} is still held", b.Label())};
-    const double d = std::hypot(b.p().x() - c.x(), b.p().y() - c.y());
-    if (d > blocks::kBowlRadius) {
-      return {false, fmt::format("bowl-pair: {} is {:.3f} m (xy) from the blue bowl's centre "
-                                 "(max {:.3f})",
-                                 b.Label(), d, blocks::kBowlRadius)};
+    if (auto why =
+            NotInBowl(b, *bowl, kBowlPairZMax, "in the dish or on the other blue block in it")) {
+      return {false, "bowl-pair: " + *why};
     }
-    if (b.p().z() < blocks::kInBowlZMin || b.p().z() > kBowlPairZMax) {
-      return {false, fmt::format("bowl-pair: {} is over the blue bowl but at z {:.3f} (allowed "
-                                 "{:.3f}-{:.3f}: in the dish or on the other blue block in it)",
-                                 b.Label(), b.p().z(), blocks::kInBowlZMin, kBowlPairZMax)};
-    }
-    if (b.speed > blocks::kRestSpeed) {
-      return {false, fmt::format("bowl-pair: {} is moving at {:.3f} m/s (max {:.2f})", b.Label(),
-                                 b.speed, blocks::kRestSpeed)};
-    }
-    measures += fmt::format("{}{} {:.3f} m from the centre, z {:.3f}", measures.empty() ? "" : ", ",
-                            b.start->name, d, b.p().z());
+    measures += (measures.empty() ? "" : ", ") + InBowlText(b, *bowl);
   }
   return {true, fmt::format("bowl-pair: both blue blocks in the blue bowl ({})", measures)};
+}
+
+GoalResult CheckBowlSwap(const sim::Scene& scene, const sim::WorldState& state) {
+  const std::vector<Tracked> blocks = TrackedBlocks(scene, state);
+  std::string measures;
+  for (const char* color : {"green", "red"}) {
+    const sim::SceneObject* bowl = FindBowl(scene, color);
+    const auto b = std::find_if(blocks.begin(), blocks.end(),
+                                [&](const Tracked& t) { return t.start->color == color; });
+    if (bowl == nullptr || b == blocks.end()) {
+      return {false, fmt::format("bowl-swap: the scene has no {} bowl and {} block", color, color)};
+    }
+    if (auto why = NotInBowl(*b, *bowl, blocks::kInBowlZMax, "in the dish, not on a block in it")) {
+      return {false, "bowl-swap: " + *why};
+    }
+    measures += fmt::format("{}{} in the {} bowl ({})", measures.empty() ? "" : ", ",
+                            b->start->name, color, InBowlText(*b, *bowl));
+  }
+  return {true, "bowl-swap: " + measures};
 }
 
 GoalResult CheckKeepBlue(const sim::Scene& scene, const sim::WorldState& state) {

@@ -25,6 +25,9 @@ GoalResult CheckTightRow(const sim::Scene& scene, const sim::WorldState& state);
 // at rest.
 inline constexpr double kBowlPairZMax = 0.10;
 GoalResult CheckBowlPair(const sim::Scene& scene, const sim::WorldState& state);
+// bowl-swap: the green block in the green bowl and the red block in the red bowl, each as
+// tight-row's check (within blocks::kBowlRadius of the bowl's centre, resting in the dish).
+GoalResult CheckBowlSwap(const sim::Scene& scene, const sim::WorldState& state);
 // keep-blue: the green block in the green bowl, and every blue block not moved.
 GoalResult CheckKeepBlue(const sim::Scene& scene, const sim::WorldState& state);
 // left-half-empty: five blocks in a line (blocks::CheckLine), and no part of any block left at

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "domains/blocks/scene_generators.h"
@@ -116,6 +117,30 @@ Result<sim::Scene> GenerateBowlPairScene(Rng& rng) {
   return blocks::GenerateSpreadScene(
       {Bowl("blue"), Bowl("red"), Block("blue"), Block("red"), Block("blue"), Block("yellow")},
       blocks::kSpreadSpacing, rng);
+}
+
+Result<sim::Scene> GenerateBowlSwapScene(Rng& rng) {
+  return blocks::WithRestarts(
+      "bowl-swap",
+      [](Rng& r) -> Result<sim::Scene> {
+        SiteSampler sampler(blocks::kSpreadSpacing);
+        sim::Scene scene;
+        IFL_ASSIGN_OR_RETURN(Xy green_bowl, sampler.Draw(r, kSpawn, "green bowl"));
+        IFL_ASSIGN_OR_RETURN(Xy red_bowl, sampler.Draw(r, kSpawn, "red bowl"));
+        AddAt(scene, Bowl("green"), green_bowl);
+        AddAt(scene, Bowl("red"), red_bowl);
+        // Each block in the other colour's dish.
+        for (const auto& [color, bowl] :
+             {std::pair{"red", green_bowl}, std::pair{"green", red_bowl}}) {
+          scene.objects.push_back(blocks::MakeObject(int(scene.objects.size()), Block(color),
+                                                     bowl.x, bowl.y + kDishOffsetY, kInDishZ));
+        }
+        std::vector<std::string> others = {"blue", "yellow", "orange", "purple"};
+        blocks::Shuffle(others, r);
+        IFL_TRY(AddSpread(scene, sampler, others, r));
+        return scene;
+      },
+      rng);
 }
 
 Result<sim::Scene> GenerateKeepBlueScene(Rng& rng) {

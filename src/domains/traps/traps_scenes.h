@@ -27,6 +27,13 @@ Result<sim::Scene> GenerateTightRowScene(Rng& rng);
 // bowl-pair: a blue and a red bowl; two blue, a red and a yellow block (spread as LineHard).
 Result<sim::Scene> GenerateBowlPairScene(Rng& rng);
 
+// bowl-swap: a green and a red bowl, the red block resting in the green bowl's dish and the
+// green block in the red bowl's (centre kDishOffsetY off the bowl's reported pose in y, at
+// z = kInDishZ, the floor plus half a block), and four more blocks.
+inline constexpr double kDishOffsetY = 0.0088;
+inline constexpr double kInDishZ = 0.038;
+Result<sim::Scene> GenerateBowlSwapScene(Rng& rng);
+
 // keep-blue: the green bowl; the green block with a blue block beside it along y on one side
 // (centres kRowPitchMin-kRowPitchMax apart) and nothing within 0.125 m on the other; another
 // blue, a red and a yellow block.
