@@ -18,5 +18,6 @@ ifl_add_test(NAME domains_test
     ycb/ycb_mesh_test.cc
     ycb/object_box_test.cc
     twin_fidelity_test.cc
+    traps_test.cc
   DEPS ifl::domains ifl_ycb_standins
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
