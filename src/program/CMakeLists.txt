@@ -3,8 +3,8 @@
 include(IflEmbedText)
 
 ifl_add_module(NAME program
-  SRCS code_extraction.cc process_memory.cc program_error.cc python_program.cc worker_process.cc
-    worker_zygote.cc
+  SRCS code_extraction.cc ground_batch.cc process_memory.cc program_error.cc python_program.cc
+    worker_process.cc worker_zygote.cc
   MODULES core domains
   LIBS fmt::fmt)
 

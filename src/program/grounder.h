@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/action.h"
@@ -10,6 +11,13 @@
 #include "program/parameter_domain.h"
 
 namespace ifl::program {
+
+// What grounding costs, as measured so far: the fixed cost of one round trip (a GroundBatch
+// of any size) and the cost of each call in it, in seconds.
+struct GroundingCost {
+  double round_trip_seconds = 0.0;
+  double per_call_seconds = 0.0;
+};
 
 class Grounder {
  public:
@@ -31,6 +39,10 @@ class Grounder {
     for (std::size_t i = 0; i < params.size(); ++i) out.push_back(Ground(params[i], seeds[i]));
     return out;
   }
+
+  // The measured cost, for choosing batch sizes (ccsp's adaptive batching); nullopt when
+  // unknown or when a batch costs no more than its calls (an in-process grounder).
+  virtual std::optional<GroundingCost> cost() const { return std::nullopt; }
 };
 
 }  // namespace ifl::program

@@ -7,10 +7,13 @@
 #include <utility>
 
 #include "core/check.h"
+#include "program/ground_batch.h"
 
 namespace ifl::program {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 ProgramError MakeProgramError(ProgramErrorKind kind, std::string message) {
   return ProgramError{kind, std::move(message), {}, 0};
@@ -45,15 +48,6 @@ ProgramError ErrorFromJson(const Json& j) {
   e.traceback = j.value("traceback", "");
   e.line = j.value("line", 0);
   return e;
-}
-
-Json ParamToJson(const ActionParam& p) {
-  if (const double* d = std::get_if<double>(&p)) return *d;
-  if (const std::string* s = std::get_if<std::string>(&p)) return *s;
-  const Pose& pose = std::get<Pose>(p);
-  const auto rpy = pose.Euler();
-  return Json{
-      {"pose", {pose.position.x(), pose.position.y(), pose.position.z(), rpy[0], rpy[1], rpy[2]}}};
 }
 
 // The typed domain from the worker's description, with the checks the host relies on.
@@ -246,6 +240,7 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
     if (params[i].size() == domain_.size()) pending.push_back(i);
   }
   int replaced = 0;
+  flat::Writer request_bytes;
   while (!pending.empty()) {
     if (!worker_ || !worker_->ready()) {
       if (replaced > kMaxReplacementsPerBatch) break;
@@ -254,32 +249,18 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
         return out;
       }
     }
-    Json items = Json::array();
-    for (std::size_t i : pending) {
-      Json values = Json::array();
-      for (const ActionParam& p : params[i]) values.push_back(ParamToJson(p));
-      items.push_back(Json{{"index", i}, {"params", std::move(values)}, {"seed", seeds[i]}});
-    }
-    Json request{{"op", "ground"}, {"items", std::move(items)}};
+    const auto started = Clock::now();
+    request_bytes.Clear();
+    EncodeGroundRequest(pending, params, seeds, domain_.size(), request_bytes);
     // The per-call deadline applies inside the batch; the total bound is only a backstop.
     const auto total = limits_.call_timeout * static_cast<int>(pending.size() + 1);
-    auto response = worker_->Request(std::move(request), total);
-    if (!response) {
-      const WorkerFailure& f = response.error();
-      auto stuck = pending.begin();
-      if (f.item) {
-        stuck = std::find(pending.begin(), pending.end(), static_cast<std::size_t>(*f.item));
-        if (stuck == pending.end()) stuck = pending.begin();
-      }
-      out[*stuck] = std::unexpected(FromWorkerFailure(f, limits_, /*loading=*/false));
-      pending.erase(stuck);
-      ++replacements_;
-      ++replaced;
-      continue;
-    }
-    const Json& r = *response;
-    const Json results = r.value("results", Json::array());
-    if (!r.value("ok", false) || !results.is_array() || results.size() != pending.size()) {
+    const auto sent = Clock::now();
+    auto response = worker_->Request(Json{{"op", "ground"}}, request_bytes.data(), total);
+    const auto received = Clock::now();
+    std::optional<WorkerFailure> failure;
+    if (!response) failure = std::move(response.error());
+    if (!failure && !response->header.value("ok", false)) {
+      const Json& r = response->header;
       const ProgramError e =
           r.contains("error")
               ? ErrorFromJson(r["error"])
@@ -287,26 +268,30 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
       for (std::size_t i : pending) out[i] = std::unexpected(e);
       return out;
     }
-    for (std::size_t k = 0; k < results.size(); ++k) {
-      const std::size_t i = pending[k];
-      const Json& item = results[k];
-      if (!item.is_object() || !item.value("ok", false)) {
-        ProgramError e =
-            ErrorFromJson(item.is_object() && item.contains("error") ? item["error"] : Json());
-        const std::string printed = item.is_object() ? item.value("stdout", "") : "";
-        if (!printed.empty()) e.traceback = e.FeedbackText() + "\nThe program printed:\n" + printed;
-        out[i] = std::unexpected(std::move(e));
-        continue;
-      }
-      auto plan = PlanFromJson(item.value("plan", Json::array()), "gen_plan result");
-      if (!plan) {
-        out[i] = std::unexpected(
-            MakeProgramError(ProgramErrorKind::kBadReturn, plan.error().ToString()));
+    if (!failure) {
+      auto decoded = DecodeGroundResponse(response->payload, pending.size());
+      if (!decoded) {
+        failure = worker_->Breach("malformed ground response (" + decoded.error() + ")");
       } else {
-        out[i] = std::move(*plan);
+        for (std::size_t k = 0; k < pending.size(); ++k) out[pending[k]] = std::move((*decoded)[k]);
+        const Json& busy =
+            response->header.contains("busy_ns") ? response->header["busy_ns"] : Json();
+        RecordCost(pending.size(), started, sent, received, Clock::now(),
+                   busy.is_number_unsigned() ? busy.get<std::uint64_t>() : 0);
+        pending.clear();
+        break;
       }
     }
-    pending.clear();
+    const WorkerFailure& f = *failure;
+    auto stuck = pending.begin();
+    if (f.item) {
+      stuck = std::find(pending.begin(), pending.end(), static_cast<std::size_t>(*f.item));
+      if (stuck == pending.end()) stuck = pending.begin();
+    }
+    out[*stuck] = std::unexpected(FromWorkerFailure(f, limits_, /*loading=*/false));
+    pending.erase(stuck);
+    ++replacements_;
+    ++replaced;
   }
   for (std::size_t i : pending) {
     out[i] = std::unexpected(MakeProgramError(
@@ -314,6 +299,32 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
         fmt::format("not run: the worker was replaced {} times in this batch", replaced)));
   }
   return out;
+}
+
+void PythonProgram::RecordCost(std::size_t calls, Clock::time_point started, Clock::time_point sent,
+                               Clock::time_point received, Clock::time_point decoded,
+                               std::uint64_t busy_ns) {
+  using Seconds = std::chrono::duration<double>;
+  const double busy = static_cast<double>(busy_ns) * 1e-9;
+  const double trip = Seconds(received - sent).count();
+  // The worker's time in the calls scales with the batch; so does encoding and decoding. The
+  // rest of the exchange (system calls, waking the two processes) is the fixed cost.
+  const double per_call =
+      (busy + Seconds(sent - started).count() + Seconds(decoded - received).count()) /
+      static_cast<double>(calls);
+  const double fixed = std::max(0.0, trip - busy);
+  constexpr double kWeight = 0.2;  // of the newest batch in the running estimate
+  if (!cost_) {
+    cost_ = GroundingCost{fixed, per_call};
+  } else {
+    cost_->round_trip_seconds += kWeight * (fixed - cost_->round_trip_seconds);
+    cost_->per_call_seconds += kWeight * (per_call - cost_->per_call_seconds);
+  }
+}
+
+std::optional<GroundingCost> PythonProgram::cost() const {
+  std::lock_guard lock(mutex_);
+  return cost_;
 }
 
 Result<Plan> PythonProgram::Ground(const ParameterVector& params, std::uint64_t call_seed) {

@@ -5,11 +5,13 @@
 // or breaks the protocol is killed and replaced (the program is loaded again) transparently.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <expected>
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,6 +37,8 @@ class PythonProgram final : public Grounder {
   Result<Plan> Ground(const ParameterVector& params, std::uint64_t call_seed) override;
   std::vector<Result<Plan>> GroundBatch(const std::vector<ParameterVector>& params,
                                         const std::vector<std::uint64_t>& seeds) override;
+  // Running estimates over this program's batches (nullopt before the first one).
+  std::optional<GroundingCost> cost() const override;
 
   // The same with the structured error. A failing call never affects the other calls of a
   // batch; a hanging or crashing one is reported as such and the batch goes on in a new worker
@@ -62,6 +66,10 @@ class PythonProgram final : public Grounder {
   PythonProgram() = default;
   // Starts a new worker and loads the program into it.
   ProgramResult<void> Reload();
+  void RecordCost(std::size_t calls, std::chrono::steady_clock::time_point started,
+                  std::chrono::steady_clock::time_point sent,
+                  std::chrono::steady_clock::time_point received,
+                  std::chrono::steady_clock::time_point decoded, std::uint64_t busy_ns);
 
   std::filesystem::path executable_;
   SandboxLimits limits_;
@@ -73,7 +81,8 @@ class PythonProgram final : public Grounder {
   ParameterDomain domain_;
   std::unique_ptr<WorkerProcess> worker_;
   int replacements_ = 0;
-  std::mutex mutex_;  // one call at a time per worker
+  std::optional<GroundingCost> cost_;
+  mutable std::mutex mutex_;  // one call at a time per worker
 };
 
 // How workers are started. kZygote forks them from a prepared template process (a few ms;

@@ -7,14 +7,17 @@
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "program/process_memory.h"
@@ -27,7 +30,6 @@ namespace ifl::program {
 
 namespace {
 
-constexpr std::size_t kMaxResponseBytes = 512u << 20;
 constexpr const char* kWorkerName = "instructflow-worker";
 
 }  // namespace
@@ -169,7 +171,7 @@ Status WorkerProcess::WaitReady() {
     }
     ++start_attempts_;
     const auto waiting_since = std::chrono::steady_clock::now();
-    auto line = ReadLine(waiting_since + limits_.start_timeout, /*per_item=*/false);
+    auto line = Read(waiting_since + limits_.start_timeout, /*per_item=*/false);
     if (!line) {
       code = line.error().what == WorkerFailure::What::kTimeout ? ErrorCode::kTimeout
                                                                 : ErrorCode::kUnavailable;
@@ -202,6 +204,13 @@ Status WorkerProcess::WaitReady() {
 
 std::expected<Json, WorkerFailure> WorkerProcess::Request(Json request,
                                                           std::chrono::milliseconds timeout) {
+  auto reply = Request(std::move(request), {}, timeout);
+  if (!reply) return std::unexpected(std::move(reply.error()));
+  return std::move(reply->header);
+}
+
+std::expected<WorkerReply, WorkerFailure> WorkerProcess::Request(
+    Json request, std::string_view payload, std::chrono::milliseconds timeout) {
   if (!ready_) {
     if (Status s = WaitReady(); !s) {
       return std::unexpected(WorkerFailure{WorkerFailure::What::kDied, s.error().message, {}});
@@ -209,36 +218,72 @@ std::expected<Json, WorkerFailure> WorkerProcess::Request(Json request,
   }
   const std::uint64_t id = next_id_++;
   request["id"] = id;
+  if (!payload.empty()) request["bytes"] = payload.size();
   const bool per_item = request.value("op", "") == "ground";
   std::string line = request.dump(-1, ' ', false, Json::error_handler_t::replace);
   line += '\n';
-  std::string_view rest(line);
-  while (!rest.empty()) {
-    const ssize_t n = send(fd_, rest.data(), rest.size(), MSG_NOSIGNAL);
+  // The line and the payload in one system call.
+  std::string_view parts[2] = {line, payload};
+  while (!parts[0].empty() || !parts[1].empty()) {
+    iovec iov[2] = {{const_cast<char*>(parts[0].data()), parts[0].size()},
+                    {const_cast<char*>(parts[1].data()), parts[1].size()}};
+    msghdr msg{};
+    msg.msg_iov = iov;
+    msg.msg_iovlen = 2;
+    const ssize_t n = sendmsg(fd_, &msg, MSG_NOSIGNAL);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0)
       return std::unexpected(Reap(WorkerFailure::What::kDied, ErrnoMessage("send"), false));
-    rest.remove_prefix(static_cast<std::size_t>(n));
+    auto sent = static_cast<std::size_t>(n);
+    for (std::string_view& part : parts) {
+      const std::size_t k = std::min(sent, part.size());
+      part.remove_prefix(k);
+      sent -= k;
+    }
   }
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  auto reply = ReadLine(deadline, per_item);
+  auto reply = Read(deadline, per_item);
   if (!reply) return std::unexpected(reply.error());
-  Json j = Json::parse(*reply, nullptr, false);
+  WorkerReply out{Json::parse(*reply, nullptr, false), {}};
+  const Json& j = out.header;
   if (j.is_discarded() || !j.is_object() || !j.contains("id") || !j["id"].is_number_unsigned() ||
       j["id"].get<std::uint64_t>() != id) {
     return std::unexpected(
         Reap(WorkerFailure::What::kProtocol, "the worker sent a malformed response", per_item));
   }
-  return j;
+  if (j.contains("bytes")) {
+    if (!j["bytes"].is_number_unsigned() || j["bytes"].get<std::uint64_t>() > kMaxResponseBytes) {
+      return std::unexpected(
+          Reap(WorkerFailure::What::kProtocol, "the worker's response is too large", per_item));
+    }
+    // The payload follows the line at once: no program code runs in between.
+    auto bytes = Read(std::chrono::steady_clock::now() + limits_.call_timeout, false,
+                      j["bytes"].get<std::size_t>());
+    if (!bytes) return std::unexpected(bytes.error());
+    out.payload = std::move(*bytes);
+  }
+  return out;
 }
 
-std::expected<std::string, WorkerFailure> WorkerProcess::ReadLine(
-    std::chrono::steady_clock::time_point hard_deadline, bool per_item) {
+WorkerFailure WorkerProcess::Breach(std::string message) {
+  return Reap(WorkerFailure::What::kProtocol, std::move(message), true);
+}
+
+std::expected<std::string, WorkerFailure> WorkerProcess::Read(
+    std::chrono::steady_clock::time_point hard_deadline, bool per_item,
+    std::optional<std::size_t> size) {
   using Clock = std::chrono::steady_clock;
   std::uint64_t ticks = progress_ != nullptr ? progress_->ticks.load() : 0;
   auto item_started = Clock::now();
   for (;;) {
-    if (const auto nl = buffer_.find('\n'); nl != std::string::npos) {
+    if (size) {
+      if (buffer_.size() == *size) return std::exchange(buffer_, {});
+      if (buffer_.size() > *size) {
+        std::string bytes = buffer_.substr(0, *size);
+        buffer_.erase(0, *size);
+        return bytes;
+      }
+    } else if (const auto nl = buffer_.find('\n'); nl != std::string::npos) {
       std::string line = buffer_.substr(0, nl);
       buffer_.erase(0, nl + 1);
       return line;

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/error.h"
 #include "core/json.h"
@@ -32,6 +33,13 @@ struct WorkerFailure {
   // For a `ground` request: the index (the request's "first" + position) of the call that was
   // running when the worker was stopped or died.
   std::optional<std::uint64_t> item;
+};
+
+// A response: its JSON line and the bytes that followed it (its "bytes" field gives their
+// number; empty without one).
+struct WorkerReply {
+  Json header;
+  std::string payload;
 };
 
 class WorkerProcess {
@@ -63,6 +71,15 @@ class WorkerProcess {
   // when it takes longer than `timeout` in total. On failure the worker has been killed and
   // reaped.
   std::expected<Json, WorkerFailure> Request(Json request, std::chrono::milliseconds timeout);
+  // The same with `payload` sent after the request line (its size in "bytes") and the
+  // response's payload read after its line. A response longer than kMaxResponseBytes, or
+  // whose "bytes" is not a size, is a protocol breach.
+  std::expected<WorkerReply, WorkerFailure> Request(Json request, std::string_view payload,
+                                                    std::chrono::milliseconds timeout);
+  // Kills the worker for a breach of the protocol the caller found in a response (e.g. a
+  // payload that does not decode); the failure names the call that was running.
+  WorkerFailure Breach(std::string message);
+  static constexpr std::size_t kMaxResponseBytes = 512u << 20;
 
   void Kill();
   bool alive() const { return pid_ > 0; }
@@ -75,8 +92,10 @@ class WorkerProcess {
   bool from_zygote() const { return from_zygote_; }
 
  private:
-  std::expected<std::string, WorkerFailure> ReadLine(
-      std::chrono::steady_clock::time_point hard_deadline, bool per_item);
+  // The next line (without its newline), or with `size` the next `size` bytes.
+  std::expected<std::string, WorkerFailure> Read(
+      std::chrono::steady_clock::time_point hard_deadline, bool per_item,
+      std::optional<std::size_t> size = std::nullopt);
   Status SpawnExec(int sv[2], int memfd);
   WorkerFailure Reap(WorkerFailure::What what, std::string message, bool read_item);
 

@@ -1,6 +1,7 @@
 ifl_add_test(NAME program_test
   SRCS
     code_extraction_test.cc
+    ground_batch_test.cc
     runtime_test.cc
     hostile_test.cc
     zygote_test.cc

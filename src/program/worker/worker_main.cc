@@ -17,6 +17,7 @@
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -31,6 +33,7 @@
 
 #include "core/json.h"
 #include "core/rng.h"
+#include "program/worker/flat_batch.h"
 #include "program/worker/lockdown.h"
 #include "program/worker/progress.h"
 
@@ -44,6 +47,10 @@ namespace {
 
 using ifl::Json;
 using ifl::program::WorkerProgress;
+namespace flat = ifl::program::flat;
+
+// A request's payload is at most this big (a batch of thousands of calls is a few hundred KB).
+constexpr std::uint64_t kMaxRequestBytes = 256u << 20;
 
 // ---- state shared with the embedded module ---------------------------------------------------
 
@@ -291,25 +298,47 @@ class LineReader {
     }
   }
 
+  // The next `size` bytes into `out`; false at end of input.
+  bool Exact(std::size_t size, std::string& out) {
+    while (buffer_.size() < size) {
+      char chunk[1 << 16];
+      const ssize_t n = read(fd_, chunk, sizeof chunk);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return false;
+      buffer_.append(chunk, static_cast<std::size_t>(n));
+    }
+    out.assign(buffer_, 0, size);
+    buffer_.erase(0, size);
+    scanned_ = 0;
+    return true;
+  }
+
  private:
   int fd_;
   std::string buffer_;
   std::size_t scanned_ = 0;
 };
 
-void WriteAll(int fd, std::string_view data) {
-  while (!data.empty()) {
-    const ssize_t n = write(fd, data.data(), data.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) std::_Exit(3);  // the host is gone
-    data.remove_prefix(static_cast<std::size_t>(n));
-  }
-}
-
-void Respond(const Json& response) {
+// The response line and, when there is one, its payload ("bytes" gives its size), in one
+// system call.
+void Respond(Json response, std::string_view payload = {}) {
+  if (!payload.empty()) response["bytes"] = payload.size();
   std::string line = response.dump(-1, ' ', false, Json::error_handler_t::replace);
   line += '\n';
-  WriteAll(ifl::program::kWorkerResponseFd, line);
+  std::string_view parts[2] = {line, payload};
+  while (!parts[0].empty() || !parts[1].empty()) {
+    iovec iov[2] = {{const_cast<char*>(parts[0].data()), parts[0].size()},
+                    {const_cast<char*>(parts[1].data()), parts[1].size()}};
+    const ssize_t n = writev(ifl::program::kWorkerResponseFd, iov, 2);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) std::_Exit(3);  // the host is gone
+    auto written = static_cast<std::size_t>(n);
+    for (std::string_view& part : parts) {
+      const std::size_t k = std::min(written, part.size());
+      part.remove_prefix(k);
+      written -= k;
+    }
+  }
 }
 
 // ---- the interpreter side ------------------------------------------------------------------
@@ -345,6 +374,8 @@ class Worker {
     np_integer_ = py::module_::import("numpy").attr("integer");
     np_ndarray_ = py::module_::import("numpy").attr("ndarray");
     invalid_ = helper_["Invalid"];
+    name_attr_ = py::str("name");
+    params_attr_ = py::str("params");
     auto sys = py::module_::import("sys");
     writer_ = py::cast(&out_, py::return_value_policy::reference);
     sys.attr("stdout") = writer_;
@@ -353,13 +384,16 @@ class Worker {
     sys.attr("__stdin__") = py::none();
   }
 
-  Json Handle(const Json& request) {
+  // One request (`payload`: the bytes that followed its line); a `ground` answer's payload
+  // goes to `answer`.
+  Json Handle(const Json& request, std::string_view payload, flat::Writer& answer) {
     const std::string op = request.value("op", "");
     Json response{{"id", request.value("id", 0)}};
+    answer.Clear();
     if (op == "load") {
       Load(request, response);
     } else if (op == "ground") {
-      Ground(request, response);
+      Ground(request, payload, response, answer);
     } else if (op == "ping") {
       response["ok"] = true;
     } else {
@@ -504,84 +538,163 @@ class Worker {
     return out;
   }
 
-  // A number or a string; otherwise nullopt with `why` naming the type.
-  std::optional<Json> Scalar(py::handle v, std::string* why) {
+  enum class ScalarKind { kNone, kNumber, kString };
+
+  // A number (into `d`) or a string (into `s`); otherwise kNone with `why` naming the type.
+  ScalarKind ScalarOf(py::handle v, double& d, std::string_view& s, std::string* why) {
+    if (PyFloat_CheckExact(v.ptr())) {
+      d = PyFloat_AS_DOUBLE(v.ptr());
+      if (std::isfinite(d)) return ScalarKind::kNumber;
+    }
     if (PyBool_Check(v.ptr())) {
       *why = "a bool";
-      return std::nullopt;
+      return ScalarKind::kNone;
     }
     if (PyFloat_Check(v.ptr()) || PyLong_Check(v.ptr()) || py::isinstance(v, np_floating_) ||
         py::isinstance(v, np_integer_)) {
-      const double d = PyFloat_AsDouble(v.ptr());
+      d = PyFloat_AsDouble(v.ptr());
       if (d == -1.0 && PyErr_Occurred()) {
         PyErr_Clear();
         *why = "a number too large for a float";
-        return std::nullopt;
+        return ScalarKind::kNone;
       }
       if (!std::isfinite(d)) {
         *why = std::isnan(d) ? "nan" : "infinite";
-        return std::nullopt;
+        return ScalarKind::kNone;
       }
-      return Json(d);
+      return ScalarKind::kNumber;
     }
     if (PyUnicode_Check(v.ptr())) {
       Py_ssize_t size = 0;
-      const char* s = PyUnicode_AsUTF8AndSize(v.ptr(), &size);
-      if (s == nullptr) {
+      const char* text = PyUnicode_AsUTF8AndSize(v.ptr(), &size);
+      if (text == nullptr) {
         PyErr_Clear();
         *why = "a string that is not valid UTF-8";
-        return std::nullopt;
+        return ScalarKind::kNone;
       }
-      return Json(std::string(s, static_cast<std::size_t>(size)));
+      s = std::string_view(text, static_cast<std::size_t>(size));
+      return ScalarKind::kString;
     }
     *why = "a " + std::string(Py_TYPE(v.ptr())->tp_name);
+    return ScalarKind::kNone;
+  }
+
+  // A number or a string as JSON (gen_domain's descriptions); otherwise nullopt with `why`.
+  std::optional<Json> Scalar(py::handle v, std::string* why) {
+    double d = 0;
+    std::string_view s;
+    switch (ScalarOf(v, d, s, why)) {
+      case ScalarKind::kNumber:
+        return Json(d);
+      case ScalarKind::kString:
+        return Json(std::string(s));
+      case ScalarKind::kNone:
+        break;
+    }
     return std::nullopt;
   }
 
-  // One action parameter: number, string or pose ({"pose": [6]}).
-  std::optional<Json> Param(py::handle v, std::string* why) {
-    if (auto s = Scalar(v, why)) return s;
+  // A number or a string into the flat response; false with `why` otherwise.
+  bool WriteScalar(py::handle v, flat::Writer& w, std::string* why) {
+    double d = 0;
+    std::string_view s;
+    switch (ScalarOf(v, d, s, why)) {
+      case ScalarKind::kNumber:
+        w.U8(static_cast<std::uint8_t>(flat::Tag::kNumber));
+        w.F64(d);
+        return true;
+      case ScalarKind::kString:
+        w.U8(static_cast<std::uint8_t>(flat::Tag::kString));
+        w.Str(s);
+        return true;
+      case ScalarKind::kNone:
+        break;
+    }
+    return false;
+  }
+
+  // One action parameter into the flat response: a number, a string or a pose (an object with
+  // _ifl_pose() giving 6 numbers); false with `why` otherwise.
+  bool WriteParam(py::handle v, flat::Writer& w, std::string* why) {
+    if (WriteScalar(v, w, why)) return true;
     if (PyObject_HasAttrString(v.ptr(), "_ifl_pose")) {
       py::object six = v.attr("_ifl_pose")();
-      Json pose = Json::array();
+      double pose[6];
+      std::size_t n = 0;
       for (py::handle x : six) {
-        auto d = Scalar(x, why);
-        if (!d || !d->is_number()) {
+        double d = 0;
+        std::string_view s;
+        if (ScalarOf(x, d, s, why) != ScalarKind::kNumber) {
           *why = "a pose with a bad component (" + *why + ")";
-          return std::nullopt;
+          return false;
         }
-        pose.push_back(std::move(*d));
+        if (n < 6) pose[n] = d;
+        ++n;
       }
-      if (pose.size() != 6) {
+      if (n != 6) {
         *why = "a pose without 6 numbers";
-        return std::nullopt;
+        return false;
       }
-      return Json{{"pose", std::move(pose)}};
+      w.U8(static_cast<std::uint8_t>(flat::Tag::kPose));
+      for (double d : pose) w.F64(d);
+      return true;
     }
     if (py::isinstance(v, np_ndarray_) && py::len(py::getattr(v, "shape")) == 0) {
-      return Scalar(v.attr("item")(), why);
+      return WriteScalar(v.attr("item")(), w, why);
     }
-    return std::nullopt;
+    return false;
   }
 
-  py::object ToPython(const Json& v) {
-    if (v.is_number()) return py::float_(v.get<double>());
-    if (v.is_string()) return py::str(v.get_ref<const std::string&>());
-    if (v.is_object() && v.contains("pose") && !pose_from_host_.is_none()) {
-      return pose_from_host_(py::cast(v["pose"].get<std::vector<double>>()));
+  // The elements of a 1-d contiguous float64 numpy array (what pose.point and np.array([...])
+  // give) straight from its buffer, as numbers; false, with nothing written, for any other
+  // array or one holding a non-finite value (the element-wise path then says which).
+  bool WriteFloatArray(py::handle a, flat::Writer& w, std::uint32_t& count) {
+    if (Py_TYPE(a.ptr()) != reinterpret_cast<PyTypeObject*>(np_ndarray_.ptr())) return false;
+    Py_buffer view;
+    if (PyObject_GetBuffer(a.ptr(), &view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) != 0) {
+      PyErr_Clear();
+      return false;
     }
-    throw std::runtime_error("unsupported parameter " + v.dump());
+    const std::string_view format = view.format != nullptr ? view.format : "";
+    bool ok = view.ndim == 1 && view.itemsize == sizeof(double) &&
+              (format == "d" || format == "<d" || format == "=d");
+    const std::size_t n = ok ? static_cast<std::size_t>(view.len) / sizeof(double) : 0;
+    const char* bytes = static_cast<const char*>(view.buf);
+    for (std::size_t j = 0; ok && j < n; ++j) {
+      double d;
+      std::memcpy(&d, bytes + j * sizeof d, sizeof d);
+      ok = std::isfinite(d);
+    }
+    if (ok) {
+      for (std::size_t j = 0; j < n; ++j) {
+        double d;
+        std::memcpy(&d, bytes + j * sizeof d, sizeof d);
+        w.U8(static_cast<std::uint8_t>(flat::Tag::kNumber));
+        w.F64(d);
+      }
+      count = static_cast<std::uint32_t>(n);
+    }
+    PyBuffer_Release(&view);
+    return ok;
   }
 
-  // gen_plan's result as the JSON plan, or a bad_return failure.
-  std::optional<Failure> ConvertPlan(py::handle result, Json& plan) {
+  py::object Attr(py::handle o, const py::str& name) {
+    PyObject* v = PyObject_GetAttr(o.ptr(), name.ptr());
+    if (v == nullptr) throw py::error_already_set();
+    return py::reinterpret_steal<py::object>(v);
+  }
+
+  // gen_plan's result into the flat response (u32 actions, then each action), or a
+  // bad_return failure (the caller discards what was written).
+  std::optional<Failure> ConvertPlan(py::handle result, flat::Writer& w) {
     if (!PyList_Check(result.ptr()) && !PyTuple_Check(result.ptr())) {
       return Failure{"bad_return",
                      std::string("gen_plan returned ") + Py_TYPE(result.ptr())->tp_name +
                          "; it must return a list of Action",
                      "", 0};
     }
-    std::size_t i = 0;
+    const std::size_t actions_at = w.Placeholder();
+    std::uint32_t i = 0;
     for (py::handle a : result) {
       if (!py::isinstance(a, action_type_)) {
         return Failure{"bad_return",
@@ -589,87 +702,165 @@ class Worker {
                            Py_TYPE(a.ptr())->tp_name + ", not an Action",
                        "", 0};
       }
-      py::object name = a.attr("name");
+      py::object name = Attr(a, name_attr_);
       if (!PyUnicode_Check(name.ptr())) {
         return Failure{"bad_return",
                        "action " + std::to_string(i) + " has a name that is not a string", "", 0};
       }
-      py::object params = a.attr("params");
+      Py_ssize_t name_size = 0;
+      const char* name_text = PyUnicode_AsUTF8AndSize(name.ptr(), &name_size);
+      if (name_text == nullptr) throw py::error_already_set();
+      const std::string_view name_view(name_text, static_cast<std::size_t>(name_size));
+      py::object params = Attr(a, params_attr_);
       if (!PyList_Check(params.ptr()) && !PyTuple_Check(params.ptr()) &&
           !py::isinstance(params, np_ndarray_)) {
         return Failure{"bad_return",
-                       "action " + std::to_string(i) + " ('" + name.cast<std::string>() +
+                       "action " + std::to_string(i) + " ('" + std::string(name_view) +
                            "') has params of type " + Py_TYPE(params.ptr())->tp_name +
                            "; expected a list",
                        "", 0};
       }
-      Json jparams = Json::array();
-      std::size_t k = 0;
-      for (py::handle p : params) {
-        std::string why;
-        auto value = Param(p, &why);
-        if (!value) {
-          return Failure{"bad_return",
-                         "parameter " + std::to_string(k) + " of action " + std::to_string(i) +
-                             " ('" + name.cast<std::string>() + "') is " + why +
-                             "; expected a number, a string or a pose",
-                         "", 0};
+      w.Str(name_view);
+      const std::size_t params_at = w.Placeholder();
+      std::uint32_t k = 0;
+      if (!WriteFloatArray(params, w, k)) {
+        for (py::handle p : params) {
+          std::string why;
+          if (!WriteParam(p, w, &why)) {
+            return Failure{"bad_return",
+                           "parameter " + std::to_string(k) + " of action " + std::to_string(i) +
+                               " ('" + std::string(name_view) + "') is " + why +
+                               "; expected a number, a string or a pose",
+                           "", 0};
+          }
+          ++k;
         }
-        jparams.push_back(std::move(*value));
-        ++k;
       }
-      plan.push_back(Json{{"name", name.cast<std::string>()}, {"params", std::move(jparams)}});
+      w.Patch(params_at, k);
       ++i;
     }
+    w.Patch(actions_at, i);
     return std::nullopt;
   }
 
-  void Ground(const Json& request, Json& response) {
+  static void WriteFailure(flat::Writer& w, const Failure& f, std::string_view printed) {
+    w.U8(static_cast<std::uint8_t>(flat::Status::kError));
+    w.Str(f.kind);
+    w.Str(f.message);
+    w.Str(f.traceback);
+    w.I32(f.line);
+    w.Str(printed);
+  }
+
+  struct MalformedRequest {};
+
+  // One parameter of the host's request (MalformedRequest if the bytes are not one).
+  py::object ReadParam(flat::Reader& in) {
+    std::uint8_t tag = 0;
+    if (!in.U8(tag)) throw MalformedRequest{};
+    switch (static_cast<flat::Tag>(tag)) {
+      case flat::Tag::kNumber: {
+        double d = 0;
+        if (!in.F64(d)) throw MalformedRequest{};
+        return py::reinterpret_steal<py::object>(PyFloat_FromDouble(d));
+      }
+      case flat::Tag::kString: {
+        std::string_view s;
+        if (!in.Str(s)) throw MalformedRequest{};
+        return py::str(s.data(), s.size());
+      }
+      case flat::Tag::kPose: {
+        std::vector<double> v(6);
+        for (double& x : v) {
+          if (!in.F64(x)) throw MalformedRequest{};
+        }
+        if (pose_from_host_.is_none()) throw MalformedRequest{};
+        return pose_from_host_(py::cast(v));
+      }
+    }
+    throw MalformedRequest{};
+  }
+
+  // The `ground` request: its calls in `payload` (flat_batch.h), answered in `answer` the
+  // same way; gen_plan runs in this loop, one call after the other.
+  void Ground(const Json& request, std::string_view payload, Json& response, flat::Writer& answer) {
     if (!loaded_) {
       Fail(response, {"internal", "no program is loaded", "", 0});
       return;
     }
     const std::uint64_t id = request.value("id", 0ull);
-    const Json& items = request.at("items");
-    Json results = Json::array();
-    for (std::size_t i = 0; i < items.size(); ++i) {
+    flat::Reader in(payload);
+    std::uint32_t magic = 0;
+    std::uint32_t count = 0;
+    std::uint32_t arity = 0;
+    if (!in.U32(magic) || magic != flat::kRequestMagic || !in.U32(count) || !in.U32(arity) ||
+        count > in.remaining() / flat::kMinCallBytes || arity != arity_) {
+      Fail(response, {"internal", "malformed ground request", "", 0});
+      return;
+    }
+    answer.Clear();
+    answer.U32(flat::kResponseMagic);
+    answer.U32(count);
+    std::vector<PyObject*> args(arity_ + 1, nullptr);
+    args[0] = initial_.ptr();
+    std::vector<py::object> values(arity_);
+    std::int64_t busy_ns = 0;
+    for (std::uint32_t i = 0; i < count; ++i) {
+      std::uint64_t index = 0;
+      std::uint64_t seed = 0;
+      if (!in.U64(index) || !in.U64(seed)) {
+        Fail(response, {"internal", "malformed ground request", "", 0});
+        answer.Clear();
+        return;
+      }
       g_progress->request_id.store(id, std::memory_order_relaxed);
-      g_progress->item.store(items[i].value("index", i), std::memory_order_relaxed);
+      g_progress->item.store(index, std::memory_order_relaxed);
       g_progress->ticks.fetch_add(1, std::memory_order_release);
-      const Json& item = items[i];
-      Json r = Json::object();
+      const std::int64_t t0 = MonotonicNs();
+      const std::size_t start = answer.size();
       try {
-        const Json& params = item.at("params");
-        if (params.size() != arity_) {
-          r = Json{{"ok", false},
-                   {"error", ToJson({"internal",
-                                     "expected " + std::to_string(arity_) + " parameters, got " +
-                                         std::to_string(params.size()),
-                                     "", 0})}};
-          results.push_back(std::move(r));
-          continue;
+        for (std::size_t k = 0; k < arity_; ++k) {
+          values[k] = ReadParam(in);
+          args[k + 1] = values[k].ptr();
         }
-        py::tuple args(arity_ + 1);
-        args[0] = initial_;
-        for (std::size_t k = 0; k < arity_; ++k) args[k + 1] = ToPython(params[k]);
-        Seed(item.value("seed", 0ull));
-        py::object result = gen_plan_(*args);
-        Json plan = Json::array();
-        if (auto bad = ConvertPlan(result, plan)) {
-          r = Json{{"ok", false}, {"error", ToJson(*bad)}, {"stdout", out_.Take()}};
+        Seed(seed);
+        PyObject* result = PyObject_Vectorcall(gen_plan_.ptr(), args.data(), arity_ + 1, nullptr);
+        if (result == nullptr) throw py::error_already_set();
+        const py::object plan = py::reinterpret_steal<py::object>(result);
+        answer.U8(static_cast<std::uint8_t>(flat::Status::kPlan));
+        if (auto bad = ConvertPlan(plan, answer)) {
+          answer.Truncate(start);
+          WriteFailure(answer, *bad, out_.Take());
         } else {
-          r = Json{{"ok", true}, {"plan", std::move(plan)}};
           (void)out_.Take();
         }
+      } catch (const MalformedRequest&) {
+        Fail(response, {"internal", "malformed ground request", "", 0});
+        answer.Clear();
+        return;
       } catch (py::error_already_set& e) {
-        r = Json{{"ok", false}, {"error", ToJson(Classify(e))}, {"stdout", out_.Take()}};
+        answer.Truncate(start);
+        const Failure f = Classify(e);
+        WriteFailure(answer, f, out_.Take());
       } catch (const std::exception& e) {
-        r = Json{{"ok", false}, {"error", ToJson({"internal", e.what(), "", 0})}};
+        answer.Truncate(start);
+        WriteFailure(answer, {"internal", e.what(), "", 0}, out_.Take());
       }
-      results.push_back(std::move(r));
+      busy_ns += MonotonicNs() - t0;
+    }
+    if (!in.done()) {
+      Fail(response, {"internal", "malformed ground request", "", 0});
+      answer.Clear();
+      return;
     }
     response["ok"] = true;
-    response["results"] = std::move(results);
+    response["busy_ns"] = busy_ns;
+  }
+
+  static std::int64_t MonotonicNs() {
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
   }
 
   CappedWriter out_;
@@ -678,6 +869,7 @@ class Worker {
   py::dict ns_;
   py::object json_loads_, random_seed_, np_seed_, np_floating_, np_integer_, np_ndarray_;
   py::object invalid_;
+  py::str name_attr_, params_attr_;
   py::object action_type_ = py::none();
   py::object initial_ = py::none();
   py::object pose_from_host_ = py::none();
@@ -943,6 +1135,8 @@ int main(int argc, char** argv) {
   Respond(Json{{"ready", true}, {"pid", getpid()}});
 
   LineReader reader(ifl::program::kWorkerRequestFd);
+  std::string payload;
+  flat::Writer answer;
   while (auto line = reader.Next()) {
     Json request = Json::parse(*line, nullptr, /*allow_exceptions=*/false);
     if (request.is_discarded() || !request.is_object()) {
@@ -950,7 +1144,19 @@ int main(int argc, char** argv) {
           {"id", 0}, {"ok", false}, {"error", {{"kind", "internal"}, {"message", "bad request"}}}});
       continue;
     }
-    Respond(worker->Handle(request));
+    payload.clear();
+    if (request.contains("bytes")) {
+      const Json& size = request["bytes"];
+      if (!size.is_number_unsigned() || size.get<std::uint64_t>() > kMaxRequestBytes) {
+        Respond(Json{{"id", request.value("id", 0)},
+                     {"ok", false},
+                     {"error", {{"kind", "internal"}, {"message", "bad request size"}}}});
+        continue;
+      }
+      if (!reader.Exact(size.get<std::size_t>(), payload)) break;
+    }
+    const Json response = worker->Handle(request, payload, answer);
+    Respond(response, answer.data());
   }
   return 0;
 }
