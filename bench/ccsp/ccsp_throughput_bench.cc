@@ -1,5 +1,5 @@
-// CCSP throughput: samples per second at 1 and 2 worker threads, grounding batch 1 and 8 (the
-// methods' default), for each registered plan family: the fake pick-place pair of tests/ccsp
+// CCSP throughput: samples per second at 1 and 2 worker threads, grounding batch 1, 8 and 0
+// (adaptive, the methods' default; ccsp/batch_sizer.h), for each registered plan family: the fake pick-place pair of tests/ccsp
 // (a C++ program and a geometric table), and the real families on catalog task instances
 // (hand-written fixture programs of tests/data/programs in the sandboxed Python runtime):
 // unstack and pyramid in the MuJoCo twin, and a free star in the planar and the embodied
@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,7 @@ class BorrowedGrounder final : public program::Grounder {
                                         const std::vector<std::uint64_t>& s) override {
     return g_.GroundBatch(p, s);
   }
+  std::optional<program::GroundingCost> cost() const override { return g_.cost(); }
 
  private:
   program::Grounder& g_;
@@ -145,6 +147,8 @@ void RunFamily(benchmark::State& state, const BenchFamily& family) {
   const Prepared prepared = family.make();
   const CcspProblem& problem = prepared.problem;
   std::int64_t samples = 0;
+  std::int64_t evaluated = 0;
+  std::int64_t batches = 0;
   std::uint64_t seed = 0;
   for (auto _ : state) {
     o.episode_seed = seed++;
@@ -154,11 +158,15 @@ void RunFamily(benchmark::State& state, const BenchFamily& family) {
       return;
     }
     samples += r->samples_used;
+    evaluated += r->timing.samples_evaluated;
+    batches += r->timing.batches;
     benchmark::DoNotOptimize(r->modes.data());
   }
   state.SetItemsProcessed(samples);
   state.counters["samples_per_s"] =
       benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
+  state.counters["samples_per_batch"] =
+      batches > 0 ? static_cast<double>(evaluated) / static_cast<double>(batches) : 0.0;
 }
 
 const bool kRegistered = [] {
@@ -170,6 +178,8 @@ const bool kRegistered = [] {
         ->Args({2, 1})
         ->Args({1, 8})
         ->Args({2, 8})
+        ->Args({1, 0})
+        ->Args({2, 0})
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
   }

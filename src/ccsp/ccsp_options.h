@@ -57,8 +57,10 @@ struct CcspOptions {
   int threads = 1;
   std::uint64_t episode_seed = 0;
   std::uint64_t round = 0;  // feedback round: a new round samples fresh values
-  // Samples a worker claims and grounds together (one GroundBatch round trip).
-  int ground_batch = 1;
+  // Samples a worker claims and grounds together (one GroundBatch round trip); 0 (the
+  // default): adaptive, from the measured grounding and simulation costs (ccsp/batch_sizer.h).
+  // Results do not depend on it.
+  int ground_batch = 0;
   // Stop at the lowest-index feasible sample (PRoC3S). When false the whole budget runs and
   // the statistics compare many passing samples with the failing ones; the returned plan is
   // still the lowest-index feasible one.

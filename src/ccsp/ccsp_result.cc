@@ -22,11 +22,9 @@ std::string CcspResult::Feedback(const FeedbackOptions& options) const {
 }
 
 Json ToJson(const CcspTiming& t) {
-  return Json{{"total_seconds", t.total_seconds},
-              {"ground_seconds", t.ground_seconds},
-              {"simulate_seconds", t.simulate_seconds},
-              {"threads", t.threads},
-              {"samples_evaluated", t.samples_evaluated}};
+  return Json{{"total_seconds", t.total_seconds},         {"ground_seconds", t.ground_seconds},
+              {"simulate_seconds", t.simulate_seconds},   {"threads", t.threads},
+              {"samples_evaluated", t.samples_evaluated}, {"batches", t.batches}};
 }
 
 Json ToJson(const CcspResult& r) {

@@ -25,6 +25,7 @@ struct CcspTiming {
   double simulate_seconds = 0.0;  // summed over workers: reset + steps
   int threads = 1;
   std::int64_t samples_evaluated = 0;
+  std::int64_t batches = 0;  // claims (grounding round trips) over all workers
 };
 
 struct CcspResult {

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "ccsp/batch_sizer.h"
 #include "ccsp/guided_strategy.h"
 #include "ccsp/outcome_aggregator.h"
 #include "ccsp/parameter_sampling.h"
@@ -31,6 +32,7 @@ struct Worker {
   double ground_seconds = 0.0;
   double simulate_seconds = 0.0;
   std::int64_t evaluated = 0;
+  std::int64_t batches = 0;
 };
 
 Status ValidateOptions(const CcspOptions& o) {
@@ -42,9 +44,10 @@ Status ValidateOptions(const CcspOptions& o) {
     return MakeError(ErrorCode::kInvalidArgument,
                      fmt::format("threads must be positive, got {}", o.threads));
   }
-  if (o.ground_batch <= 0) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     fmt::format("ground_batch must be positive, got {}", o.ground_batch));
+  if (o.ground_batch < 0) {
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        fmt::format("ground_batch must not be negative (0: adaptive), got {}", o.ground_batch));
   }
   if (o.progress_every < 0 || o.top_k < 0) {
     return MakeError(ErrorCode::kInvalidArgument, "progress_every and top_k must not be negative");
@@ -53,7 +56,8 @@ Status ValidateOptions(const CcspOptions& o) {
 }
 
 int WorkerCount(const CcspOptions& o) {
-  const std::int64_t batches = (o.budget + o.ground_batch - 1) / o.ground_batch;
+  const std::int64_t batches =
+      o.ground_batch > 0 ? (o.budget + o.ground_batch - 1) / o.ground_batch : o.budget;
   return static_cast<int>(std::min<std::int64_t>(o.threads, batches));
 }
 
@@ -121,9 +125,10 @@ Status CheckGraspSources(const SamplingStrategy& strategy, const std::vector<Wor
 // is the lowest feasible index seen so far (budget when none).
 class Run {
  public:
-  Run(const SamplingStrategy& strategy, const CcspOptions& options)
+  Run(const SamplingStrategy& strategy, const CcspOptions& options, int threads)
       : strategy_(strategy),
         options_(options),
+        threads_(threads),
         outcomes_(static_cast<std::size_t>(options.budget)),
         best_(options.budget),
         progress_every_(options.progress_every > 0
@@ -133,13 +138,16 @@ class Run {
   void Work(Worker& w) {
     const SeedBase seeds{options_.episode_seed, options_.round};
     const bool stop = options_.stop_at_first_feasible;
+    BatchSizer sizer(options_.ground_batch,
+                     w.grounder != nullptr ? w.grounder->cost() : std::nullopt);
     while (true) {
-      const std::int64_t first = next_.fetch_add(options_.ground_batch);
+      const int batch = sizer.Next(options_.budget - next_.load(), threads_);
+      const std::int64_t first = next_.fetch_add(batch);
       if (first >= options_.budget) return;
       // every later claim is higher still, and nothing above `best` is ever counted
       if (stop && first > best_.load()) return;
-      const std::int64_t count =
-          std::min<std::int64_t>(options_.ground_batch, options_.budget - first);
+      const std::int64_t count = std::min<std::int64_t>(batch, options_.budget - first);
+      ++w.batches;
       const Clock::time_point t0 = Clock::now();
       std::vector<Proposal> proposals =
           strategy_.Propose(first, count, seeds, w.grounder.get(), w.simulator->grasp_source());
@@ -147,6 +155,8 @@ class Run {
       w.ground_seconds += Seconds(t0, t1);
       IFL_CHECK(static_cast<std::int64_t>(proposals.size()) == count,
                 "strategy returned {} proposals for {} samples", proposals.size(), count);
+      double simulated_seconds = 0.0;
+      std::int64_t simulated = 0;
       for (std::int64_t k = 0; k < count; ++k) {
         const std::int64_t i = first + k;
         if (stop && i > best_.load()) break;
@@ -160,7 +170,10 @@ class Run {
           Plan kept;
           if (options_.keep_samples) kept = *p.plan;
           o = EvaluateProposal(*w.simulator, p, options_.reject_empty_plans);
-          w.simulate_seconds += Seconds(s0, Clock::now());
+          const double s = Seconds(s0, Clock::now());
+          w.simulate_seconds += s;
+          simulated_seconds += s;
+          ++simulated;
           if (options_.keep_samples && o.status != SampleStatus::kFeasible)
             o.plan = std::move(kept);
         }
@@ -172,6 +185,8 @@ class Run {
         if (feasible) LowerBest(i);
         if (options_.on_progress) Report(completed_.fetch_add(1) + 1);
       }
+      sizer.Record(w.grounder != nullptr ? w.grounder->cost() : std::nullopt, simulated_seconds,
+                   simulated);
     }
   }
 
@@ -202,6 +217,7 @@ class Run {
 
   const SamplingStrategy& strategy_;
   const CcspOptions& options_;
+  const int threads_;
   std::vector<SampleOutcome> outcomes_;  // slot i is written by the one worker that claimed i
   std::atomic<std::int64_t> next_{0};
   std::atomic<std::int64_t> best_;
@@ -214,7 +230,7 @@ class Run {
 Result<CcspResult> Execute(const SamplingStrategy& strategy, std::vector<Worker>& workers,
                            const CcspOptions& options) {
   const Clock::time_point start = Clock::now();
-  Run run(strategy, options);
+  Run run(strategy, options, static_cast<int>(workers.size()));
   if (workers.size() == 1) {
     run.Work(workers[0]);
   } else {
@@ -255,6 +271,7 @@ Result<CcspResult> Execute(const SamplingStrategy& strategy, std::vector<Worker>
     r.timing.ground_seconds += w.ground_seconds;
     r.timing.simulate_seconds += w.simulate_seconds;
     r.timing.samples_evaluated += w.evaluated;
+    r.timing.batches += w.batches;
   }
   r.timing.total_seconds = Seconds(start, Clock::now());
   run.ReportFinal(r.samples_used, r.feasible);
@@ -317,6 +334,7 @@ Result<CcspResult> RunCem(const program::ParameterDomain& domain, std::vector<Wo
     out.timing.ground_seconds += r.timing.ground_seconds;
     out.timing.simulate_seconds += r.timing.simulate_seconds;
     out.timing.samples_evaluated += r.timing.samples_evaluated;
+    out.timing.batches += r.timing.batches;
     out.redraws += r.redraws;
     out.parameters = r.parameters;
     if (r.feasible) {

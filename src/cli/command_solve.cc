@@ -41,7 +41,8 @@ struct SolveArgs {
   int threads = 1;
   std::int64_t budget = 0;  // 0: the paper's budget of the task
   int top_k = 2;
-  int batch = 8;  // the methods' default (methods/plan_check.h); results do not depend on it
+  // 0: adaptive, the methods' default (ccsp/batch_sizer.h); results do not depend on it
+  int batch = 0;
   bool json = false;
   bool quiet = false;
   bool planar = false;  // drawing: the planar twin instead of the embodied one
@@ -250,7 +251,9 @@ Command SolveCommand() {
             "--budget", Args().budget,
             "sample budget (default: the paper's budget of the task, 1000; drawing 10000)");
         c->add_option("--top-k", Args().top_k, "modes in the feedback text")->capture_default_str();
-        c->add_option("--batch", Args().batch, "samples grounded per worker round trip")
+        c->add_option(
+             "--batch", Args().batch,
+             "samples grounded per worker round trip (0: adaptive, from the measured costs)")
             ->capture_default_str();
         c->add_flag("--json", Args().json, "print the result as JSON");
         c->add_flag("--quiet", Args().quiet, "no progress bar");

@@ -13,7 +13,7 @@ struct BaselineOptions {
   int max_feedback_rounds = 5;  // the paper's limit; CaP ignores it (no feedback)
   std::int64_t budget = 0;      // CCSP (or Gaussian) samples per round; 0: the task's paper budget
   int threads = 1;              // CCSP workers (results do not depend on it)
-  int ground_batch = 8;
+  int ground_batch = 0;         // 0: adaptive (ccsp/batch_sizer.h); results do not depend on it
   double temperature = 0.0;
   // instructflow-no-constraints: how spatial-relation and density nodes get their outputs.
   agents::ReasoningMode reasoning = agents::ReasoningMode::kComputed;

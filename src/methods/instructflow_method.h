@@ -18,7 +18,7 @@ struct InstructFlowOptions {
   agents::ReasoningMode reasoning = agents::ReasoningMode::kComputed;
   std::int64_t budget = 0;  // CCSP samples per round; 0: the task's paper budget
   int threads = 1;          // CCSP workers (results do not depend on it)
-  int ground_batch = 8;
+  int ground_batch = 0;     // 0: adaptive (ccsp/batch_sizer.h); results do not depend on it
   double temperature = 0.0;
   // How CCSP samples (--sampler): rejection (the paper), guided or cem; guided and cem use the
   // constraints induced so far that the evidence did not contradict (docs/constraints.md).

@@ -28,7 +28,7 @@ double SecondsSince(std::chrono::steady_clock::time_point t0);
 struct PlanCheckOptions {
   std::int64_t budget = 1000;
   int threads = 1;
-  int ground_batch = 8;
+  int ground_batch = 0;  // 0: adaptive (ccsp/batch_sizer.h); results do not depend on it
   std::uint64_t episode_seed = 0;
   std::uint64_t round = 0;
   int examples = 2;  // representative failing samples to look for (one per top mode)

@@ -22,7 +22,7 @@ struct SolveArgs {
   std::int64_t budget = 0;  // 0: the task's paper budget
   int threads = 1;
   int top_k = 2;
-  int batch = 8;
+  int batch = 0;  // 0: adaptive
   double noise = 0.0;
   bool execute = true;
 };
@@ -35,8 +35,8 @@ py::object Solve(const SceneHandle& scene, const std::string& program, const Sol
   if (args.budget < 0) {
     RaiseInvalid(fmt::format("budget must be >= 0, got {}", args.budget));
   }
-  if (args.top_k < 1 || args.batch < 1 || args.noise < 0) {
-    RaiseInvalid("top_k and batch must be >= 1 and noise >= 0");
+  if (args.top_k < 1 || args.batch < 0 || args.noise < 0) {
+    RaiseInvalid("top_k must be >= 1, batch >= 0 (0: adaptive) and noise >= 0");
   }
   std::optional<py::error_already_set> progress_error;
   std::mutex progress_mutex;

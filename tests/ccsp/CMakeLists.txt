@@ -3,6 +3,7 @@
 # draws by the YCB grasp sampler).
 ifl_add_test(NAME ccsp_test
   SRCS
+    batch_sizer_test.cc
     ccsp_solver_test.cc
     gaussian_strategy_test.cc
     guided_strategy_test.cc

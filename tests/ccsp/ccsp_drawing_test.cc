@@ -16,7 +16,6 @@
 #include "core/json.h"
 #include "domains/drawing/drawing_instance.h"
 #include "domains/task_catalog.h"
-
 #include "program_fixtures.h"
 
 namespace ifl::ccsp {
@@ -73,7 +72,8 @@ TEST(CcspDrawingTest, TheProblemUsesTheDrawingApiAndTheTasksBudget) {
 }
 
 // The star with free centre, radius and rotation: a mix of feasible stars, obstacle cuts and
-// lines off the canvas, all identical for 1, 2 and 4 threads and for batched grounding.
+// lines off the canvas, all identical for 1, 2 and 4 threads and for batched grounding: one
+// call per round trip, 16, and the adaptive batch (which groups many calls on this cheap twin).
 TEST(CcspDrawingTest, SameResultsAndCountsFor1To4Threads) {
   auto p = Make("star", 1, "star_free.py");
   for (bool stop : {true, false}) {
@@ -83,7 +83,9 @@ TEST(CcspDrawingTest, SameResultsAndCountsFor1To4Threads) {
     options.episode_seed = 11;
     options.top_k = 3;
     options.threads = 1;
+    options.ground_batch = 1;
     const CcspResult one = Solve(*p, options);
+    EXPECT_EQ(one.timing.batches, one.timing.samples_evaluated);
     const Json expected = WithoutTiming(one);
     ASSERT_TRUE(one.feasible) << one.Feedback();
     if (!stop) {
@@ -97,13 +99,17 @@ TEST(CcspDrawingTest, SameResultsAndCountsFor1To4Threads) {
     } else {
       EXPECT_EQ(one.samples_used, *one.solution_index + 1);
     }
-    for (int threads : {2, 4}) {
-      for (int batch : {1, 8}) {
+    for (int threads : {1, 2, 4}) {
+      for (int batch : {0, 16}) {
         options.threads = threads;
         options.ground_batch = batch;
         auto q = Make("star", 1, "star_free.py");  // fresh workers for every thread count
         const CcspResult r = Solve(*q, options);
         EXPECT_EQ(r.timing.threads, threads);
+        if (batch == 0 && !stop && threads == 1) {
+          // A Python round trip costs several times a planar star sample.
+          EXPECT_LT(2 * r.timing.batches, r.timing.samples_evaluated);
+        }
         EXPECT_EQ(WithoutTiming(r), expected)
             << "threads=" << threads << " batch=" << batch << " stop=" << stop;
       }

@@ -78,10 +78,11 @@ TEST(CcspSolverTest, ThreadCountDoesNotChangeTheResult) {
       o.budget = 400;
       o.episode_seed = 17;
       o.stop_at_first_feasible = stop;
+      o.ground_batch = 1;
       const Json reference = Deterministic(Solve(w, o));
       EXPECT_EQ(reference["feasible"].get<bool>(), region);
       for (const int threads : {1, 2, 4}) {
-        for (const int batch : {1, 3}) {
+        for (const int batch : {0, 1, 3}) {
           o.threads = threads;
           o.ground_batch = batch;
           const CcspResult r = Solve(w, o);

@@ -343,7 +343,7 @@ def _program_text(program: Union[str, os.PathLike]) -> str:
 
 def solve(task_or_scene: TaskOrScene, program: Union[str, os.PathLike], *,
           seed: Optional[int] = None, budget: Optional[int] = None, threads: int = 1,
-          top_k: int = 2, batch: int = 8, noise: float = 0.0, execute: bool = True,
+          top_k: int = 2, batch: int = 0, noise: float = 0.0, execute: bool = True,
           planar: bool = False,
           progress: Optional[Callable[[Dict[str, Any]], None]] = None) -> SolveResult:
     """Runs CCSP for a plan program on a scene, then executes the plan found
@@ -354,6 +354,8 @@ def solve(task_or_scene: TaskOrScene, program: Union[str, os.PathLike], *,
     sandboxed instructflow-worker processes. seed: scene seed when a task name is given
     (default 0, as on the CLI), and the sampling and execution-noise streams. budget: samples
     (default: the task's paper budget). threads: worker threads; results do not depend on it.
+    batch: samples grounded per sandbox round trip (0: adaptive, from the measured costs);
+    results do not depend on it.
     progress: called with {"completed", "budget", "feasible_found", "finished"} while sampling
     (from worker threads, one call at a time); an exception it raises is re-raised once
     sampling has ended. planar: drawing, the planar twin (for a task name). A program that does not load raises InputError with the runtime's
