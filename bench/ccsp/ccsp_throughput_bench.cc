@@ -1,9 +1,9 @@
 // CCSP throughput: samples per second at 1 and 2 worker threads, grounding batch 1, 8 and 0
-// (adaptive, the methods' default; ccsp/batch_sizer.h), for each registered plan family: the fake pick-place pair of tests/ccsp
-// (a C++ program and a geometric table), and the real families on catalog task instances
-// (hand-written fixture programs of tests/data/programs in the sandboxed Python runtime):
-// unstack and pyramid in the MuJoCo twin, and a free star in the planar and the embodied
-// drawing twin. Every real run samples the whole budget. Compare samples_per_s between the
+// (adaptive, the methods' default; ccsp/batch_sizer.h), for each registered plan family: the fake
+// pick-place pair of tests/ccsp (a C++ program and a geometric table), and the real families on
+// catalog task instances (hand-written fixture programs of tests/data/programs in the sandboxed
+// Python runtime): unstack and pyramid in the MuJoCo twin, and a free star in the planar and the
+// embodied drawing twin. Every real run samples the whole budget. Compare samples_per_s between the
 // threads:1 and threads:2 rows.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>

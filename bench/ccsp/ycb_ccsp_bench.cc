@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <string>
 
 #include "ccsp/ccsp_solver.h"
@@ -108,8 +109,10 @@ BENCHMARK(BM_PickPlaceSampleCpp)->Unit(benchmark::kMillisecond);
 void BM_PickPlaceSampleSandbox(benchmark::State& state) {
   const auto inst = Stacking();
   const domains::ProgramApi api = inst->MakeProgramApi();
-  auto code =
-      ReadFile(std::string(IFL_SOURCE_DIR) + "/tests/data/programs/ycb_stacking.fixture.py");
+  // A path built with operator/ (GCC 12 warns falsely, -Warray-bounds, on a std::string
+  // concatenation here).
+  auto code = ReadFile(std::filesystem::path(IFL_SOURCE_DIR) / "tests/data/programs" /
+                       "ycb_stacking.fixture.py");
   IFL_CHECK(code.has_value(), "{}", code.error().ToString());
   program::ProgramRuntime runtime;
   auto loaded = runtime.LoadCode(*code, api);
