@@ -7,6 +7,7 @@ add_executable(instructflow
   command_scene.cc
   command_check.cc
   command_llm.cc
+  episode_report.cc
   episode_runner.cc
   command_run.cc
   command_demo.cc

@@ -2,11 +2,15 @@
 //   instructflow report tables --store results.sqlite [--format md|csv|json]
 //                              [--tables paper|costs|all|1,2,3,4,6,7,model-time,...]
 // Prints to stdout. Exit code 0, or 2 on bad input (an unreadable store, an unknown table).
+// `instructflow report episode`: the HTML page of one episode record (docs/report.md).
+//   instructflow report episode runs/instructflow-unstack-seed0.json [-o report.html]
 #include <fmt/core.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/commands.h"
+#include "cli/episode_report.h"
 #include "eval/grid.h"
 #include "eval/results_store.h"
 #include "report/paper_tables.h"
@@ -18,6 +22,9 @@ namespace {
 
 struct ReportArgs {
   CLI::App* tables = nullptr;
+  CLI::App* episode = nullptr;
+  std::string record;
+  std::string html;
   std::string store;
   std::string format = "md";
   std::string which = "paper";
@@ -44,6 +51,19 @@ int RunTables() {
   return 0;
 }
 
+int RunEpisode() {
+  const ReportArgs& args = Args();
+  auto record = ReadJsonFile(args.record);
+  if (!record) return Fail(record.error().ToString());
+  const std::filesystem::path html = 
+      args.html.empty() ? ReportPathFor(args.record) : std::filesystem::path(args.html);
+  if (auto ok = WriteEpisodeReport(*record, html, args.record); !ok) {
+    return Fail(ok.error().ToString());
+  }
+  fmt::print("Episode report: {}\n", html.string());
+  return 0;
+}
+
 }  // namespace
 
 Command ReportCommand() {
@@ -51,7 +71,9 @@ Command ReportCommand() {
       "report",
       [](CLI::App& app) {
         ReportArgs& args = Args();
-        CLI::App* report = app.add_subcommand("report", "Reports from a benchmark results store");
+        CLI::App* report = app.add_subcommand(
+            "report",
+            "Reports: the paper's tables from a results store, the HTML page of an episode");
         report->require_subcommand(1);
         args.tables = report->add_subcommand(
             "tables",
@@ -67,10 +89,20 @@ Command ReportCommand() {
                          "model-time, "
                          "other-time, model-calls, tokens, ccsp-samples, ccsp-time")
             ->capture_default_str();
+        args.episode = report->add_subcommand(
+            "episode",
+            "Write the HTML page of one episode record: per round the instruction graph, the "
+            "program diff, CCSP statistics, pictures, diagnosis and constraint, model calls");
+        args.episode->add_option("record", args.record, "episode record (JSON)")
+            ->required()
+            ->check(CLI::ExistingFile);
+        args.episode->add_option("-o,--out", args.html,
+                                 "HTML file to write (default: beside the record, .html)");
       },
       [] {
         if (Args().tables->parsed()) return RunTables();
-        return Fail("report: expected a subcommand (tables)");
+        if (Args().episode->parsed()) return RunEpisode();
+        return Fail("report: expected a subcommand (tables, episode)");
       }};
 }
 

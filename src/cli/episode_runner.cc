@@ -5,6 +5,7 @@
 
 #include "ccsp/guided_strategy.h"
 #include "cli/commands.h"
+#include "cli/episode_report.h"
 #include "cli/twin_option.h"
 #include "llm/provider_factory.h"
 #include "methods/episode_record.h"
@@ -102,6 +103,13 @@ int RunEpisodeCommand(const EpisodeArgs& args, const domains::TaskInstance& inst
     auto path = methods::WriteEpisodeRecord(outcome->record, args.out_dir);
     if (!path) return Fail(path.error().ToString());
     fmt::print("Episode record: {}\n", path->string());
+    const std::filesystem::path html = ReportPathFor(*path);
+    if (auto ok = WriteEpisodeReport(outcome->record, html, path->string()); ok) {
+      fmt::print("Episode report: {} (open it in a browser)\n", html.string());
+    } else {
+      // The record is written; a report that cannot be is not worth failing the run for.
+      fmt::print(stderr, "instructflow: warning: no episode report: {}\n", ok.error().ToString());
+    }
   }
   return outcome->success ? 0 : 1;
 }

@@ -118,5 +118,37 @@ TEST(CliRenderTest, BadInputIsAOneLineError) {
                      "--plan needs --task");
 }
 
+TEST(CliReportEpisodeTest, WritesThePageBesideTheRecordAndRefusesOtherFiles) {
+  // A record reduced to what every record has: the schema, the scene and one round.
+  const RunResult scene = RunCli("scene --task unstack --seed 0 --json");
+  ASSERT_EQ(scene.code, 0) << scene.err;
+  const Json record = {
+      {"schema", "instructflow.episode/1"},
+      {"method", "instructflow"},
+      {"task", "unstack"},
+      {"domain", "blocks"},
+      {"seed", 0},
+      {"scene", Json::parse(scene.out)},
+      {"rounds", Json::array({{{"round", 0}, {"check", {{"outcome", "infeasible"}}}}})},
+      {"result", {{"success", false}, {"status", "failure"}}}};
+  const fs::path file = Scratch() / "episode.json";
+  std::ofstream(file) << record.dump();
+  const RunResult r = RunCli("report episode " + file.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path html = Scratch() / "episode.html";
+  EXPECT_THAT(r.out, HasSubstr("Episode report: " + html.string()));
+  const std::string page = Slurp(html);
+  EXPECT_THAT(page, HasSubstr("<section class=\"round\" id=\"round-0\""));
+  EXPECT_THAT(page, HasSubstr("src=\"data:image/png;base64,")) << "the scene is pictured";
+  EXPECT_THAT(page, HasSubstr("class=\"verdict failure\""));
+
+  const fs::path other = Scratch() / "other.json";
+  std::ofstream(other) << "{\"objects\": []}";
+  ExpectOneLineError(
+      RunCli("report episode " + other.string() + " -o " + (Scratch() / "x.html").string()),
+      "not an episode record");
+  EXPECT_FALSE(fs::exists(Scratch() / "x.html"));
+}
+
 }  // namespace
 }  // namespace ifl

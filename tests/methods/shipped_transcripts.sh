@@ -3,7 +3,9 @@
 # data/transcripts/methods/<method>--<task>-seed<N>.jsonl of the other methods; all recorded
 # from a model) through the live twin with `instructflow demo` and checks that the episode ends
 # as it did when recorded (data/transcripts/expected-outcomes.tsv): same status, same number of
-# feedback rounds. The method comes from the options file beside each transcript.
+# feedback rounds. The method comes from the options file beside each transcript. The HTML
+# report `demo` writes beside each record is checked too: one section per round, the graph
+# SVG for the methods with a planner, pictures for the tabletop tasks, and the verdict.
 set -euo pipefail
 bin="$1"
 expected=data/transcripts/expected-outcomes.tsv
@@ -34,7 +36,27 @@ for t in data/transcripts/*.jsonl data/transcripts/methods/*.jsonl; do
     echo "FAIL $name: expected ${want_status} after ${want_rounds} rounds, got: ${result:-no result line}"
     tail -20 "$log"; fail=1; continue
   fi
-  echo "ok   $name: $result"
+  report=$(sed -n 's/^Episode report: \(.*\) (open it in a browser)$/\1/p' "$log")
+  if [[ -z "$report" || ! -s "$report" ]]; then
+    echo "FAIL $name: demo printed no episode report"; tail -5 "$log"; fail=1; continue
+  fi
+  sections=$(grep -o '<section class="round"' "$report" | wc -l)
+  if [[ $sections -ne $((want_rounds + 1)) ]]; then
+    echo "FAIL $name: the report $report has $sections round sections, want $((want_rounds + 1))"
+    fail=1; continue
+  fi
+  verdict=failure
+  [[ "$want_status" == SUCCESS ]] && verdict=success
+  if ! grep -q "<section id=\"verdict\" class=\"verdict $verdict\">" "$report"; then
+    echo "FAIL $name: the report $report has no $verdict verdict"; fail=1; continue
+  fi
+  if grep -q '"method": "instructflow' "$t.options.json" && ! grep -q '<div class="graph">' "$report"; then
+    echo "FAIL $name: the report $report has no instruction graph SVG"; fail=1; continue
+  fi
+  if [[ "$task" != star ]] && ! grep -q 'src="data:image/png;base64,' "$report"; then
+    echo "FAIL $name: the report $report has no pictures of the scene"; fail=1; continue
+  fi
+  echo "ok   $name: $result; report: $sections round sections"
   checked=$((checked + 1))
 done
 if [[ $checked -eq 0 && $fail -eq 0 ]]; then echo "FAIL: no transcripts found"; exit 1; fi

@@ -1,0 +1,94 @@
+#include "cli/episode_report.h"
+
+#include <fmt/format.h>
+
+#include "domains/scene_json.h"
+#include "llm/message.h"
+#include "render/scene_renderer.h"
+#include "render/world_state_json.h"
+#include "report/episode_html.h"
+
+namespace ifl::cli {
+
+namespace {
+
+constexpr render::RenderOptions kReportPicture = {.width = 480, .height = 360};
+
+Result<report::ReportImage> Picture(render::SceneRenderer& renderer, const sim::WorldState& state,
+                                    render::View view, const std::string& what) {
+  IFL_ASSIGN_OR_RETURN(render::Image image, renderer.Render(state, view));
+  IFL_ASSIGN_OR_RETURN(std::string png, render::EncodePng(image));
+  return report::ReportImage{fmt::format("{}, {} view", what, render::ViewName(view)),
+                             llm::EncodeBase64(png)};
+}
+
+// Pictures of the scene and of every executed round, or a note saying why there are none.
+report::EpisodeImages Pictures(const Json& record, const std::string& where) {
+  report::EpisodeImages images;
+  if (!record.contains("scene") || !record["scene"].is_object() ||
+      record.value("domain", "") == "drawing") {
+    images.note =
+        "No pictures: this is not a tabletop scene (drawing tasks are checked on a "
+        "canvas, which is not rendered).";
+    return images;
+  }
+  auto scene = domains::SceneFromJson(record["scene"], where + "#/scene");
+  if (!scene) {
+    images.note = "No pictures: " + scene.error().ToString();
+    return images;
+  }
+  auto renderer = render::SceneRenderer::Create(*scene, kReportPicture);
+  if (!renderer) {
+    images.note = "No pictures: " + renderer.error().ToString();
+    return images;
+  }
+  for (render::View view : render::kViews) {
+    auto p = Picture(**renderer, render::InitialState(*scene), view, "Before round 0");
+    if (!p) {
+      images.note = "No pictures: " + p.error().ToString();
+      images.scene.clear();
+      return images;
+    }
+    images.scene.push_back(std::move(*p));
+  }
+  const Json& rounds =
+      record.contains("rounds") && record["rounds"].is_array() ? record["rounds"] : Json::array();
+  for (std::size_t i = 0; i < rounds.size(); ++i) {
+    const Json& r = rounds[i];
+    if (!r.is_object() || !r.contains("check") || !r["check"].is_object()) continue;
+    const Json& check = r["check"];
+    if (!check.contains("execution") || !check["execution"].is_object() ||
+        !check["execution"].contains("final_state")) {
+      continue;
+    }
+    const int k = r.value("round", int(i));
+    auto state = render::WorldStateFromJson(
+        check["execution"]["final_state"],
+        fmt::format("{}#/rounds/{}/check/execution/final_state", where, i));
+    if (!state) continue;
+    for (render::View view : render::kViews) {
+      auto p = Picture(**renderer, *state, view, fmt::format("After executing round {}", k));
+      if (p) images.after[k].push_back(std::move(*p));
+    }
+  }
+  return images;
+}
+
+}  // namespace
+
+std::filesystem::path ReportPathFor(const std::filesystem::path& record_path) {
+  std::filesystem::path p = record_path;
+  return p.replace_extension(".html");
+}
+
+Status WriteEpisodeReport(const Json& record, const std::filesystem::path& html,
+                          const std::string& where) {
+  // Checked before any rendering: a file that is not a record fails fast.
+  if (auto ok = report::CheckEpisodeRecord(record); !ok) {
+    return std::unexpected(ok.error().WithContext(where));
+  }
+  IFL_ASSIGN_OR_RETURN(std::string page, report::EpisodeHtml(record, Pictures(record, where)));
+  return WriteFileAtomic(html, page);
+}
+
+}  // namespace ifl::cli

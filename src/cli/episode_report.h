@@ -1,0 +1,20 @@
+// The HTML report of an episode record (report/episode_html.h) with pictures of the scene and
+// of each round's executed final state (render/), written beside the record by `run` and
+// `demo` and by `report episode`.
+#pragma once
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/json.h"
+
+namespace ifl::cli {
+
+// `record_path` with the extension .html: runs/x.json -> runs/x.html.
+std::filesystem::path ReportPathFor(const std::filesystem::path& record_path);
+
+// Writes the report of `record` to `html` (atomically). `where` names the record in errors.
+Status WriteEpisodeReport(const Json& record, const std::filesystem::path& html,
+                          const std::string& where);
+
+}  // namespace ifl::cli

@@ -1,0 +1,82 @@
+#include "report/graph_svg.h"
+
+#include <fmt/format.h>
+#include <graphviz/cgraph.h>
+#include <graphviz/gvc.h>
+
+#include <mutex>
+
+namespace ifl::report {
+
+namespace {
+
+std::string DotQuote(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// Graphviz keeps global state (its error level and buffers): one layout at a time.
+std::mutex& GraphvizMutex() {
+  static std::mutex m;
+  return m;
+}
+
+}  // namespace
+
+std::string MarkNodes(std::string_view dot, const std::vector<std::string>& added,
+                      const std::vector<std::string>& changed) {
+  const std::size_t close = dot.rfind('}');
+  if (close == std::string_view::npos) return std::string(dot);
+  std::string out(dot.substr(0, close));
+  for (const std::string& id : added) {
+    out += fmt::format("  {} [color=\"#2ca02c\", penwidth=3];\n", DotQuote(id));
+  }
+  for (const std::string& id : changed) {
+    out += fmt::format("  {} [color=\"#ff7f0e\", penwidth=3];\n", DotQuote(id));
+  }
+  out += dot.substr(close);
+  return out;
+}
+
+Result<std::string> DotToSvg(std::string_view dot) {
+  std::lock_guard lock(GraphvizMutex());
+  agseterr(AGMAX);  // warnings (fonts, sizes) would go to stderr; errors come back below
+  const std::string text(dot);
+  Agraph_t* graph = agmemread(text.c_str());
+  if (graph == nullptr) {
+    const char* last = aglasterr();
+    return MakeError(ErrorCode::kParse,
+                     fmt::format("Graphviz could not read the DOT text{}{}", last ? ": " : "",
+                                 last ? std::string(last) : std::string()));
+  }
+  GVC_t* gvc = gvContext();
+  std::string svg;
+  Status status;
+  if (gvLayout(gvc, graph, "dot") != 0) {
+    status = MakeError(ErrorCode::kInternal, "Graphviz could not lay out the graph");
+  } else {
+    char* data = nullptr;
+    unsigned int length = 0;
+    if (gvRenderData(gvc, graph, "svg", &data, &length) != 0 || data == nullptr) {
+      status = MakeError(ErrorCode::kInternal, "Graphviz could not render SVG");
+    } else {
+      svg.assign(data, length);
+      gvFreeRenderData(data);
+    }
+    gvFreeLayout(gvc, graph);
+  }
+  agclose(graph);
+  gvFreeContext(gvc);
+  if (!status) return std::unexpected(status.error());
+  const std::size_t start = svg.find("<svg");
+  if (start == std::string::npos) {
+    return MakeError(ErrorCode::kInternal, "Graphviz's output has no <svg> element");
+  }
+  return svg.substr(start);
+}
+
+}  // namespace ifl::report
