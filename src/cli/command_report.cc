@@ -4,6 +4,9 @@
 // Prints to stdout. Exit code 0, or 2 on bad input (an unreadable store, an unknown table).
 // `instructflow report episode`: the HTML page of one episode record (docs/report.md).
 //   instructflow report episode runs/instructflow-unstack-seed0.json [-o report.html]
+// `instructflow report html`: an index page with the paper's tables and every stored episode,
+// linking one page per episode (DIR/index.html, DIR/episodes/*.html).
+//   instructflow report html --store results.sqlite -o DIR [--no-pictures]
 #include <fmt/core.h>
 
 #include <cstdio>
@@ -13,7 +16,9 @@
 #include "cli/episode_report.h"
 #include "eval/grid.h"
 #include "eval/results_store.h"
+#include "methods/episode_record.h"
 #include "report/paper_tables.h"
+#include "report/store_index_html.h"
 #include "report/table_format.h"
 
 namespace ifl::cli {
@@ -23,6 +28,9 @@ namespace {
 struct ReportArgs {
   CLI::App* tables = nullptr;
   CLI::App* episode = nullptr;
+  CLI::App* html_index = nullptr;
+  std::string out_dir;
+  bool no_pictures = false;
   std::string record;
   std::string html;
   std::string store;
@@ -55,12 +63,60 @@ int RunEpisode() {
   const ReportArgs& args = Args();
   auto record = ReadJsonFile(args.record);
   if (!record) return Fail(record.error().ToString());
-  const std::filesystem::path html = 
+  const std::filesystem::path html =
       args.html.empty() ? ReportPathFor(args.record) : std::filesystem::path(args.html);
   if (auto ok = WriteEpisodeReport(*record, html, args.record); !ok) {
     return Fail(ok.error().ToString());
   }
   fmt::print("Episode report: {}\n", html.string());
+  return 0;
+}
+
+// The page name of a stored episode: the record's file name with .html, and the noise
+// condition for a robustness episode.
+std::string PageName(const eval::EpisodeKey& key) {
+  std::filesystem::path name =
+      methods::EpisodeFileName(key.method, key.task, std::uint64_t(key.seed));
+  std::string stem = name.stem().string();
+  if (!key.noise.IsClean()) stem += "@" + key.noise.ToString();
+  for (char& c : stem) {
+    if (c == '/' || c == ' ' || c == ',') c = '_';
+  }
+  return stem + ".html";
+}
+
+int RunHtml() {
+  const ReportArgs& args = Args();
+  auto store = eval::ResultsStore::Open(args.store, /*read_only=*/true);
+  if (!store) return Fail(store.error().ToString());
+  auto rows = store->All();
+  if (!rows) return Fail(rows.error().ToString());
+  const std::filesystem::path dir = args.out_dir;
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "episodes", ec);
+  if (ec) return Fail(fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
+  std::vector<eval::EpisodeSummary> summaries;
+  std::vector<report::IndexEntry> entries;
+  for (const eval::StoredEpisode& row : *rows) {
+    const std::string where = fmt::format("{}: episode {}", args.store, row.summary.key.ToString());
+    auto record = ParseJson(row.record, where);
+    if (!record) return Fail(record.error().ToString());
+    const std::string page = "episodes/" + PageName(row.summary.key);
+    if (auto ok = WriteEpisodeReport(*record, dir / page, where, !args.no_pictures); !ok) {
+      return Fail(ok.error().ToString());
+    }
+    summaries.push_back(row.summary);
+    entries.push_back({row.summary, page});
+  }
+  auto tables = report::BuildTables(summaries, {"paper"});
+  if (!tables) return Fail(tables.error().ToString());
+  const std::string name = std::filesystem::path(args.store).filename().string();
+  if (auto ok = WriteFileAtomic(dir / "index.html", report::StoreIndexHtml(name, *tables, entries));
+      !ok) {
+    return Fail(ok.error().ToString());
+  }
+  fmt::print("Wrote {} episode page{} and {}\n", entries.size(), entries.size() == 1 ? "" : "s",
+             (dir / "index.html").string());
   return 0;
 }
 
@@ -98,11 +154,23 @@ Command ReportCommand() {
             ->check(CLI::ExistingFile);
         args.episode->add_option("-o,--out", args.html,
                                  "HTML file to write (default: beside the record, .html)");
+        args.html_index = report->add_subcommand(
+            "html",
+            "Write an index page with the paper's tables and every stored episode, linking one "
+            "HTML page per episode");
+        args.html_index->add_option("--store", args.store, "Results store (SQLite)")
+            ->required()
+            ->check(CLI::ExistingFile);
+        args.html_index->add_option("-o,--out", args.out_dir, "folder for index.html and episodes/")
+            ->required();
+        args.html_index->add_flag("--no-pictures", args.no_pictures,
+                                  "do not render the scenes (faster for large stores)");
       },
       [] {
         if (Args().tables->parsed()) return RunTables();
         if (Args().episode->parsed()) return RunEpisode();
-        return Fail("report: expected a subcommand (tables, episode)");
+        if (Args().html_index->parsed()) return RunHtml();
+        return Fail("report: expected a subcommand (tables, episode, html)");
       }};
 }
 

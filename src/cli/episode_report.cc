@@ -82,12 +82,18 @@ std::filesystem::path ReportPathFor(const std::filesystem::path& record_path) {
 }
 
 Status WriteEpisodeReport(const Json& record, const std::filesystem::path& html,
-                          const std::string& where) {
+                          const std::string& where, bool pictures) {
   // Checked before any rendering: a file that is not a record fails fast.
   if (auto ok = report::CheckEpisodeRecord(record); !ok) {
     return std::unexpected(ok.error().WithContext(where));
   }
-  IFL_ASSIGN_OR_RETURN(std::string page, report::EpisodeHtml(record, Pictures(record, where)));
+  report::EpisodeImages images;
+  if (pictures) {
+    images = Pictures(record, where);
+  } else {
+    images.note = "No pictures (written with --no-pictures).";
+  }
+  IFL_ASSIGN_OR_RETURN(std::string page, report::EpisodeHtml(record, images));
   return WriteFileAtomic(html, page);
 }
 

@@ -14,7 +14,8 @@ namespace ifl::cli {
 std::filesystem::path ReportPathFor(const std::filesystem::path& record_path);
 
 // Writes the report of `record` to `html` (atomically). `where` names the record in errors.
+// Without `pictures` the scene is not rendered (a note says so).
 Status WriteEpisodeReport(const Json& record, const std::filesystem::path& html,
-                          const std::string& where);
+                          const std::string& where, bool pictures = true);
 
 }  // namespace ifl::cli

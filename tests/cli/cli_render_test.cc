@@ -150,5 +150,32 @@ TEST(CliReportEpisodeTest, WritesThePageBesideTheRecordAndRefusesOtherFiles) {
   EXPECT_FALSE(fs::exists(Scratch() / "x.html"));
 }
 
+TEST(CliReportHtmlTest, AnIndexWithThePaperTablesLinksOnePagePerStoredEpisode) {
+  const fs::path runs = Scratch() / "html_runs";
+  fs::remove_all(runs);
+  const RunResult demo = RunCli("demo --task unstack --seed 0 --out " + runs.string());
+  ASSERT_EQ(demo.code, 0) << demo.err;
+  const fs::path store = Scratch() / "html.sqlite";
+  fs::remove(store);
+  const fs::path record = runs / "instructflow-unstack-seed0.json";
+  ASSERT_TRUE(fs::exists(record));
+  EXPECT_TRUE(fs::exists(runs / "instructflow-unstack-seed0.html")) << "demo writes the report";
+  const RunResult imported = RunCli("bench import " + store.string() + " " + record.string());
+  ASSERT_EQ(imported.code, 0) << imported.err;
+  const fs::path out = Scratch() / "html_site";
+  const RunResult r =
+      RunCli("report html --no-pictures --store " + store.string() + " -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Wrote 1 episode page and " + (out / "index.html").string()));
+  const std::string index = Slurp(out / "index.html");
+  EXPECT_THAT(index, HasSubstr("<h2>Table 1"));
+  EXPECT_THAT(index, HasSubstr("<a href=\"episodes/instructflow-unstack-seed0.html\">"));
+  const std::string page = Slurp(out / "episodes" / "instructflow-unstack-seed0.html");
+  EXPECT_THAT(page, HasSubstr("<section class=\"round\" id=\"round-0\""));
+  EXPECT_THAT(page, HasSubstr("No pictures (written with --no-pictures)."));
+  ExpectOneLineError(RunCli("report html --store " + record.string() + " -o " + out.string()),
+                     record.string());
+}
+
 }  // namespace
 }  // namespace ifl
