@@ -118,5 +118,64 @@ TEST(CliRenderTest, BadInputIsAOneLineError) {
                      "--plan needs --task");
 }
 
+TEST(CliReportEpisodeTest, WritesThePageBesideTheRecordAndRefusesOtherFiles) {
+  // A record reduced to what every record has: the schema, the scene and one round.
+  const RunResult scene = RunCli("scene --task unstack --seed 0 --json");
+  ASSERT_EQ(scene.code, 0) << scene.err;
+  const Json record = {
+      {"schema", "instructflow.episode/1"},
+      {"method", "instructflow"},
+      {"task", "unstack"},
+      {"domain", "blocks"},
+      {"seed", 0},
+      {"scene", Json::parse(scene.out)},
+      {"rounds", Json::array({{{"round", 0}, {"check", {{"outcome", "infeasible"}}}}})},
+      {"result", {{"success", false}, {"status", "failure"}}}};
+  const fs::path file = Scratch() / "episode.json";
+  std::ofstream(file) << record.dump();
+  const RunResult r = RunCli("report episode " + file.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path html = Scratch() / "episode.html";
+  EXPECT_THAT(r.out, HasSubstr("Episode report: " + html.string()));
+  const std::string page = Slurp(html);
+  EXPECT_THAT(page, HasSubstr("<section class=\"round\" id=\"round-0\""));
+  EXPECT_THAT(page, HasSubstr("src=\"data:image/png;base64,")) << "the scene is pictured";
+  EXPECT_THAT(page, HasSubstr("class=\"verdict failure\""));
+
+  const fs::path other = Scratch() / "other.json";
+  std::ofstream(other) << "{\"objects\": []}";
+  ExpectOneLineError(
+      RunCli("report episode " + other.string() + " -o " + (Scratch() / "x.html").string()),
+      "not an episode record");
+  EXPECT_FALSE(fs::exists(Scratch() / "x.html"));
+}
+
+TEST(CliReportHtmlTest, AnIndexWithThePaperTablesLinksOnePagePerStoredEpisode) {
+  const fs::path runs = Scratch() / "html_runs";
+  fs::remove_all(runs);
+  const RunResult demo = RunCli("demo --task unstack --seed 0 --out " + runs.string());
+  ASSERT_EQ(demo.code, 0) << demo.err;
+  const fs::path store = Scratch() / "html.sqlite";
+  fs::remove(store);
+  const fs::path record = runs / "instructflow-unstack-seed0.json";
+  ASSERT_TRUE(fs::exists(record));
+  EXPECT_TRUE(fs::exists(runs / "instructflow-unstack-seed0.html")) << "demo writes the report";
+  const RunResult imported = RunCli("bench import " + store.string() + " " + record.string());
+  ASSERT_EQ(imported.code, 0) << imported.err;
+  const fs::path out = Scratch() / "html_site";
+  const RunResult r =
+      RunCli("report html --no-pictures --store " + store.string() + " -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Wrote 1 episode page and " + (out / "index.html").string()));
+  const std::string index = Slurp(out / "index.html");
+  EXPECT_THAT(index, HasSubstr("<h2>Table 1"));
+  EXPECT_THAT(index, HasSubstr("<a href=\"episodes/instructflow-unstack-seed0.html\">"));
+  const std::string page = Slurp(out / "episodes" / "instructflow-unstack-seed0.html");
+  EXPECT_THAT(page, HasSubstr("<section class=\"round\" id=\"round-0\""));
+  EXPECT_THAT(page, HasSubstr("No pictures (written with --no-pictures)."));
+  ExpectOneLineError(RunCli("report html --store " + record.string() + " -o " + out.string()),
+                     record.string());
+}
+
 }  // namespace
 }  // namespace ifl
