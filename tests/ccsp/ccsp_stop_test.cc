@@ -66,6 +66,10 @@ TEST(CcspStopTest, ALoopingGenPlanStopsTheRoundAfterThreeTimeouts) {
   });
   CcspOptions o;
   o.budget = 1000;
+  // One call per claim, so the calls made are the samples counted. (The adaptive batch claims 8
+  // at once from a grounder that reports no cost, as this fake does; a sandboxed program whose
+  // calls time out reports 2 s a call and is claimed one sample at a time.)
+  o.ground_batch = 1;
   const CcspResult r = Solve(p, o);
   EXPECT_FALSE(r.feasible);
   EXPECT_EQ(r.samples_used, 3);
