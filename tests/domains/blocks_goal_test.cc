@@ -21,7 +21,8 @@ sim::Scene SceneOf(std::string_view task, std::uint64_t seed = 1) {
 // The state in which every object is still where the scene put it.
 sim::WorldState StateOf(const sim::Scene& scene) {
   sim::WorldState state;
-  for (const auto& o : scene.objects) state.objects.push_back({o.name, o.pose, {}, {}});
+  // zero velocities: an Eigen vector from {} is uninitialised
+  for (const auto& o : scene.objects) state.objects.push_back({o.name, o.pose});
   return state;
 }
 
