@@ -149,6 +149,8 @@ void RunFamily(benchmark::State& state, const BenchFamily& family) {
   std::int64_t samples = 0;
   std::int64_t evaluated = 0;
   std::int64_t batches = 0;
+  std::int64_t actions = 0;  // simulated actions: first failing step + 1, or the plan's length
+  double simulate_seconds = 0.0, ground_seconds = 0.0;
   std::uint64_t seed = 0;
   for (auto _ : state) {
     o.episode_seed = seed++;
@@ -160,6 +162,10 @@ void RunFamily(benchmark::State& state, const BenchFamily& family) {
     samples += r->samples_used;
     evaluated += r->timing.samples_evaluated;
     batches += r->timing.batches;
+    simulate_seconds += r->timing.simulate_seconds;
+    ground_seconds += r->timing.ground_seconds;
+    for (const auto& [step, n] : r->statistics.failing_step_histogram) actions += (step + 1) * n;
+    actions += r->statistics.feasible * static_cast<std::int64_t>(r->plan.size());
     benchmark::DoNotOptimize(r->modes.data());
   }
   state.SetItemsProcessed(samples);
@@ -167,6 +173,15 @@ void RunFamily(benchmark::State& state, const BenchFamily& family) {
       benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
   state.counters["samples_per_batch"] =
       batches > 0 ? static_cast<double>(evaluated) / static_cast<double>(batches) : 0.0;
+  // The twin's share (reset + steps, wall clock summed over workers) and the grounding's, per
+  // sample and per simulated action: compare trees whose samples do different amounts of work.
+  const auto per = [](double total, std::int64_t n) {
+    return n > 0 ? total / static_cast<double>(n) : 0.0;
+  };
+  state.counters["sim_us_per_sample"] = per(1e6 * simulate_seconds, samples);
+  state.counters["ground_us_per_sample"] = per(1e6 * ground_seconds, samples);
+  state.counters["actions_per_sample"] = per(static_cast<double>(actions), samples);
+  state.counters["sim_us_per_action"] = per(1e6 * simulate_seconds, actions);
 }
 
 const bool kRegistered = [] {
