@@ -762,10 +762,19 @@ GraspAnalysis Twin::AnalyzeGrasp(const std::string& object, const Pose& grasp) {
   IFL_CHECK(i >= 0, "unknown object {}", object);
   Pose tip = ObjectPose(i) * grasp;
   tip.position.z() += model_->options_.grasp_pick_offset;
-  return AnalyzeAt(i, tip);
+  return AnalyzeAt(i, tip, false);
 }
 
-GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
+bool Twin::GraspHolds(const std::string& object, const Pose& grasp) {
+  const int i = ObjectIndex(object);
+  IFL_CHECK(i >= 0, "unknown object {}", object);
+  Pose tip = ObjectPose(i) * grasp;
+  tip.position.z() += model_->options_.grasp_pick_offset;
+  const GraspAnalysis a = AnalyzeAt(i, tip, true);
+  return a.outcome == GraspAnalysis::Outcome::kHolds && !a.reaches_past_pad;
+}
+
+GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip, bool stop_at_rejection) {
   // Rays across the pad faces. The pads close along the tip's x axis (at +-stroke/2), their
   // faces are 16 mm wide along the tip's y and reach from kPadLow to kPadHigh above the tip
   // (-z). Below, `ax` is the pad-width axis and `ay` the closing axis.
@@ -786,78 +795,105 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
     double x, z;
     Span target;
   };
-  std::vector<Row> rows;
-  GraspAnalysis a;
+  // The rows' (x, z) in the tip frame and their origins, row-major in (x, z).
+  struct RowLine {
+    double x, z;
+    Vec3 o;
+  };
+  std::array<RowLine, kRowsX * kRowsZ> lines;
   for (int ix = 0; ix < kRowsX; ++ix) {
     for (int iz = 0; iz < kRowsZ; ++iz) {
       const double x = -kFaceHalfWidth + 2 * kFaceHalfWidth * ix / (kRowsX - 1);
       const double z = -(kPadLow + (kPadHigh - kPadLow) * (iz + 0.5) / kRowsZ);
-      const Vec3 o = tip.position + x * ax + z * az;
-      for (int j = 0; j < n; ++j) {
-        bool attached = false;
-        for (const auto& at : attachments_) attached |= at.object == j;
-        if (attached) continue;
-        const auto& l = model_->layout_[j];
-        Span span;
-        for (int g = l.geom_begin; g < l.geom_end; ++g) {
-          const Vec3 c(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
-          const Vec3 rel = c - o;
-          if ((rel - rel.dot(ay) * ay).norm() > m->geom_rbound[g]) continue;
-          if (const int h = model_->geom_hull_[g]; h >= 0) {
-            // A convex piece: clip the row (o + t ay, |t| <= kFar) against its planes in the
-            // body frame.
-            const int b = m->geom_bodyid[g];
-            const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rb(d->xmat +
-                                                                                    9 * b);
-            const Vec3 pb(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
-            const Vec3 lo_o = rb.transpose() * (o - pb), lo_d = rb.transpose() * ay;
-            double t0 = -kFar, t1 = kFar;
-            for (const auto& pl : model_->hull_planes_[h]) {
-              const double dist = pl[0] * lo_o.x() + pl[1] * lo_o.y() + pl[2] * lo_o.z() + pl[3];
-              const double den = pl[0] * lo_d.x() + pl[1] * lo_d.y() + pl[2] * lo_d.z();
-              if (std::abs(den) < 1e-12) {
-                if (dist > 0) t0 = kFar + 1;  // parallel and outside: no section
-                continue;
-              }
-              const double t = -dist / den;
-              if (den < 0) {
-                t0 = std::max(t0, t);
-              } else {
-                t1 = std::min(t1, t);
-              }
-              if (t0 > t1) break;
-            }
-            if (t0 > t1 || t1 <= -half || t0 >= half) continue;
-            span.hi = std::max(span.hi, t1);
-            span.lo = std::min(span.lo, t0);
+      lines[static_cast<std::size_t>(ix * kRowsZ + iz)] = {x, z, tip.position + x * ax + z * az};
+    }
+  }
+  const auto attached = [&](int j) {
+    bool held = false;
+    for (const auto& at : attachments_) held |= at.object == j;
+    return held;
+  };
+  // Object j's section on the row through o (o + t ay, |t| <= kFar), over its geoms; only
+  // sections reaching between the open pads count (a part beyond a pad is not squeezed).
+  const auto section = [&](int j, const Vec3& o) {
+    const auto& l = model_->layout_[j];
+    Span span;
+    for (int g = l.geom_begin; g < l.geom_end; ++g) {
+      const Vec3 c(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+      const Vec3 rel = c - o;
+      if ((rel - rel.dot(ay) * ay).norm() > m->geom_rbound[g]) continue;
+      if (const int h = model_->geom_hull_[g]; h >= 0) {
+        // A convex piece: clip the row against its planes in the body frame.
+        const int b = m->geom_bodyid[g];
+        const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rb(d->xmat + 9 * b);
+        const Vec3 pb(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+        const Vec3 lo_o = rb.transpose() * (o - pb), lo_d = rb.transpose() * ay;
+        double t0 = -kFar, t1 = kFar;
+        for (const auto& pl : model_->hull_planes_[h]) {
+          const double dist = pl[0] * lo_o.x() + pl[1] * lo_o.y() + pl[2] * lo_o.z() + pl[3];
+          const double den = pl[0] * lo_d.x() + pl[1] * lo_d.y() + pl[2] * lo_d.z();
+          if (std::abs(den) < 1e-12) {
+            if (dist > 0) t0 = kFar + 1;  // parallel and outside: no section
             continue;
           }
-          const auto cast = [&](const Vec3& from, const Vec3& dir) {
-            const mjtNum pnt[3] = {from.x(), from.y(), from.z()};
-            const mjtNum vec[3] = {dir.x(), dir.y(), dir.z()};
-            if (m->geom_type[g] == mjGEOM_MESH) return mj_rayMesh(m, d, g, pnt, vec);
-            return mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g,
-                               pnt, vec, m->geom_type[g]);
-          };
-          // This geom's section on the row; only sections reaching between the open pads
-          // count (a part of the object beyond a pad is not squeezed).
-          const double d_plus = cast(o + kFar * ay, -ay);
-          const double d_minus = cast(o - kFar * ay, ay);
-          if (d_plus < 0 || d_minus < 0) continue;
-          const double g_hi = kFar - d_plus, g_lo = -kFar + d_minus;
-          if (g_hi <= -half || g_lo >= half) continue;
-          span.hi = std::max(span.hi, g_hi);
-          span.lo = std::min(span.lo, g_lo);
+          const double t = -dist / den;
+          if (den < 0) {
+            t0 = std::max(t0, t);
+          } else {
+            t1 = std::min(t1, t);
+          }
+          if (t0 > t1) break;
         }
-        if (!span.hit()) continue;  // nothing of this object between the pads on this row
-        if (j == object) {
-          rows.push_back({x, z, span});
-        } else if (a.other_object.empty()) {
-          a.other_object = model_->scene_.objects[j].name;
-        }
+        if (t0 > t1 || t1 <= -half || t0 >= half) continue;
+        span.hi = std::max(span.hi, t1);
+        span.lo = std::min(span.lo, t0);
+        continue;
+      }
+      const auto cast = [&](const Vec3& from, const Vec3& dir) {
+        const mjtNum pnt[3] = {from.x(), from.y(), from.z()};
+        const mjtNum vec[3] = {dir.x(), dir.y(), dir.z()};
+        if (m->geom_type[g] == mjGEOM_MESH) return mj_rayMesh(m, d, g, pnt, vec);
+        return mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g, pnt,
+                           vec, m->geom_type[g]);
+      };
+      const double d_plus = cast(o + kFar * ay, -ay);
+      const double d_minus = cast(o - kFar * ay, ay);
+      if (d_plus < 0 || d_minus < 0) continue;
+      const double g_hi = kFar - d_plus, g_lo = -kFar + d_minus;
+      if (g_hi <= -half || g_lo >= half) continue;
+      span.hi = std::max(span.hi, g_hi);
+      span.lo = std::min(span.lo, g_lo);
+    }
+    return span;
+  };
+  // The first other free object between the pads, in row order, then object order.
+  const auto other_object = [&]() -> std::string {
+    for (const RowLine& line : lines) {
+      for (int j = 0; j < n; ++j) {
+        if (j == object || attached(j)) continue;
+        if (section(j, line.o).hit()) return model_->scene_.objects[j].name;
+      }
+    }
+    return {};
+  };
+
+  GraspAnalysis a;
+  std::vector<Row> rows;
+  if (!attached(object)) {
+    for (const RowLine& line : lines) {
+      const Span s = section(object, line.o);
+      if (!s.hit()) continue;
+      rows.push_back({line.x, line.z, s});  // this row crosses the object
+      // Too wide, or reaching past a pad, on one row already rejects the grasp.
+      if (stop_at_rejection && (s.hi - s.lo > kGripperStroke || s.hi > half || s.lo < -half)) {
+        a.reaches_past_pad = true;
+        return a;
       }
     }
   }
+  // The full analysis names the other object whatever the outcome; stopping at the first
+  // rejection, the most expensive check (every other object on every row) comes last.
+  if (!stop_at_rejection) a.other_object = other_object();
   if (rows.empty()) {
     a.outcome = GraspAnalysis::Outcome::kNothingBetween;
     return a;
@@ -873,10 +909,11 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
     a.outcome = GraspAnalysis::Outcome::kTooWide;
     return a;
   }
-  if (!a.other_object.empty()) {
+  if (!stop_at_rejection && !a.other_object.empty()) {
     a.outcome = GraspAnalysis::Outcome::kOtherObject;
     return a;
   }
+  if (stop_at_rejection && a.reaches_past_pad) return a;  // rejected; outcome not decided
   // The pads close until they touch: the +x pad at the largest hi, the -x pad at the smallest
   // lo; contact points within 1 mm of the pad plane (soft pads).
   std::vector<Vec3> left, right;
@@ -910,6 +947,10 @@ GraspAnalysis Twin::AnalyzeAt(int object, const Pose& tip) {
   a.torsion_capacity = friction * (patch_radius(left) + patch_radius(right));
   a.load = std::pow(a.weight / a.friction_capacity, 2) + std::pow(a.torque / a.torsion_capacity, 2);
   a.outcome = a.load <= 1.0 ? GraspAnalysis::Outcome::kHolds : GraspAnalysis::Outcome::kUnstable;
+  if (stop_at_rejection && a.outcome == GraspAnalysis::Outcome::kHolds) {
+    a.other_object = other_object();
+    if (!a.other_object.empty()) a.outcome = GraspAnalysis::Outcome::kOtherObject;
+  }
   return a;
 }
 
@@ -936,7 +977,7 @@ std::vector<Violation> Twin::PickObject(int object, const Pose& grasp, int index
   std::vector<Violation> at_grasp;
   CollectCollisions(index, at_grasp);
   const GraspAnalysis a =
-      model_->layout_[object].movable ? AnalyzeAt(object, tip) : GraspAnalysis{};
+      model_->layout_[object].movable ? AnalyzeAt(object, tip, false) : GraspAnalysis{};
   using Outcome = GraspAnalysis::Outcome;
   const auto infeasible = [&](const char* reason, std::vector<std::string> extra = {}) {
     std::vector<std::string> entities = {name, reason};

@@ -155,6 +155,9 @@ class Twin final : public PlanSimulator {
   // current pose * grasp, shifted by grasp_pick_offset): what the pick's grasp test decides.
   // IFL_CHECK-fails on an unknown name.
   GraspAnalysis AnalyzeGrasp(const std::string& object, const Pose& grasp);
+  // AnalyzeGrasp(object, grasp).outcome == kHolds && !reaches_past_pad, cheaper: the checks
+  // run cheapest first and stop at the first rejection (the grasp sampler's test).
+  bool GraspHolds(const std::string& object, const Pose& grasp);
 
  private:
   friend ExecutionResult Execute(const TwinModel& model, const Plan& plan,
@@ -182,8 +185,10 @@ class Twin final : public PlanSimulator {
   std::vector<Violation> PickObject(int object, const Pose& grasp, int index);
   std::vector<Violation> PlaceObject(int object, const Pose& grasp, const Pose& pose, int index);
   std::vector<Violation> StepObjectSkill(const Action& action, int index);
-  // Grasp test with the tip at `tip` (world), against the current state.
-  GraspAnalysis AnalyzeAt(int object, const Pose& tip);
+  // Grasp test with the tip at `tip` (world), against the current state. With
+  // `stop_at_rejection` only "holds and does not reach past a pad" is decided: the analysis
+  // returns at the first failed check, so its outcome and fields are then partial.
+  GraspAnalysis AnalyzeAt(int object, const Pose& tip, bool stop_at_rejection);
   // Release the held objects, settle, and judge the drift of the first one; false when the
   // placement was unstable (a violation is appended).
   bool ReleaseAndJudge(int index, std::vector<Violation>& out);

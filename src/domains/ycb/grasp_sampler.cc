@@ -33,8 +33,7 @@ Result<Pose> GraspSampler::Sample(const std::string& object, Rng& rng, int tries
     const double y = rng.Uniform(lo.y(), hi.y());
     const double yaw = rng.Uniform(-std::numbers::pi, std::numbers::pi);
     const Pose grasp = MakeGrasp(x, y, yaw);
-    const sim::GraspAnalysis a = twin_.AnalyzeGrasp(object, grasp);
-    if (a.outcome != sim::GraspAnalysis::Outcome::kHolds || a.reaches_past_pad) continue;
+    if (!twin_.GraspHolds(object, grasp)) continue;
     // Confirm with the pick itself: reachable, collision-free, and the object is held.
     const auto v = twin_.Step(Action{"pick", {object, grasp}}, 0);
     const bool held = v.empty() && twin_.State().held == object;

@@ -5,8 +5,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <ctime>
 #include <cstdio>
+#include <ctime>
+#include <map>
+#include <numbers>
 
 #include "domains/task_catalog.h"
 #include "domains/task_registry.h"
@@ -112,6 +114,49 @@ TEST_P(YcbMeshDatasetTest, GraspDrawsHoldOnTheMeshes) {
   std::printf("%s: %d holding grasps, %d draws without one, %.3f ms CPU per draw\n", dir.c_str(),
               holds, failed, 1e3 * seconds / (holds + failed));
   EXPECT_LE(failed, 1);
+}
+
+// The grasp sampler's quick test (cheapest checks first, stop at the first rejection) accepts
+// exactly the grasps the full analysis says hold without reaching past a pad: every outcome
+// on uniform grasps over each object's footprint, on the meshes and on the primitives.
+void ExpectQuickGraspTestAgrees(const std::string& dir) {
+  const domains::Task* task = domains::FindTask("ycb-stacking");
+  ASSERT_NE(task, nullptr);
+  auto scene = task->SceneForSeed(1, dir);
+  ASSERT_TRUE(scene) << scene.error().ToString();
+  auto model = sim::TwinModel::Build(*scene, task->twin_options);
+  ASSERT_TRUE(model) << model.error().ToString();
+  sim::Twin twin(*model);
+  std::map<sim::GraspAnalysis::Outcome, int> outcomes;
+  int holding = 0;
+  for (const sim::SceneObject& o : scene->objects) {
+    const auto shape = sim::YcbShapeOf(*scene, o.kind);
+    Rng rng = Rng::Derive({7, static_cast<std::uint64_t>(o.kind), 0x7175});
+    for (int i = 0; i < 300; ++i) {
+      const Pose g = MakeGrasp(rng.Uniform(shape->bounds_min.x(), shape->bounds_max.x()),
+                               rng.Uniform(shape->bounds_min.y(), shape->bounds_max.y()),
+                               rng.Uniform(-std::numbers::pi, std::numbers::pi));
+      const sim::GraspAnalysis a = twin.AnalyzeGrasp(o.name, g);
+      const bool holds = a.outcome == sim::GraspAnalysis::Outcome::kHolds && !a.reaches_past_pad;
+      ++outcomes[a.outcome];
+      holding += holds;
+      ASSERT_EQ(twin.GraspHolds(o.name, g), holds)
+          << o.name << " grasp " << i << ": outcome " << static_cast<int>(a.outcome);
+    }
+  }
+  // The draws cover every rejection and plenty of holding grasps.
+  EXPECT_GE(holding, 100);
+  for (auto k :
+       {sim::GraspAnalysis::Outcome::kNothingBetween, sim::GraspAnalysis::Outcome::kTooWide,
+        sim::GraspAnalysis::Outcome::kOtherObject, sim::GraspAnalysis::Outcome::kUnstable}) {
+    EXPECT_GT(outcomes[k], 0) << "outcome " << static_cast<int>(k) << " never drawn";
+  }
+}
+TEST_P(YcbMeshDatasetTest, QuickGraspTestAgreesWithTheFullAnalysis) {
+  ExpectQuickGraspTestAgrees(GetParam());
+}
+TEST(YcbMeshTest, QuickGraspTestAgreesWithTheFullAnalysisOnPrimitives) {
+  ExpectQuickGraspTestAgrees("");
 }
 
 // The goal checks judge the meshes: an object resting on another at the meshes' heights.
