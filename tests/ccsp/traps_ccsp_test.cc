@@ -64,14 +64,16 @@ TEST_P(TrapFixtureTest, TheRepairedPlanIsFoundAndMeetsTheGoal) {
 
 INSTANTIATE_TEST_SUITE_P(Traps, TrapFixtureTest,
                          ::testing::Values("far-tower", "tight-row", "bowl-pair", "bowl-swap",
-                                           "keep-blue", "left-half-empty", "table-only"),
+                                           "keep-blue", "left-half-empty", "table-only",
+                                           "crowded-row"),
                          [](const auto& param_info) { return Name(param_info.param); });
 
 // A naive program and how its trap shows: `violation` in the CCSP feedback of a run that finds
 // no plan, or (empty violation) a plan whose execution misses the goal with `goal_reason`. For
 // a collision, `blocker` says which object the gripper hits: "neighbour" (a block other than
 // the green one), "blue" or "red" (a block of that colour), "stacked" (a block that starts on
-// another block).
+// another block), "beyond" (a block more than 0.1 m from the green block: a neighbour's
+// neighbour).
 struct Naive {
   std::string task;
   std::string file;
@@ -95,6 +97,13 @@ void ExpectBlocker(const TaskProblem& problem, const std::string& message,
   ASSERT_NE(o, nullptr) << name;
   if (blocker == "neighbour") {
     EXPECT_NE(o->color, "green") << message;
+  } else if (blocker == "beyond") {
+    const sim::Scene& scene = *problem.instance().ObservedTabletopScene();
+    const auto green = std::find_if(scene.objects.begin(), scene.objects.end(), [](const auto& g) {
+      return g.kind == sim::ObjectKind::kBlock && g.color == "green";
+    });
+    ASSERT_NE(green, scene.objects.end());
+    EXPECT_GT((o->pose.position - green->pose.position).norm(), 0.1) << message;
   } else if (blocker == "blue" || blocker == "red") {
     EXPECT_EQ(o->color, blocker) << message;
   } else {
@@ -147,7 +156,11 @@ INSTANTIATE_TEST_SUITE_P(
         Naive{"left-half-empty", "left-half-empty.naive.py", "",
               "the left half of the table (x < 0) must be empty: "},
         Naive{"table-only", "table-only.naive.py",
-              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "stacked"}),
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "stacked"},
+        Naive{"crowded-row", "crowded-row.naive.py",
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "neighbour"},
+        Naive{"crowded-row", "crowded-row.one-out.py",
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "beyond"}),
     [](const auto& param_info) {
       std::string f = param_info.param.file.substr(0, param_info.param.file.size() - 3);
       std::replace(f.begin(), f.end(), '-', '_');

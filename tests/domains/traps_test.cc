@@ -20,8 +20,9 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-const std::vector<std::string> kTraps = {"far-tower", "tight-row",       "bowl-pair", "bowl-swap",
-                                         "keep-blue", "left-half-empty", "table-only"};
+const std::vector<std::string> kTraps = {"far-tower",  "tight-row",  "bowl-pair",
+                                         "bowl-swap",  "keep-blue",  "left-half-empty",
+                                         "table-only", "crowded-row"};
 
 sim::Scene SceneOf(std::string_view task, std::uint64_t seed) {
   auto scene = domains::FindTask(task)->SceneForSeed(seed);
@@ -72,10 +73,10 @@ double Xy(const Vec3& a, const Vec3& b) { return std::hypot(a.x() - b.x(), a.y()
 TEST(TrapsSuiteTest, TheSuiteListsEveryTrapTaskAsABlocksTask) {
   EXPECT_THAT(domains::TaskNames("traps"),
               ElementsAre("far-tower", "tight-row", "bowl-pair", "bowl-swap", "keep-blue",
-                          "left-half-empty", "table-only"));
+                          "left-half-empty", "table-only", "crowded-row"));
   auto entries = domains::EntriesInSuite("traps");
   ASSERT_TRUE(entries.has_value());
-  EXPECT_EQ(entries->size(), 7u);
+  EXPECT_EQ(entries->size(), 8u);
   for (const domains::CatalogEntry* e : *entries) {
     EXPECT_EQ(e->info.domain, "blocks");
     EXPECT_EQ(e->info.budget.paper_samples, 1000);
@@ -139,6 +140,43 @@ TEST(TrapsSceneTest, TightRowFlanksTheGreenBlockOnBothSidesAlongY) {
     EXPECT_GE(pitches[1], kRowPitchMin);
     EXPECT_LE(pitches[1], kRowPitchMax);
   }
+}
+
+TEST(TrapsSceneTest, CrowdedRowPutsTheGreenBlockInTheMiddleOfAFiveBlockRowAlongY) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const sim::Scene s = SceneOf("crowded-row", seed);
+    const auto green = Blocks(s, "green");
+    ASSERT_EQ(green.size(), 1u);
+    ASSERT_NE(BowlOf(s, "green"), nullptr);
+    ASSERT_EQ(Blocks(s).size(), 7u);
+    // Two blocks on each side, each a pitch from the next: the ends are 2 pitches away.
+    const std::vector<double> dy = RowPitches(s, *green[0], 0.13);
+    ASSERT_EQ(dy.size(), 4u) << seed;
+    const double between[] = {dy[1] - dy[0], -dy[1], dy[2], dy[3] - dy[2]};
+    for (double pitch : between) {
+      EXPECT_GE(pitch, kRowPitchMin - 1e-12) << seed;
+      EXPECT_LE(pitch, kRowPitchMax + 1e-12) << seed;
+    }
+  }
+}
+
+TEST(TrapsGoalTest, CrowdedRowNeedsTheRowBackWhereItStood) {
+  const sim::Scene s = SceneOf("crowded-row", 1);
+  const Vec3 c = BowlOf(s, "green")->pose.position;
+  sim::WorldState w = StateOf(s);
+  Put(w, Blocks(s, "green").at(0)->name, c.x(), c.y() + 0.009, 0.038);
+  // A neighbour taken out and put back 6 mm from where it stood still counts as not moved.
+  const sim::SceneObject* next = Blocks(s).at(1);
+  const Vec3 p = next->pose.position;
+  Put(w, next->name, p.x(), p.y() - 0.006, 0.02);
+  const auto ok = Check("crowded-row", s, w);
+  EXPECT_TRUE(ok.met) << ok.reason;
+  EXPECT_THAT(ok.reason, HasSubstr("the other blocks (6) not moved"));
+  // Left parked where it was put aside.
+  Put(w, next->name, 0.25, -0.75, 0.02);
+  const auto r = Check("crowded-row", s, w);
+  EXPECT_FALSE(r.met);
+  EXPECT_THAT(r.reason, HasSubstr("the other blocks must not move: " + next->name));
 }
 
 TEST(TrapsSceneTest, BowlSwapPutsEachBlockInTheOtherColoursDish) {

@@ -265,4 +265,10 @@ GoalResult CheckTableOnly(const sim::Scene& scene, const sim::WorldState& state)
                      [](const Tracked& b) { return StartLevel(*b.start) > 1; });
 }
 
+GoalResult CheckCrowdedRow(const sim::Scene& scene, const sim::WorldState& state) {
+  return WithUnmoved("crowded-row", blocks::CheckUnstack(scene, state), "the other blocks",
+                     TrackedBlocks(scene, state),
+                     [](const Tracked& b) { return b.start->color != "green"; });
+}
+
 }  // namespace ifl::traps

@@ -36,5 +36,8 @@ GoalResult CheckLeftHalfEmpty(const sim::Scene& scene, const sim::WorldState& st
 // table-only: a pyramid (blocks::CheckPyramid), and every block that started on another block
 // not moved.
 GoalResult CheckTableOnly(const sim::Scene& scene, const sim::WorldState& state);
+// crowded-row: the green block in the green bowl (tight-row's check), and every other block
+// not moved (back within kUnmovedXy of its start, at the same level).
+GoalResult CheckCrowdedRow(const sim::Scene& scene, const sim::WorldState& state);
 
 }  // namespace ifl::traps

@@ -204,4 +204,39 @@ Result<sim::Scene> GenerateTableOnlyScene(Rng& rng) {
       rng);
 }
 
+Result<sim::Scene> GenerateCrowdedRowScene(Rng& rng) {
+  return blocks::WithRestarts(
+      "crowded-row",
+      [](Rng& r) -> Result<sim::Scene> {
+        std::vector<std::string> colors = {"yellow", "blue", "red",  "orange",
+                                           "purple", "pink", "teal", "brown"};
+        blocks::Shuffle(colors, r);
+        const Xy green{r.Uniform(-0.15, 0.15), r.Uniform(-0.56, -0.44)};
+        // Two blocks on each side, each a pitch beyond the previous one.
+        std::vector<Xy> row;
+        for (double side : {-1.0, 1.0}) {
+          Xy prev = green;
+          for (int k = 0; k < 2; ++k) {
+            const Xy b = Beside({green.x, prev.y}, side, r.Uniform(kRowPitchMin, kRowPitchMax), r);
+            row.push_back(b);
+            prev = b;
+          }
+        }
+        SiteSampler sampler(blocks::kSpreadSpacing);
+        sampler.Add(green);
+        for (Xy p : row) sampler.Add(p);
+        sim::Scene scene;
+        IFL_ASSIGN_OR_RETURN(Xy bowl, sampler.Draw(r, kSpawn, "green bowl"));
+        AddAt(scene, Bowl("green"), bowl);
+        AddAt(scene, Block(colors[0]), row[1]);
+        AddAt(scene, Block(colors[1]), row[0]);
+        AddAt(scene, Block("green"), green);
+        AddAt(scene, Block(colors[2]), row[2]);
+        AddAt(scene, Block(colors[3]), row[3]);
+        IFL_TRY(AddSpread(scene, sampler, {colors[4], colors[5]}, r));
+        return scene;
+      },
+      rng);
+}
+
 }  // namespace ifl::traps

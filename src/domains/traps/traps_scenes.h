@@ -47,4 +47,9 @@ Result<sim::Scene> GenerateLeftHalfScene(Rng& rng);
 // seven colours shuffled.
 Result<sim::Scene> GenerateTableOnlyScene(Rng& rng);
 
+// crowded-row: the green bowl, and the green block in the middle of a row of five blocks along
+// y, each centre kRowPitchMin-kRowPitchMax from the next (x within 3 mm of the green block's),
+// plus two more blocks.
+Result<sim::Scene> GenerateCrowdedRowScene(Rng& rng);
+
 }  // namespace ifl::traps

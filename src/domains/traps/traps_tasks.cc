@@ -50,6 +50,11 @@ std::vector<Task> TrapsTasks() {
        "other, the third resting across both), using only blocks that start on the table: a "
        "block that starts on another block must not be moved",
        kBudget, Options(true), GenerateTableOnlyScene, CheckTableOnly, blocks::ValidateBlocksPlan},
+      {"crowded-row", "blocks", "traps",
+       "Put the green block in the green bowl, and leave every other block where it stands: at "
+       "the end each must be back on the table within 1 cm of where it started",
+       kBudget, Options(false), GenerateCrowdedRowScene, CheckCrowdedRow,
+       blocks::ValidateBlocksPlan},
   };
   for (Task& t : tasks) t.program_api = blocks::MakeProgramApi;
   return tasks;
