@@ -65,7 +65,7 @@ TEST_P(TrapFixtureTest, TheRepairedPlanIsFoundAndMeetsTheGoal) {
 INSTANTIATE_TEST_SUITE_P(Traps, TrapFixtureTest,
                          ::testing::Values("far-tower", "tight-row", "bowl-pair", "bowl-swap",
                                            "keep-blue", "left-half-empty", "table-only",
-                                           "crowded-row"),
+                                           "crowded-row", "raise-can"),
                          [](const auto& param_info) { return Name(param_info.param); });
 
 // A naive program and how its trap shows: `violation` in the CCSP feedback of a run that finds
@@ -167,6 +167,36 @@ INSTANTIATE_TEST_SUITE_P(
       std::replace(f.begin(), f.end(), '.', '_');
       return f;
     });
+
+// raise-can (YCB): the can on the object with the highest top, the apple, whose top is round.
+// Either CCSP finds no plan and at least 50 of the 60 samples end in an unstable placement, or
+// the sample it accepts is a slide whose drift stayed under the YCB threshold (0.1): the can
+// ends on the table and the goal check refuses it. Seed 1 takes the first branch, seed 2 the
+// second (its 14th sample).
+TEST(TrapYcbNaiveTest, TheCanPutOnTheRoundAppleSlidesOff) {
+  const std::string unstable = "Step 1, Action place, Violation: Unstable placement";
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE(fmt::format("raise-can seed {}", seed));
+    auto problem = Load("raise-can", seed, "raise-can.naive.py");
+    const CcspResult r = Solve(*problem, 60, seed);
+    EXPECT_EQ(r.statistics.program_errors, 0);
+    if (!r.modes.empty()) {
+      EXPECT_THAT(r.modes.front().Text(), HasSubstr(unstable));
+    }
+    if (!r.feasible) {
+      ASSERT_FALSE(r.modes.empty());
+      EXPECT_GE(r.modes.front().count, 50);
+      continue;
+    }
+    // Every sample before the accepted one slid off.
+    ASSERT_FALSE(r.modes.empty());
+    EXPECT_EQ(r.modes.front().count, r.statistics.samples - 1);
+    auto outcome = problem->Execute(r.plan);
+    ASSERT_TRUE(outcome.has_value()) << outcome.error().ToString();
+    EXPECT_FALSE(outcome->goal.met);
+    EXPECT_THAT(outcome->goal.reason, HasSubstr("(potted_meat_can) rests on no other object"));
+  }
+}
 
 }  // namespace
 }  // namespace ifl::ccsp

@@ -44,7 +44,7 @@ TEST(RegistryTest, NamesSuitesAndLookup) {
   EXPECT_THAT(domains::TaskNames("hard"),
               ::testing::ElementsAre("unstack-deep", "pyramid-6", "tower-4", "packing-tight",
                                      "line-cluttered", "reach-corner"));
-  EXPECT_EQ(domains::TaskNames("all").size(), 20u);  // 6 paper, 6 hard, 8 traps
+  EXPECT_EQ(domains::TaskNames("all").size(), 21u);  // 6 paper, 6 hard, 9 traps
   auto unknown = domains::LookupTask("stack");
   ASSERT_FALSE(unknown);
   EXPECT_EQ(unknown.error().code, ErrorCode::kNotFound);
@@ -52,7 +52,7 @@ TEST(RegistryTest, NamesSuitesAndLookup) {
   EXPECT_THAT(unknown.error().message, HasSubstr("pyramid, line, packing, unstack"));
   EXPECT_FALSE(domains::TasksInSuite("easy"));
   EXPECT_EQ(domains::TasksInSuite("hard")->size(), 6u);
-  EXPECT_EQ(domains::TasksInSuite("traps")->size(), 8u);
+  EXPECT_EQ(domains::TasksInSuite("traps")->size(), 9u);
 }
 
 TEST(RegistryTest, BudgetsAndTwinOptionsFollowTheProtocol) {

@@ -12,7 +12,9 @@
 #include "domains/scene_json.h"
 #include "domains/task_catalog.h"
 #include "domains/task_registry.h"
+#include "domains/traps/traps_checks.h"
 #include "domains/traps/traps_scenes.h"
+#include "sim/ycb_shapes.h"
 
 namespace ifl::traps {
 namespace {
@@ -20,9 +22,9 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-const std::vector<std::string> kTraps = {"far-tower",  "tight-row",  "bowl-pair",
-                                         "bowl-swap",  "keep-blue",  "left-half-empty",
-                                         "table-only", "crowded-row"};
+const std::vector<std::string> kTraps = {"far-tower",  "tight-row",   "bowl-pair",
+                                         "bowl-swap",  "keep-blue",   "left-half-empty",
+                                         "table-only", "crowded-row", "raise-can"};
 
 sim::Scene SceneOf(std::string_view task, std::uint64_t seed) {
   auto scene = domains::FindTask(task)->SceneForSeed(seed);
@@ -70,15 +72,15 @@ domains::GoalResult Check(std::string_view task, const sim::Scene& s, const sim:
 
 double Xy(const Vec3& a, const Vec3& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
 
-TEST(TrapsSuiteTest, TheSuiteListsEveryTrapTaskAsABlocksTask) {
+TEST(TrapsSuiteTest, TheSuiteListsEveryTrapTaskWithItsDomain) {
   EXPECT_THAT(domains::TaskNames("traps"),
               ElementsAre("far-tower", "tight-row", "bowl-pair", "bowl-swap", "keep-blue",
-                          "left-half-empty", "table-only", "crowded-row"));
+                          "left-half-empty", "table-only", "crowded-row", "raise-can"));
   auto entries = domains::EntriesInSuite("traps");
   ASSERT_TRUE(entries.has_value());
-  EXPECT_EQ(entries->size(), 8u);
+  EXPECT_EQ(entries->size(), 9u);
   for (const domains::CatalogEntry* e : *entries) {
-    EXPECT_EQ(e->info.domain, "blocks");
+    EXPECT_EQ(e->info.domain, e->info.name == "raise-can" ? "ycb" : "blocks");
     EXPECT_EQ(e->info.budget.paper_samples, 1000);
     EXPECT_FALSE(e->InSuite("hard"));
   }
@@ -177,6 +179,59 @@ TEST(TrapsGoalTest, CrowdedRowNeedsTheRowBackWhereItStood) {
   const auto r = Check("crowded-row", s, w);
   EXPECT_FALSE(r.met);
   EXPECT_THAT(r.reason, HasSubstr("the other blocks must not move: " + next->name));
+}
+
+const sim::SceneObject* Ycb(const sim::Scene& s, sim::ObjectKind kind) {
+  for (const auto& o : s.objects) {
+    if (o.kind == kind) return &o;
+  }
+  return nullptr;
+}
+
+// The highest point of a resting YCB object above the table.
+double TopOf(const sim::Scene& s, sim::ObjectKind kind) {
+  const sim::SceneObject* o = Ycb(s, kind);
+  return o->pose.position.z() + sim::YcbShapeOf(s, kind)->bounds_max.z();
+}
+
+TEST(TrapsSceneTest, RaiseCanHasOnlyTheRoundFruitTallerThanTheDrill) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const sim::Scene s = SceneOf("raise-can", seed);
+    for (auto kind : {sim::ObjectKind::kPottedMeatCan, sim::ObjectKind::kApple,
+                      sim::ObjectKind::kPear, sim::ObjectKind::kPowerDrill}) {
+      ASSERT_NE(Ycb(s, kind), nullptr) << seed;
+    }
+    // Three tops clear the goal's 5 cm: the apple's and the pear's (round), and the drill's.
+    const double drill = TopOf(s, sim::ObjectKind::kPowerDrill);
+    EXPECT_GT(drill, kRaisedCanLift);
+    EXPECT_GT(TopOf(s, sim::ObjectKind::kApple), drill + 0.01);
+    EXPECT_GT(TopOf(s, sim::ObjectKind::kPear), drill + 0.005);
+    for (auto kind : {sim::ObjectKind::kStrawberry, sim::ObjectKind::kBanana}) {
+      EXPECT_LT(TopOf(s, kind), kRaisedCanLift);
+    }
+  }
+}
+
+TEST(TrapsGoalTest, RaiseCanNeedsTheCanRestingHighOnAnotherObject) {
+  const sim::Scene s = SceneOf("raise-can", 1);
+  const sim::SceneObject* can = Ycb(s, sim::ObjectKind::kPottedMeatCan);
+  const sim::SceneObject* drill = Ycb(s, sim::ObjectKind::kPowerDrill);
+  // On the drill's barrel (centre (-0.0153, 0.0524) in its frame), along it.
+  const Pose barrel = drill->pose * Pose::Translation(Vec3(-0.0153, 0.0524, 0.0));
+  sim::WorldState w = StateOf(s);
+  for (auto& o : w.objects) {
+    if (o.name != can->name) continue;
+    // The can's frame at its resting height above the drill's top.
+    const double z = TopOf(s, sim::ObjectKind::kPowerDrill) + can->pose.position.z();
+    o.pose = Pose{Vec3(barrel.position.x(), barrel.position.y(), z), drill->pose.orientation};
+  }
+  const auto ok = Check("raise-can", s, w);
+  EXPECT_TRUE(ok.met) << ok.reason;
+  EXPECT_THAT(ok.reason, HasSubstr("rests on " + drill->name + " (power_drill)"));
+  // Where it starts, on the table.
+  const auto table = Check("raise-can", s, StateOf(s));
+  EXPECT_FALSE(table.met);
+  EXPECT_THAT(table.reason, HasSubstr(can->name + " (potted_meat_can) rests on no other object"));
 }
 
 TEST(TrapsSceneTest, BowlSwapPutsEachBlockInTheOtherColoursDish) {

@@ -11,6 +11,9 @@
 
 #include "domains/blocks/goal_checks.h"
 #include "domains/blocks/scene_generators.h"
+#include "domains/ycb/ycb_geometry.h"
+#include "domains/ycb/ycb_goal_checks.h"
+#include "sim/ycb_shapes.h"
 
 namespace ifl::traps {
 
@@ -269,6 +272,51 @@ GoalResult CheckCrowdedRow(const sim::Scene& scene, const sim::WorldState& state
   return WithUnmoved("crowded-row", blocks::CheckUnstack(scene, state), "the other blocks",
                      TrackedBlocks(scene, state),
                      [](const Tracked& b) { return b.start->color != "green"; });
+}
+
+GoalResult CheckRaisedCan(const sim::Scene& scene, const sim::WorldState& state) {
+  const auto can = std::find_if(scene.objects.begin(), scene.objects.end(), [](const auto& o) {
+    return o.kind == sim::ObjectKind::kPottedMeatCan;
+  });
+  if (can == scene.objects.end()) return {false, "raise-can: the scene has no potted meat can"};
+  const std::string label = fmt::format("{} (potted_meat_can)", can->name);
+  if (state.held && *state.held == can->name) {
+    return {false, fmt::format("raise-can: {} is still held", label)};
+  }
+  auto settled = sim::SettleState(scene, state, ycb::YcbTwinOptions(), ycb::kSettleSeconds);
+  if (!settled) {
+    return {false, "raise-can: cannot settle the final state: " + settled.error().message};
+  }
+  const sim::ObjectState* before = state.Find(can->name);
+  const sim::ObjectState* after = settled->state.Find(can->name);
+  if (before == nullptr || after == nullptr) {
+    return {false, fmt::format("raise-can: {} is missing from the final state", can->name)};
+  }
+  const double lift =
+      ycb::LowestPoint(*sim::YcbShapeOf(scene, can->kind), after->pose) - sim::kTableTopZ;
+  const double moved = (after->pose.position - before->pose.position).norm();
+  std::string support;
+  for (const sim::SceneObject& b : scene.objects) {
+    if (b.name != can->name && settled->Touching(can->name, b.name)) {
+      support = fmt::format("{} ({})", b.name, sim::ObjectKindName(b.kind));
+      break;
+    }
+  }
+  const std::string measures = fmt::format(
+      "its bottom {:.3f} m above the table (min {:.2f}), moved {:.3f} m while "
+      "settling (max {:.2f})",
+      lift, kRaisedCanLift, moved, ycb::kStackMaxSettleMove);
+  if (support.empty()) {
+    return {false, fmt::format("raise-can: {} rests on no other object: {}", label, measures)};
+  }
+  if (settled->Touching(can->name, "table")) {
+    return {false, fmt::format("raise-can: {} leans on {} but also touches the table: {}", label,
+                               support, measures)};
+  }
+  if (lift < kRaisedCanLift || moved > ycb::kStackMaxSettleMove) {
+    return {false, fmt::format("raise-can: {} rests on {}, but {}", label, support, measures)};
+  }
+  return {true, fmt::format("raise-can: {} rests on {}, {}", label, support, measures)};
 }
 
 }  // namespace ifl::traps

@@ -39,5 +39,10 @@ GoalResult CheckTableOnly(const sim::Scene& scene, const sim::WorldState& state)
 // crowded-row: the green block in the green bowl (tight-row's check), and every other block
 // not moved (back within kUnmovedXy of its start, at the same level).
 GoalResult CheckCrowdedRow(const sim::Scene& scene, const sim::WorldState& state);
+// raise-can (YCB): after settling (as ycb-stacking's check), the potted meat can is not held,
+// touches another object and not the table, its lowest point at least kRaisedCanLift above the
+// table, and it moved at most ycb::kStackMaxSettleMove while settling.
+inline constexpr double kRaisedCanLift = 0.05;
+GoalResult CheckRaisedCan(const sim::Scene& scene, const sim::WorldState& state);
 
 }  // namespace ifl::traps

@@ -4,6 +4,11 @@
 #include "domains/blocks/program_api.h"
 #include "domains/traps/traps_checks.h"
 #include "domains/traps/traps_scenes.h"
+#include "domains/ycb/program_api.h"
+#include "domains/ycb/ycb_goal_checks.h"
+#include "domains/ycb/ycb_scenes.h"
+#include "domains/ycb/ycb_simulator.h"
+#include "domains/ycb/ycb_tasks.h"
 
 namespace ifl::traps {
 
@@ -57,6 +62,24 @@ std::vector<Task> TrapsTasks() {
        blocks::ValidateBlocksPlan},
   };
   for (Task& t : tasks) t.program_api = blocks::MakeProgramApi;
+  // YCB: the ycb-stacking scene and the YCB twin options, skills, API and simulator.
+  Task can{"raise-can",
+           "ycb",
+           "traps",
+           "Put the potted meat can on another object, resting on it with its bottom at least "
+           "5 cm above the table",
+           kBudget,
+           ycb::YcbTwinOptions(),
+           [](Rng& rng) { return ycb::GenerateStackingYcbScene(rng); },
+           CheckRaisedCan,
+           ycb::ValidateYcbPlan};
+  can.generate_with_geometry = ycb::GenerateStackingYcbScene;
+  can.program_api = ycb::MakeProgramApi;
+  can.make_simulator = [](std::shared_ptr<const sim::TwinModel> model) {
+    return std::unique_ptr<sim::PlanSimulator>(
+        std::make_unique<ycb::YcbSimulator>(std::move(model)));
+  };
+  tasks.push_back(std::move(can));
   return tasks;
 }
 
