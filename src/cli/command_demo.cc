@@ -5,9 +5,10 @@
 // must send the recorded prompts, so a method option (--method, --max-rounds, --reasoning,
 // --budget, --planar) that differs from the recorded one is refused (exit 2); the options used
 // are printed before the trace.
-//   instructflow demo                      # the default: a repair episode (pyramid seed 3, own
-//   goal) instructflow demo [--task unstack --seed 0] instructflow demo --list               #
-//   every shipped transcript and its recorded outcome
+//   instructflow demo                  # the default: an InstructFlow repair (tight-row, seed 1)
+//   instructflow demo --task pyramid --seed 3   # the own-goal repair (4 feedback rounds)
+//   instructflow demo --task unstack --seed 0 [--transcript FILE]
+//   instructflow demo --list           # every shipped transcript and its recorded outcome
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
@@ -33,10 +34,12 @@ struct DemoArgs {
   bool list = false;
 };
 
-// The episode `demo` replays when no --task, --seed or --transcript is given: one that fails in
-// round 0 and is repaired (data/transcripts/README.md).
-constexpr const char* kDefaultTask = "pyramid";
-constexpr std::uint64_t kDefaultSeed = 3;
+// The episode `demo` replays when no --task, --seed or --transcript is given: an InstructFlow
+// episode on the traps suite that fails in round 0 (the fingers of a centred grasp hit the
+// neighbours) and is repaired in round 2, showing the diagnosis, the constraint, the reasoning
+// nodes added and the subgoal blocks changed (data/transcripts/README.md).
+constexpr const char* kDefaultTask = "tight-row";
+constexpr std::uint64_t kDefaultSeed = 1;
 
 DemoArgs& Args() {
   static DemoArgs args;
@@ -197,7 +200,7 @@ Command DemoCommand() {
             CLI::App* c = app.add_subcommand(
                 "demo",
                 "replay a shipped model transcript through the live twin (no model); without "
-                "options, an episode that fails in round 0 and is repaired (pyramid seed 3)");
+                "options, an episode that fails in round 0 and is repaired (tight-row seed 1)");
             Args().command = c;
             Args().source.seed = 0;
             Args().source.AddOptions(*c);

@@ -64,27 +64,76 @@ TEST(CliDemoTest, PrintsTheRecordedOptionsAndAcceptsTheSameOnes) {
   EXPECT_THAT(r.out, Not(HasSubstr("Drawing twin")));  // a blocks task has one twin
 }
 
-// `demo` without options replays the shipped repair episode (data/transcripts/pyramid-seed3,
-// recorded from a model with an own goal): round 0 fails in the twin, the constraint generator
-// states a constraint, the planner adds reasoning nodes, a repaired program succeeds in round 4.
+// `demo` without options replays the shipped InstructFlow repair on the traps suite
+// (data/transcripts/tight-row-seed1, recorded from a model): round 0 fails in the twin (the
+// fingers of a centred grasp hit the neighbours), the constraint generator states a
+// constraint, the planner adds reasoning nodes and a relocation step, the changed subgoal blocks
+// are regenerated, round 1 fails again and round 2 succeeds.
 TEST(CliDemoTest, TheDefaultDemoShowsARepair) {
   const RunResult r = RunCli("demo --no-record");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  EXPECT_THAT(r.out, HasSubstr("pyramid-seed3.jsonl with its recorded options"));
-  EXPECT_THAT(r.out, HasSubstr("Goal: Put every block into the bowl of its colour"));
+  EXPECT_THAT(r.out, HasSubstr("tight-row-seed1.jsonl with its recorded options"));
+  EXPECT_THAT(r.out, HasSubstr("Goal: Put the green block in the green bowl"));
   EXPECT_THAT(r.out, HasSubstr("-- Round 0 (construct)"));
+  EXPECT_THAT(r.out, HasSubstr("Collision detected between object_1 object gripper finger"));
   EXPECT_THAT(r.out, HasSubstr("\nDiagnosis: "));
   EXPECT_THAT(r.out, HasSubstr("\nConstraint: "));
   EXPECT_THAT(r.out, HasSubstr("-- Round 1 (feedback)"));
+  EXPECT_THAT(r.out, HasSubstr("+ n5 object_selection_reasoning_node"));
+  EXPECT_THAT(r.out, HasSubstr("+ n6 plan_logic_reasoning_node"));
+  EXPECT_THAT(r.out, HasSubstr("plan order: [n1, n2] -> [n8, n1, n2]"));
+  EXPECT_THAT(r.out, HasSubstr("blocks changed [0,1,2,3]"));
+  EXPECT_THAT(r.out, HasSubstr("-- Round 2 (feedback)"));
+  EXPECT_THAT(r.out, HasSubstr("== Result: SUCCESS (success) after 2 feedback rounds: goal met"));
+  const RunResult list = RunCli("demo --list");
+  ASSERT_EQ(list.code, 0) << list.err;
+  EXPECT_THAT(list.out,
+              HasSubstr("tight-row-seed1                    instructflow  SUCCESS after 2 "
+                        "feedback rounds\n"));
+  EXPECT_THAT(list.out,
+              HasSubstr("keep-blue-seed1                    instructflow  SUCCESS after 1 "
+                        "feedback round\n"));
+  EXPECT_THAT(list.out,
+              HasSubstr("methods/proc3s--bowl-pair-seed1    proc3s        SUCCESS after 2 "
+                        "feedback rounds\n"));
+  EXPECT_THAT(list.out, HasSubstr("methods/proc3s--unstack-seed0      proc3s"));
+}
+
+// `demo --list` names every shipped transcript (InstructFlow's and the other methods') with
+// its method and recorded outcome (the names hold no regex metacharacters).
+TEST(CliDemoTest, ListNamesEveryShippedTranscript) {
+  const RunResult list = RunCli("demo --list");
+  ASSERT_EQ(list.code, 0) << list.err;
+  const fs::path root = fs::path(IFL_SOURCE_DIR) / "data" / "transcripts";
+  int shipped = 0;
+  for (const fs::path& dir : {root, root / "methods"}) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().extension() != ".jsonl") continue;
+      const std::string name = (dir == root ? "" : "methods/") + e.path().stem().string();
+      SCOPED_TRACE(name);
+      EXPECT_THAT(list.out,
+                  testing::ContainsRegex("\n  " + name +
+                                         " +[a-z0-9-]+ +[A-Z_]+ after [0-9]+ feedback round"));
+      ++shipped;
+    }
+  }
+  EXPECT_GE(shipped, 22);
+}
+
+// The earlier default, the own-goal repair on the pyramid scene (recorded from a model, the goal
+// judged by the same model), stays shipped and reachable by its task and seed.
+TEST(CliDemoTest, TheOwnGoalRepairStaysReachable) {
+  const RunResult r = RunCli("demo --task pyramid --seed 3 --no-record");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("pyramid-seed3.jsonl with its recorded options"));
+  EXPECT_THAT(r.out, HasSubstr("Goal: Put every block into the bowl of its colour"));
+  EXPECT_THAT(r.out, HasSubstr("\nConstraint: "));
   EXPECT_THAT(r.out, HasSubstr("_reasoning_node"));
-  EXPECT_THAT(r.out, HasSubstr("blocks changed ["));
   EXPECT_THAT(r.out, HasSubstr("(judged by judge)"));
   EXPECT_THAT(r.out, HasSubstr("== Result: SUCCESS (success) after 4 feedback rounds: goal met"));
   const RunResult list = RunCli("demo --list");
   ASSERT_EQ(list.code, 0) << list.err;
-  EXPECT_THAT(list.out, HasSubstr("pyramid-seed3"));
   EXPECT_THAT(list.out, HasSubstr("SUCCESS after 4 feedback rounds, own goal"));
-  EXPECT_THAT(list.out, HasSubstr("methods/proc3s--unstack-seed0      proc3s"));
 }
 
 // CLI11 wraps nothing, but collapse whitespace so the check does not depend on the layout.
