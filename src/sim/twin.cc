@@ -229,13 +229,8 @@ std::string GenerateMjcf(const Scene& scene, const MeshPieces& meshes) {
   x += "<mujoco model=\"instructflow_twin\">\n";
   x += "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
   x += fmt::format("  <size nstack=\"{}\"/>\n", kStackSize);
-  // jacobian="sparse": a contact row touches only the dofs of the one or two free objects in
-  // it, so the sparse constraint Jacobian makes a settle step cheaper than the dense one MuJoCo
-  // picks below 60 dofs (docs/twin.md, issue 17 speed). The same equations: only round-off
-  // differs, and no verdict of the fidelity test or of the bench families changed.
   x += fmt::format(
-      "  <option timestep=\"{}\" gravity=\"0 0 -9.8\" cone=\"elliptic\" integrator=\"Euler\" "
-      "jacobian=\"sparse\"/>\n",
+      "  <option timestep=\"{}\" gravity=\"0 0 -9.8\" cone=\"elliptic\" integrator=\"Euler\"/>\n",
       Num(kTimestep));
   x += "  <default>\n";
   x += fmt::format("    <geom condim=\"3\" solref=\"{} 1\" solimp=\"{} {} {}\"/>\n",
