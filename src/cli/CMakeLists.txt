@@ -26,6 +26,8 @@ add_executable(instructflow
 target_include_directories(instructflow PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(instructflow PRIVATE ifl_build_flags CLI11::CLI11 spdlog::spdlog)
 ifl_use_pch(instructflow cli)
+# Unity batches like the modules (each command file instantiates the same CLI11/json/fmt code).
+set_target_properties(instructflow PROPERTIES UNITY_BUILD ${IFL_UNITY} UNITY_BUILD_BATCH_SIZE ${IFL_UNITY_BATCH})
 # The CLI sits on top: it may use every module that exists.
 foreach(module IN LISTS IFL_MODULE_ORDER)
   if(TARGET ifl_${module})

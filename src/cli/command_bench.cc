@@ -98,13 +98,13 @@ struct BenchArgs {
   bool no_progress = false;
 };
 
-BenchArgs& Args() {
+BenchArgs& ParsedBenchArgs() {
   static BenchArgs args;
   return args;
 }
 
 int RunMerge() {
-  const BenchArgs& args = Args();
+  const BenchArgs& args = ParsedBenchArgs();
   std::vector<std::filesystem::path> inputs(args.inputs.begin(), args.inputs.end());
   auto report = eval::MergeStores(args.out, inputs);
   if (!report) return Fail(report.error().ToString());
@@ -117,7 +117,7 @@ int RunMerge() {
 
 // Every file is checked before anything is written, so a bad file stores nothing.
 int RunImport() {
-  const BenchArgs& args = Args();
+  const BenchArgs& args = ParsedBenchArgs();
   std::vector<std::pair<eval::EpisodeSummary, Json>> episodes;
   for (const auto& file : args.records) {
     auto record = ReadJsonFile(file);
@@ -214,7 +214,7 @@ std::vector<std::string> SceneIds(const domains::TaskInstance& instance) {
 }
 
 int RunBench() {
-  const BenchArgs& args = Args();
+  const BenchArgs& args = ParsedBenchArgs();
   if (args.methods.empty()) return Fail("bench: --methods is required (e.g. instructflow)");
   if (args.jobs < 1) return Fail("bench: --jobs must be at least 1");
   if (args.llm_concurrency < 0) return Fail("bench: --llm-concurrency must be 0 or more");
@@ -417,7 +417,7 @@ Command BenchCommand() {
   return Command{
       "bench",
       [](CLI::App& app) {
-        BenchArgs& args = Args();
+        BenchArgs& args = ParsedBenchArgs();
         CLI::App* bench = app.add_subcommand(
             "bench",
             "Run a benchmark grid into a resumable results store (or merge/import "
@@ -492,8 +492,8 @@ Command BenchCommand() {
         AddBenchSlurmCommands(*bench);
       },
       [] {
-        if (Args().merge->parsed()) return RunMerge();
-        if (Args().import->parsed()) return RunImport();
+        if (ParsedBenchArgs().merge->parsed()) return RunMerge();
+        if (ParsedBenchArgs().import->parsed()) return RunImport();
         if (auto code = RunBenchSlurmCommands()) return *code;
         return RunBench();
       }};

@@ -52,7 +52,7 @@ struct SlurmArgs {
   std::string status_dir;
 };
 
-SlurmArgs& Args() {
+SlurmArgs& ParsedSlurmArgs() {
   static SlurmArgs args;
   return args;
 }
@@ -177,7 +177,7 @@ std::vector<std::string> CommonSbatchArgs(const SlurmBenchRun& run, const SlurmA
 }
 
 int RunSubmit() {
-  const SlurmArgs& args = Args();
+  const SlurmArgs& args = ParsedSlurmArgs();
   auto fresh = RunFromOptions(*args.bench, args);
   if (!fresh) return Fail(fresh.error().ToString());
   SlurmBenchRun run = std::move(*fresh);
@@ -295,7 +295,7 @@ int RunSubmit() {
 }
 
 int RunStatus() {
-  auto run = LoadSlurmBenchRun(Args().status_dir);
+  auto run = LoadSlurmBenchRun(ParsedSlurmArgs().status_dir);
   if (!run) return Fail(run.error().ToString());
   auto grid = MakeBenchGrid(run->grid);
   if (!grid)
@@ -329,7 +329,7 @@ int RunStatus() {
 }  // namespace
 
 void AddBenchSlurmCommands(CLI::App& bench) {
-  SlurmArgs& args = Args();
+  SlurmArgs& args = ParsedSlurmArgs();
   args.bench = &bench;
   args.submit = bench.add_subcommand(
       "submit",
@@ -355,8 +355,8 @@ void AddBenchSlurmCommands(CLI::App& bench) {
 }
 
 std::optional<int> RunBenchSlurmCommands() {
-  if (Args().submit->parsed()) return RunSubmit();
-  if (Args().status->parsed()) return RunStatus();
+  if (ParsedSlurmArgs().submit->parsed()) return RunSubmit();
+  if (ParsedSlurmArgs().status->parsed()) return RunStatus();
   return std::nullopt;
 }
 

@@ -27,7 +27,7 @@ struct CheckArgs {
   std::string ycb_dir;
 };
 
-CheckArgs& Args() {
+CheckArgs& ParsedCheckArgs() {
   static CheckArgs args;
   return args;
 }
@@ -38,8 +38,8 @@ Result<Plan> LoadPlan(const std::string& path) {
   return PlanFromJson(j, path);
 }
 
-int Run() {
-  const CheckArgs& args = Args();
+int RunCheck() {
+  const CheckArgs& args = ParsedCheckArgs();
   auto instance =
       args.source.ResolveInstance(WithTwin({.ycb_mesh_dir = args.ycb_dir}, args.planar));
   if (!instance) return Fail(instance.error().ToString());
@@ -106,22 +106,22 @@ Command CheckCommand() {
           [](CLI::App& app) {
             CLI::App* c = app.add_subcommand(
                 "check", "step a plan through the twin, execute it and check the goal");
-            Args().source.AddOptions(*c);
-            Args().source.AddGoalOptions(*c);
+            ParsedCheckArgs().source.AddOptions(*c);
+            ParsedCheckArgs().source.AddGoalOptions(*c);
             c->add_option(
-                 "--plan", Args().plan_file,
+                 "--plan", ParsedCheckArgs().plan_file,
                  "JSON list of actions: [{\"name\": \"pick\", \"params\": [x, y, z]}, ...] or "
                  "{\"plan\": [...]}")
                 ->required();
-            c->add_option("--noise", Args().noise,
+            c->add_option("--noise", ParsedCheckArgs().noise,
                           "std. dev. (m) of Gaussian noise on executed place x, y (blocks)")
                 ->capture_default_str();
-            AddPlanarFlag(*c, Args().planar);
-            c->add_option("--ycb-dir", Args().ycb_dir,
+            AddPlanarFlag(*c, ParsedCheckArgs().planar);
+            c->add_option("--ycb-dir", ParsedCheckArgs().ycb_dir,
                           "YCB dataset folder: build YCB objects from "
                           "<id>_<name>/google_16k/nontextured.ply as convex pieces");
           },
-          Run};
+          RunCheck};
 }
 
 }  // namespace ifl::cli

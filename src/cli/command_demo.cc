@@ -38,7 +38,7 @@ struct DemoArgs {
 constexpr const char* kDefaultTask = "pyramid";
 constexpr std::uint64_t kDefaultSeed = 3;
 
-DemoArgs& Args() {
+DemoArgs& ParsedDemoArgs() {
   static DemoArgs args;
   return args;
 }
@@ -85,7 +85,7 @@ Status UseRecordedOptions(const Json& side, const std::string& where, const std:
 
 // `demo --list`: one line per shipped transcript with the outcome recorded beside it
 // (data/transcripts/expected-outcomes.tsv) and, for an own goal, the goal.
-int List() {
+int ListTranscripts() {
   for (const auto& dir : methods::DataDirectories()) {
     const std::filesystem::path root = dir + "/transcripts";
     if (!std::filesystem::exists(root / "expected-outcomes.tsv")) continue;
@@ -120,9 +120,9 @@ int List() {
                           fmt::join(methods::DataDirectories(), ", ")));
 }
 
-int Run() {
-  DemoArgs& args = Args();
-  if (args.list) return List();
+int RunDemo() {
+  DemoArgs& args = ParsedDemoArgs();
+  if (args.list) return ListTranscripts();
   if (args.source.task.empty()) {
     const bool defaults = args.command->count("--seed") == 0 && args.transcript.empty();
     args.source.task = defaults ? kDefaultTask : "unstack";
@@ -198,17 +198,17 @@ Command DemoCommand() {
                 "demo",
                 "replay a shipped model transcript through the live twin (no model); without "
                 "options, an episode that fails in round 0 and is repaired (pyramid seed 3)");
-            Args().command = c;
-            Args().source.seed = 0;
-            Args().source.AddOptions(*c);
-            Args().episode.out_dir = "runs/demo";
-            Args().episode.AddOptions(*c);
-            c->add_option("--transcript", Args().transcript,
+            ParsedDemoArgs().command = c;
+            ParsedDemoArgs().source.seed = 0;
+            ParsedDemoArgs().source.AddOptions(*c);
+            ParsedDemoArgs().episode.out_dir = "runs/demo";
+            ParsedDemoArgs().episode.AddOptions(*c);
+            c->add_option("--transcript", ParsedDemoArgs().transcript,
                           "replay this transcript instead of the shipped one");
-            c->add_flag("--list", Args().list,
+            c->add_flag("--list", ParsedDemoArgs().list,
                         "list the shipped transcripts and their recorded outcomes");
           },
-          Run};
+          RunDemo};
 }
 
 }  // namespace ifl::cli

@@ -19,13 +19,13 @@ struct LlmArgs {
   double temperature = 0.0;
 };
 
-LlmArgs& Args() {
+LlmArgs& ParsedLlmArgs() {
   static LlmArgs args;
   return args;
 }
 
 int RunPing() {
-  const LlmArgs& args = Args();
+  const LlmArgs& args = ParsedLlmArgs();
   auto spec = llm::ResolveSpec(args.spec, "");
   if (!spec) return Fail(spec.error().ToString());
   llm::ProviderOptions options;
@@ -60,7 +60,7 @@ Command LlmCommand() {
             auto* llm = app.add_subcommand("llm", "Talk to the configured model");
             llm->require_subcommand(1);
             auto* ping = llm->add_subcommand("ping", "Send one message and print the answer");
-            LlmArgs& args = Args();
+            LlmArgs& args = ParsedLlmArgs();
             ping->add_option("--llm", args.spec,
                              "openai:MODEL[@URL] | replay:FILE | record:FILE=SPEC | "
                              "exchange:DIR | command:CMD (default: $INSTRUCTFLOW_LLM)");

@@ -35,7 +35,7 @@ struct RenderArgs {
   int height = 480;
 };
 
-RenderArgs& Args() {
+RenderArgs& ParsedRenderArgs() {
   static RenderArgs args;
   return args;
 }
@@ -84,8 +84,8 @@ Result<sim::Scene> TabletopScene(const domains::TaskInstance& instance) {
   return domains::SceneFromJson(Json::parse(instance.SceneJson().dump()), "the task's scene");
 }
 
-int Run() {
-  const RenderArgs& args = Args();
+int RunRender() {
+  const RenderArgs& args = ParsedRenderArgs();
   std::vector<render::View> views;
   if (args.view == "both") {
     views.assign(std::begin(render::kViews), std::end(render::kViews));
@@ -196,7 +196,7 @@ Command RenderCommand() {
                 "render",
                 "PNG pictures of a tabletop scene from the twin: the scene, a plan one frame per "
                 "action, an episode record's executed final state");
-            RenderArgs& args = Args();
+            RenderArgs& args = ParsedRenderArgs();
             args.source.AddOptions(*c);
             c->add_option("--task-file", args.source.task_file,
                           "an own task in TOML (docs/own-tasks.md)");
@@ -210,7 +210,7 @@ Command RenderCommand() {
             c->add_option("--width", args.width, "image width in pixels")->capture_default_str();
             c->add_option("--height", args.height, "image height in pixels")->capture_default_str();
           },
-          Run};
+          RunRender};
 }
 
 }  // namespace ifl::cli

@@ -38,13 +38,13 @@ struct ReportArgs {
   std::string which = "paper";
 };
 
-ReportArgs& Args() {
+ReportArgs& ParsedReportArgs() {
   static ReportArgs args;
   return args;
 }
 
 int RunTables() {
-  const ReportArgs& args = Args();
+  const ReportArgs& args = ParsedReportArgs();
   auto format = report::ParseTableFormat(args.format);
   if (!format) return Fail(format.error().ToString());
   auto ids = eval::ParseNameList(args.which, "table");
@@ -60,7 +60,7 @@ int RunTables() {
 }
 
 int RunEpisode() {
-  const ReportArgs& args = Args();
+  const ReportArgs& args = ParsedReportArgs();
   auto record = ReadJsonFile(args.record);
   if (!record) return Fail(record.error().ToString());
   const std::filesystem::path html =
@@ -86,7 +86,7 @@ std::string PageName(const eval::EpisodeKey& key) {
 }
 
 int RunHtml() {
-  const ReportArgs& args = Args();
+  const ReportArgs& args = ParsedReportArgs();
   auto store = eval::ResultsStore::Open(args.store, /*read_only=*/true);
   if (!store) return Fail(store.error().ToString());
   auto rows = store->All();
@@ -126,7 +126,7 @@ Command ReportCommand() {
   return Command{
       "report",
       [](CLI::App& app) {
-        ReportArgs& args = Args();
+        ReportArgs& args = ParsedReportArgs();
         CLI::App* report = app.add_subcommand(
             "report",
             "Reports: the paper's tables from a results store, the HTML page of an episode");
@@ -167,9 +167,9 @@ Command ReportCommand() {
                                   "do not render the scenes (faster for large stores)");
       },
       [] {
-        if (Args().tables->parsed()) return RunTables();
-        if (Args().episode->parsed()) return RunEpisode();
-        if (Args().html_index->parsed()) return RunHtml();
+        if (ParsedReportArgs().tables->parsed()) return RunTables();
+        if (ParsedReportArgs().episode->parsed()) return RunEpisode();
+        if (ParsedReportArgs().html_index->parsed()) return RunHtml();
         return Fail("report: expected a subcommand (tables, episode, html)");
       }};
 }

@@ -34,7 +34,7 @@ struct RunArgs {
   bool no_cache = false;
 };
 
-RunArgs& Args() {
+RunArgs& ParsedRunArgs() {
   static RunArgs args;
   return args;
 }
@@ -77,7 +77,7 @@ Status WriteOptionsFile(const RunArgs& args, const domains::TaskInstance& instan
 // run --resume RECORD_OR_TRANSCRIPT: the options and scene of the interrupted run, its
 // transcript's answers, then the live model (the same spec unless --llm names another).
 int Resume() {
-  RunArgs& args = Args();
+  RunArgs& args = ParsedRunArgs();
   for (const char* flag :
        {"--task", "--seed", "--scene", "--goal", "--predicate", "--task-file", "--method",
         "--max-rounds", "--reasoning", "--budget", "--planar", "--llm-record"}) {
@@ -138,8 +138,8 @@ int Resume() {
   return code;
 }
 
-int Run() {
-  RunArgs& args = Args();
+int RunOneEpisode() {
+  RunArgs& args = ParsedRunArgs();
   if (!args.resume.empty()) return Resume();
   auto spec = llm::ResolveSpec(args.llm, "");
   // The judge of an own goal is the planning model; with --llm-record its answers go into the
@@ -183,22 +183,22 @@ Command RunCommand() {
   return {"run",
           [](CLI::App& app) {
             CLI::App* c = app.add_subcommand("run", "run one planning episode with a model");
-            Args().command = c;
-            Args().source.AddOptions(*c);
-            Args().source.AddGoalOptions(*c);
-            Args().episode.AddOptions(*c);
-            c->add_option("--llm", Args().llm,
+            ParsedRunArgs().command = c;
+            ParsedRunArgs().source.AddOptions(*c);
+            ParsedRunArgs().source.AddGoalOptions(*c);
+            ParsedRunArgs().episode.AddOptions(*c);
+            c->add_option("--llm", ParsedRunArgs().llm,
                           "provider spec: openai:MODEL[@URL], replay:FILE, record:FILE=SPEC, "
                           "exchange:DIR, command:CMD (default $INSTRUCTFLOW_LLM)");
-            c->add_option("--llm-record", Args().record,
+            c->add_option("--llm-record", ParsedRunArgs().record,
                           "append every model answer to this transcript (JSON lines; default: "
                           "OUT/<record>.transcript.jsonl beside the record)");
-            c->add_option("--resume", Args().resume,
+            c->add_option("--resume", ParsedRunArgs().resume,
                           "continue an interrupted episode from its record or transcript path: "
                           "replay the answers already paid for, then ask the model");
-            c->add_flag("--no-cache", Args().no_cache, "do not use the response cache");
+            c->add_flag("--no-cache", ParsedRunArgs().no_cache, "do not use the response cache");
           },
-          Run};
+          RunOneEpisode};
 }
 
 }  // namespace ifl::cli

@@ -24,7 +24,7 @@ struct SceneArgs {
   std::string ycb_dir;  // YCB: the objects' geometry (resting heights) from the real meshes
 };
 
-SceneArgs& Args() {
+SceneArgs& ParsedSceneArgs() {
   static SceneArgs args;
   return args;
 }
@@ -50,8 +50,8 @@ int PrintSceneFile(const std::string& path, bool json) {
   return 0;
 }
 
-int Run() {
-  const SceneArgs& args = Args();
+int RunScene() {
+  const SceneArgs& args = ParsedSceneArgs();
   if (args.source.task.empty()) {
     if (args.source.scene_file.empty()) {
       // The error names the choices.
@@ -79,13 +79,13 @@ Command SceneCommand() {
                 "scene",
                 "print a task's scene (the model's state text by default, --json for "
                 "JSON)");
-            Args().source.AddOptions(*c);
-            c->add_flag("--json", Args().json, "print the scene as JSON");
-            c->add_option("--ycb-dir", Args().ycb_dir,
+            ParsedSceneArgs().source.AddOptions(*c);
+            c->add_flag("--json", ParsedSceneArgs().json, "print the scene as JSON");
+            c->add_option("--ycb-dir", ParsedSceneArgs().ycb_dir,
                           "YCB: the objects' geometry from the real meshes under this dataset "
                           "folder (<id>_<name>/google_16k/nontextured.ply)");
           },
-          Run};
+          RunScene};
 }
 
 }  // namespace ifl::cli

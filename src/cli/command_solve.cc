@@ -57,7 +57,7 @@ struct SolveArgs {
   std::vector<std::string> constraints;  // --constraint: formulas guiding guided/cem
 };
 
-SolveArgs& Args() {
+SolveArgs& ParsedSolveArgs() {
   static SolveArgs args;
   return args;
 }
@@ -93,8 +93,8 @@ std::string ParamText(const ActionParam& v) {
   return "?";
 }
 
-int Run() {
-  const SolveArgs& args = Args();
+int RunSolve() {
+  const SolveArgs& args = ParsedSolveArgs();
   if (args.threads < 1) return Fail(fmt::format("--threads must be >= 1, got {}", args.threads));
   if (args.noise < 0) return Fail(fmt::format("--noise must be >= 0, got {}", args.noise));
   auto instance =
@@ -260,38 +260,38 @@ Command SolveCommand() {
       [](CLI::App& app) {
         CLI::App* c = app.add_subcommand(
             "solve", "run CCSP for a plan program on a task scene, execute the plan found");
-        Args().source.seed = 0;
-        Args().source.AddOptions(*c);
-        Args().source.AddGoalOptions(*c);
-        c->add_option("--program", Args().program,
+        ParsedSolveArgs().source.seed = 0;
+        ParsedSolveArgs().source.AddOptions(*c);
+        ParsedSolveArgs().source.AddGoalOptions(*c);
+        c->add_option("--program", ParsedSolveArgs().program,
                       "a model reply with a ```python block, or a .py file")
             ->required();
-        c->add_option("--threads", Args().threads, "worker threads")->capture_default_str();
+        c->add_option("--threads", ParsedSolveArgs().threads, "worker threads")->capture_default_str();
         c->add_option(
-            "--budget", Args().budget,
+            "--budget", ParsedSolveArgs().budget,
             "sample budget (default: the paper's budget of the task, 1000; drawing 10000)");
-        c->add_option("--top-k", Args().top_k, "modes in the feedback text")->capture_default_str();
+        c->add_option("--top-k", ParsedSolveArgs().top_k, "modes in the feedback text")->capture_default_str();
         c->add_option(
-             "--batch", Args().batch,
+             "--batch", ParsedSolveArgs().batch,
              "samples grounded per worker round trip (0: adaptive, from the measured costs)")
             ->capture_default_str();
-        c->add_flag("--json", Args().json, "print the result as JSON");
-        c->add_flag("--quiet", Args().quiet, "no progress bar");
-        AddPlanarFlag(*c, Args().planar);
-        c->add_option("--ycb-dir", Args().ycb_dir,
+        c->add_flag("--json", ParsedSolveArgs().json, "print the result as JSON");
+        c->add_flag("--quiet", ParsedSolveArgs().quiet, "no progress bar");
+        AddPlanarFlag(*c, ParsedSolveArgs().planar);
+        c->add_option("--ycb-dir", ParsedSolveArgs().ycb_dir,
                       "YCB dataset folder: build YCB objects from "
                       "<id>_<name>/google_16k/nontextured.ply as convex pieces");
-        c->add_option("--sampler", Args().sampler,
+        c->add_option("--sampler", ParsedSolveArgs().sampler,
                       "rejection (PRoC3S), guided (narrowed domain, pre-physics checks) or cem")
             ->capture_default_str();
         c->add_option(
-            "--constraint", Args().constraints,
+            "--constraint", ParsedSolveArgs().constraints,
             "a constraint guiding --sampler guided/cem (repeatable; docs/constraints.md)");
-        c->add_option("--noise", Args().noise,
+        c->add_option("--noise", ParsedSolveArgs().noise,
                       "std. dev. (m) of Gaussian noise on executed place x, y (blocks)")
             ->capture_default_str();
       },
-      Run};
+      RunSolve};
 }
 
 }  // namespace ifl::cli

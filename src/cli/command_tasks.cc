@@ -26,7 +26,7 @@ struct TasksArgs {
   std::uint64_t seed = 1;
 };
 
-TasksArgs& Args() {
+TasksArgs& ParsedTasksArgs() {
   static TasksArgs args;
   return args;
 }
@@ -54,7 +54,7 @@ int List() {
   for (const domains::CatalogEntry& e : domains::Catalog()) {
     fmt::print("  {:<16} {:<8} {}\n", e.info.name, e.info.domain, e.info.goal);
   }
-  std::vector<std::string> paths = Args().paths;
+  std::vector<std::string> paths = ParsedTasksArgs().paths;
   if (paths.empty() && std::filesystem::is_directory("examples/tasks")) paths = {"examples/tasks"};
   if (paths.empty()) return 0;
   fmt::print("Task files:\n");
@@ -67,20 +67,20 @@ int List() {
 }
 
 int Show() {
-  auto t = methods::LoadTaskFile(Args().file);
+  auto t = methods::LoadTaskFile(ParsedTasksArgs().file);
   if (!t) return Fail(t.error().ToString());
   fmt::print("{}\n", t->ToJson().dump(2));
-  auto instance = methods::MakeTaskFileInstance(*t, Args().seed, {}, nullptr, "none");
+  auto instance = methods::MakeTaskFileInstance(*t, ParsedTasksArgs().seed, {}, nullptr, "none");
   if (!instance) return Fail(instance.error().ToString());
-  fmt::print("State (seed {}):\n{}\n", Args().seed, (*instance)->StateText());
+  fmt::print("State (seed {}):\n{}\n", ParsedTasksArgs().seed, (*instance)->StateText());
   return 0;
 }
 
 int Validate() {
-  for (const auto& p : TaskFilesIn(Args().paths)) {
+  for (const auto& p : TaskFilesIn(ParsedTasksArgs().paths)) {
     auto t = methods::LoadTaskFile(p);
     if (!t) return Fail(t.error().ToString());
-    auto instance = methods::MakeTaskFileInstance(*t, Args().seed, {}, nullptr, "none");
+    auto instance = methods::MakeTaskFileInstance(*t, ParsedTasksArgs().seed, {}, nullptr, "none");
     if (!instance) return Fail(instance.error().ToString());
     fmt::print("{}: ok: task {} ({}), {} predicate{}\n", p.string(), t->name, t->domain,
                t->predicates.size(), t->predicates.size() == 1 ? "" : "s");
@@ -96,7 +96,7 @@ Command TasksCommand() {
       [](CLI::App& app) {
         CLI::App* c = app.add_subcommand("tasks", "list, show and validate own task files");
         c->require_subcommand(1);
-        TasksArgs& a = Args();
+        TasksArgs& a = ParsedTasksArgs();
         a.list = c->add_subcommand("list", "catalog tasks and task files");
         a.list->add_option("PATH", a.paths, "task files or folders (default examples/tasks)");
         a.show = c->add_subcommand("show", "a task file as parsed, with its scene");
@@ -108,7 +108,7 @@ Command TasksCommand() {
             ->capture_default_str();
       },
       [] {
-        TasksArgs& a = Args();
+        TasksArgs& a = ParsedTasksArgs();
         if (a.list->parsed()) return List();
         if (a.show->parsed()) return Show();
         return Validate();

@@ -29,7 +29,7 @@ std::string Reason(const ProgramOutput& output) {
   return text;
 }
 
-Result<ProgramOutput> Run(const std::vector<std::string>& argv) {
+Result<ProgramOutput> RunSlurmCommand(const std::vector<std::string>& argv) {
   auto output = RunProgram(argv);
   if (!output && output.error().code == ErrorCode::kNotFound) {
     return MakeError(ErrorCode::kNotFound,
@@ -47,7 +47,7 @@ Result<std::string> Submit(const std::vector<std::string>& args,
   std::vector<std::string> argv = {"sbatch", "--parsable"};
   argv.insert(argv.end(), args.begin(), args.end());
   argv.push_back(script.string());
-  IFL_ASSIGN_OR_RETURN(auto output, Run(argv));
+  IFL_ASSIGN_OR_RETURN(auto output, RunSlurmCommand(argv));
   if (output.exit_code != 0) {
     return MakeError(ErrorCode::kUnavailable, fmt::format("sbatch: {}", Reason(output)));
   }
@@ -65,7 +65,7 @@ Result<std::string> Submit(const std::vector<std::string>& args,
 
 Result<std::vector<QueuedJob>> Queue() {
   IFL_ASSIGN_OR_RETURN(
-      auto output, Run({"squeue", "--noheader", "--array", "--states=all", "--format=%F|%K|%T"}));
+      auto output, RunSlurmCommand({"squeue", "--noheader", "--array", "--states=all", "--format=%F|%K|%T"}));
   if (output.exit_code != 0) {
     return MakeError(ErrorCode::kUnavailable, fmt::format("squeue: {}", Reason(output)));
   }
