@@ -105,12 +105,12 @@ TEST(ActionList, ReplyErrorsNameTheReplyLine) {
   EXPECT_EQ(none.error().code, ErrorCode::kParse);
 }
 
-struct Fixture {
+struct BaselineRolesFixture {
   testing::ScriptedProvider provider;
   std::vector<ModelExchange> log;
   AgentContext context;
   TaskInputs inputs;
-  Fixture() {
+  BaselineRolesFixture() {
     context.provider = &provider;
     context.log = &log;
     inputs.goal = "Put the green block in the bowl";
@@ -127,7 +127,7 @@ constexpr const char* kProgram2 =
     "def gen_domain(initial):\n    return {\"dx\": ContinuousSampler(-0.1, 0.1)}\n```\n";
 
 TEST(ProgramWriter, KeepsOneChatWithFeedbackAndReasks) {
-  Fixture f;
+  BaselineRolesFixture f;
   f.provider.Add("proc3s", kProgram);
   // A reply without gen_domain is malformed: the protocol would reuse the old one.
   f.provider.Add("proc3s", "```python\ndef gen_plan(initial, dx):\n    return []\n```\n");
@@ -162,7 +162,7 @@ TEST(ProgramWriter, KeepsOneChatWithFeedbackAndReasks) {
 }
 
 TEST(ActionListWriter, FeedbackGoesIntoTheSameChat) {
-  Fixture f;
+  BaselineRolesFixture f;
   f.provider.Add("llm3", "```python\ngen_plan = [Action(\"pick\", [0.1, -0.5, 0.02])]\n```");
   f.provider.Add("llm3", "```python\ngen_plan = [Action(\"pick\", [0.1, -0.5, 0.1])]\n```");
   ActionListWriter writer(f.inputs);
@@ -180,7 +180,7 @@ TEST(ActionListWriter, FeedbackGoesIntoTheSameChat) {
 }
 
 TEST(ActionListWriter, UnparsableListIsReaskedWithItsLocation) {
-  Fixture f;
+  BaselineRolesFixture f;
   f.provider.Add("llm3", "```python\ngen_plan = [Action(\"pick\", [x, -0.5, 0.02])]\n```");
   f.provider.Add("llm3", "```python\ngen_plan = [Action(\"pick\", [0.1, -0.5, 0.02])]\n```");
   ActionListWriter writer(f.inputs);
@@ -205,7 +205,7 @@ TEST(PolicyWriter, OneFunctionOfTheStateOnly) {
 }
 
 TEST(PolicyWriter, OneCallWithTheGoalAndState) {
-  Fixture f;
+  BaselineRolesFixture f;
   f.provider.Add("cap", "```python\ndef gen_plan(initial):\n    return []\n```");
   auto r = WritePolicy(f.context, f.inputs);
   ASSERT_TRUE(r) << r.error().ToString();
@@ -217,7 +217,7 @@ TEST(PolicyWriter, OneCallWithTheGoalAndState) {
 }
 
 TEST(DirectCodeGenerator, RepairPromptCarriesTheConstraintAndNoGraph) {
-  Fixture f;
+  BaselineRolesFixture f;
   f.provider.Add("codegen", kProgram);
   f.provider.Add("codegen", kProgram2);
   auto first = GenerateProgramDirect(f.context, f.inputs);

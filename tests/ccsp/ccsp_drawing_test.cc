@@ -23,12 +23,12 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string Fixture(const std::string& name) { return testing::ProgramFixture(name); }
+std::string CcspDrawingFixture(const std::string& name) { return testing::ProgramFixture(name); }
 using testing::LoadedMachineOptions;
 
-std::unique_ptr<TaskProblem> Make(const std::string& task, std::uint64_t seed,
+std::unique_ptr<TaskProblem> CcspDrawingMake(const std::string& task, std::uint64_t seed,
                                   const std::string& program, bool embodied = false) {
-  auto p = TaskProblem::ForTask(task, seed, Fixture(program), {.embodied = embodied},
+  auto p = TaskProblem::ForTask(task, seed, CcspDrawingFixture(program), {.embodied = embodied},
                                 LoadedMachineOptions());
   IFL_CHECK(p.has_value(), "{}", p.error().ToString());
   return std::move(*p);
@@ -38,18 +38,18 @@ std::unique_ptr<TaskProblem> Make(const std::string& task, std::uint64_t seed,
 std::unique_ptr<TaskProblem> MakeOnScene(drawing::TurtleState scene, const std::string& program) {
   auto p = TaskProblem::Create(
       drawing::MakeDrawingInstance(drawing::DrawingGoal::kStar, std::move(scene), 0, {}),
-      Fixture(program), LoadedMachineOptions());
+      CcspDrawingFixture(program), LoadedMachineOptions());
   IFL_CHECK(p.has_value(), "{}", p.error().ToString());
   return std::move(*p);
 }
 
-Json WithoutTiming(const CcspResult& r) {
+Json CcspDrawingWithoutTiming(const CcspResult& r) {
   Json j = ToJson(r);
   j.erase("timing");
   return j;
 }
 
-CcspResult Solve(TaskProblem& p, const CcspOptions& options) {
+CcspResult CcspDrawingSolve(TaskProblem& p, const CcspOptions& options) {
   auto r = SolveCcsp(p.Problem(), options);
   IFL_CHECK(r.has_value(), "{}", r.error().ToString());
   return std::move(*r);
@@ -61,7 +61,7 @@ double Cx(const CcspResult& r) {
 }
 
 TEST(CcspDrawingTest, TheProblemUsesTheDrawingApiAndTheTasksBudget) {
-  auto p = Make("star", 1, "star_free.py");
+  auto p = CcspDrawingMake("star", 1, "star_free.py");
   EXPECT_EQ(p->info().domain, "drawing");
   EXPECT_EQ(p->api().domain, "drawing");
   EXPECT_THAT(p->api().python_source, HasSubstr("class TurtleState"));
@@ -75,7 +75,7 @@ TEST(CcspDrawingTest, TheProblemUsesTheDrawingApiAndTheTasksBudget) {
 // lines off the canvas, all identical for 1, 2 and 4 threads and for batched grounding: one
 // call per round trip, 16, and the adaptive batch (which groups many calls on this cheap twin).
 TEST(CcspDrawingTest, SameResultsAndCountsFor1To4Threads) {
-  auto p = Make("star", 1, "star_free.py");
+  auto p = CcspDrawingMake("star", 1, "star_free.py");
   for (bool stop : {true, false}) {
     CcspOptions options;
     options.budget = 240;
@@ -84,9 +84,9 @@ TEST(CcspDrawingTest, SameResultsAndCountsFor1To4Threads) {
     options.top_k = 3;
     options.threads = 1;
     options.ground_batch = 1;
-    const CcspResult one = Solve(*p, options);
+    const CcspResult one = CcspDrawingSolve(*p, options);
     EXPECT_EQ(one.timing.batches, one.timing.samples_evaluated);
-    const Json expected = WithoutTiming(one);
+    const Json expected = CcspDrawingWithoutTiming(one);
     ASSERT_TRUE(one.feasible) << one.Feedback();
     if (!stop) {
       const CcspStatistics& s = one.statistics;
@@ -103,14 +103,14 @@ TEST(CcspDrawingTest, SameResultsAndCountsFor1To4Threads) {
       for (int batch : {0, 16}) {
         options.threads = threads;
         options.ground_batch = batch;
-        auto q = Make("star", 1, "star_free.py");  // fresh workers for every thread count
-        const CcspResult r = Solve(*q, options);
+        auto q = CcspDrawingMake("star", 1, "star_free.py");  // fresh workers for every thread count
+        const CcspResult r = CcspDrawingSolve(*q, options);
         EXPECT_EQ(r.timing.threads, threads);
         if (batch == 0 && !stop && threads == 1) {
           // A Python round trip costs several times a planar star sample.
           EXPECT_LT(2 * r.timing.batches, r.timing.samples_evaluated);
         }
-        EXPECT_EQ(WithoutTiming(r), expected)
+        EXPECT_EQ(CcspDrawingWithoutTiming(r), expected)
             << "threads=" << threads << " batch=" << batch << " stop=" << stop;
       }
     }
@@ -124,14 +124,14 @@ TEST(CcspDrawingTest, EmbodiedTwinAgreesWithThePlanarOneOnAReachableCanvas) {
   options.budget = 120;
   options.stop_at_first_feasible = false;
   options.episode_seed = 3;
-  auto planar = Make("star", 2, "star_free.py");
-  const Json expected = WithoutTiming(Solve(*planar, options));
+  auto planar = CcspDrawingMake("star", 2, "star_free.py");
+  const Json expected = CcspDrawingWithoutTiming(CcspDrawingSolve(*planar, options));
   for (int threads : {1, 2}) {
     options.threads = threads;
-    auto embodied = Make("star", 2, "star_free.py", /*embodied=*/true);
-    const CcspResult r = Solve(*embodied, options);
+    auto embodied = CcspDrawingMake("star", 2, "star_free.py", /*embodied=*/true);
+    const CcspResult r = CcspDrawingSolve(*embodied, options);
     EXPECT_EQ(r.statistics.by_kind.count("ik_failure"), 0u);
-    EXPECT_EQ(WithoutTiming(r), expected) << "threads=" << threads;
+    EXPECT_EQ(CcspDrawingWithoutTiming(r), expected) << "threads=" << threads;
   }
 }
 
@@ -155,7 +155,7 @@ TEST(CcspDrawingTest, ANarrowFeasibleGapIsFound) {
   CcspOptions options;
   options.budget = 1000;
   options.episode_seed = 5;
-  const CcspResult r = Solve(*p, options);
+  const CcspResult r = CcspDrawingSolve(*p, options);
   ASSERT_TRUE(r.feasible) << r.Feedback();
   EXPECT_EQ(r.Feedback(), "");
   EXPECT_EQ(r.samples_used, *r.solution_index + 1);
@@ -173,7 +173,7 @@ TEST(CcspDrawingTest, ANarrowFeasibleGapIsFound) {
 
   // Over the whole budget every passing sample lies in the gap.
   options.stop_at_first_feasible = false;
-  const CcspResult all = Solve(*p, options);
+  const CcspResult all = CcspDrawingSolve(*p, options);
   const ParameterSummary& cx = all.statistics.parameters.at(0);
   ASSERT_EQ(cx.name, "cx");
   ASSERT_TRUE(cx.passing.numeric.has_value());
@@ -193,7 +193,7 @@ TEST(CcspDrawingTest, AClosedGapIsReportedWithItsModes) {
   options.budget = 600;
   options.episode_seed = 5;
   options.top_k = 50;  // per-mode parameter summaries for every mode
-  const CcspResult r = Solve(*p, options);
+  const CcspResult r = CcspDrawingSolve(*p, options);
   EXPECT_FALSE(r.feasible);
   EXPECT_EQ(r.samples_used, 600);
   EXPECT_EQ(r.statistics.feasible, 0);
@@ -242,7 +242,7 @@ TEST(CcspDrawingTest, AClosedGapIsReportedWithItsModes) {
 
 TEST(CcspDrawingTest, ABlocksProgramIsALoadErrorOnTheDrawingApi) {
   // Its gen_plan is annotated with RavenBelief, which the drawing API does not define.
-  auto p = TaskProblem::ForTask("star", 1, Fixture("unstack_pick_buried.py"), {},
+  auto p = TaskProblem::ForTask("star", 1, CcspDrawingFixture("unstack_pick_buried.py"), {},
                                 LoadedMachineOptions());
   ASSERT_FALSE(p.has_value());
   EXPECT_THAT(p.error().ToString(), HasSubstr("RavenBelief"));

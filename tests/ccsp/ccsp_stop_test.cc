@@ -46,13 +46,13 @@ Result<Plan> SometimesLoops(const program::ParameterVector& p, std::uint64_t) {
   return fake::PickPlace(0.0, -0.5, x, std::get<double>(p[1]));
 }
 
-Json Deterministic(const CcspResult& r) {
+Json CcspStopDeterministic(const CcspResult& r) {
   Json j = ToJson(r);
   j.erase("timing");
   return j;
 }
 
-CcspResult Solve(const CcspProblem& p, const CcspOptions& o) {
+CcspResult CcspStopSolve(const CcspProblem& p, const CcspOptions& o) {
   auto r = SolveCcsp(p, o);
   EXPECT_TRUE(r) << r.error().ToString();
   return r ? *std::move(r) : CcspResult{};
@@ -70,7 +70,7 @@ TEST(CcspStopTest, ALoopingGenPlanStopsTheRoundAfterThreeTimeouts) {
   // at once from a grounder that reports no cost, as this fake does; a sandboxed program whose
   // calls time out reports 2 s a call and is claimed one sample at a time.)
   o.ground_batch = 1;
-  const CcspResult r = Solve(p, o);
+  const CcspResult r = CcspStopSolve(p, o);
   EXPECT_FALSE(r.feasible);
   EXPECT_EQ(r.samples_used, 3);
   EXPECT_EQ(calls.load(), 3);
@@ -86,14 +86,14 @@ TEST(CcspStopTest, TheStopIsTheFirstRunOfTimeoutsAtAnyThreadCountAndBatch) {
   CcspOptions o;
   o.budget = 400;
   o.episode_seed = 5;
-  const CcspResult one = Solve(p, o);
+  const CcspResult one = CcspStopSolve(p, o);
   ASSERT_FALSE(one.stopped.empty());
   ASSERT_GT(one.samples_used, 3);  // not at once: the window search matters
   for (const int threads : {2, 4}) {
     for (const int batch : {1, 3}) {
       o.threads = threads;
       o.ground_batch = batch;
-      EXPECT_EQ(Deterministic(Solve(p, o)), Deterministic(one))
+      EXPECT_EQ(CcspStopDeterministic(CcspStopSolve(p, o)), CcspStopDeterministic(one))
           << threads << " threads, batch " << batch;
     }
   }
@@ -102,10 +102,10 @@ TEST(CcspStopTest, TheStopIsTheFirstRunOfTimeoutsAtAnyThreadCountAndBatch) {
   o.threads = 1;
   o.ground_batch = 1;
   o.budget = one.samples_used - 1;
-  EXPECT_TRUE(Solve(p, o).stopped.empty());
+  EXPECT_TRUE(CcspStopSolve(p, o).stopped.empty());
   o.budget = 400;
   o.max_consecutive_timeouts = 0;
-  const CcspResult all = Solve(p, o);
+  const CcspResult all = CcspStopSolve(p, o);
   EXPECT_TRUE(all.stopped.empty());
   EXPECT_EQ(all.samples_used, 400);
 }
@@ -119,7 +119,7 @@ TEST(CcspStopTest, TheWallClockBudgetStopsASlowRound) {
   o.budget = 1000;
   o.round_seconds = 0.2;
   const auto t0 = std::chrono::steady_clock::now();
-  const CcspResult r = Solve(p, o);
+  const CcspResult r = CcspStopSolve(p, o);
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
   EXPECT_FALSE(r.feasible);
   EXPECT_LT(r.samples_used, 1000);

@@ -11,9 +11,9 @@ namespace ifl::ccsp {
 namespace {
 
 namespace fake = ::ifl::ccsp::testing;
-using Counter = std::shared_ptr<std::atomic<std::int64_t>>;
+using GaussianStrategyCounter = std::shared_ptr<std::atomic<std::int64_t>>;
 
-CcspProblem GaussianProblem(fake::FakeTable table, Plan base, Counter resets) {
+CcspProblem GaussianProblem(fake::FakeTable table, Plan base, GaussianStrategyCounter resets) {
   CcspProblem p;
   p.make_simulator = [t = std::move(table), resets] {
     return std::make_unique<fake::FakeTableSimulator>(t, resets);

@@ -52,13 +52,13 @@ constraints::Formula F(std::string_view text) {
   return f ? *f : constraints::Formula{};
 }
 
-CcspResult Solve(const Corner& w, const CcspOptions& o) {
+CcspResult GuidedStrategySolve(const Corner& w, const CcspOptions& o) {
   auto r = SolveCcsp(w.Problem(), o);
   EXPECT_TRUE(r.has_value()) << (r ? "" : r.error().ToString());
   return r ? *std::move(r) : CcspResult{};
 }
 
-Json Deterministic(const CcspResult& r) {
+Json GuidedStrategyDeterministic(const CcspResult& r) {
   Json j = ToJson(r);
   j.erase("timing");
   return j;
@@ -108,11 +108,11 @@ TEST(GuidedSampling, NarrowedDomainFindsTheCornerWithFewerSamples) {
   CcspOptions o;
   o.budget = 2000;
   o.episode_seed = 5;
-  const CcspResult rejection = Solve(w, o);
+  const CcspResult rejection = GuidedStrategySolve(w, o);
   ASSERT_TRUE(rejection.feasible);
   o.strategy = StrategyKind::kGuided;
   o.guidance.constraints = {F("x ∈ [0.2, 0.28] ∧ y ∈ [-0.3, -0.22]")};
-  const CcspResult guided = Solve(w, o);
+  const CcspResult guided = GuidedStrategySolve(w, o);
   ASSERT_TRUE(guided.feasible);
   EXPECT_EQ(guided.strategy, "guided");
   EXPECT_LT(guided.samples_used * 5, rejection.samples_used)
@@ -132,17 +132,17 @@ TEST(GuidedSampling, PrePhysicsChecksRedrawAndAreIdenticalAtAnyThreadCount) {
   o.strategy = StrategyKind::kGuided;
   o.guidance.constraints = {F("x + y > -0.2")};  // not an interval: checked on each draw
   o.guidance.max_redraws = 64;
-  const CcspResult r = Solve(w, o);
+  const CcspResult r = GuidedStrategySolve(w, o);
   EXPECT_GT(r.redraws, 0);
   ASSERT_EQ(r.samples.size(), 300u);
   for (const SampleOutcome& s : r.samples) {
     EXPECT_GT(std::get<double>(s.values[0]) + std::get<double>(s.values[1]), -0.2);
   }
-  const Json reference = Deterministic(r);
+  const Json reference = GuidedStrategyDeterministic(r);
   for (const int threads : {1, 2, 4}) {
     o.threads = threads;
     o.ground_batch = threads == 4 ? 3 : 1;
-    EXPECT_EQ(Deterministic(Solve(w, o)), reference) << threads << " threads";
+    EXPECT_EQ(GuidedStrategyDeterministic(GuidedStrategySolve(w, o)), reference) << threads << " threads";
   }
 }
 
@@ -154,16 +154,16 @@ TEST(CemSampling, FindsTheCornerAndIsIdenticalAtAnyThreadCount) {
   o.strategy = StrategyKind::kCem;
   o.guidance.cem_generation = 50;
   o.guidance.constraints = {F("x ≥ 0.1")};
-  const CcspResult r = Solve(w, o);
+  const CcspResult r = GuidedStrategySolve(w, o);
   ASSERT_TRUE(r.feasible);
   EXPECT_EQ(r.strategy, "cem");
   EXPECT_GE(r.generations, 1);
   EXPECT_EQ(r.samples_used, *r.solution_index + 1);
   EXPECT_GE(std::get<double>(r.values[0]), 0.1);
-  const Json reference = Deterministic(r);
+  const Json reference = GuidedStrategyDeterministic(r);
   for (const int threads : {2, 4}) {
     o.threads = threads;
-    EXPECT_EQ(Deterministic(Solve(w, o)), reference) << threads << " threads";
+    EXPECT_EQ(GuidedStrategyDeterministic(GuidedStrategySolve(w, o)), reference) << threads << " threads";
   }
 }
 

@@ -30,7 +30,7 @@ std::unique_ptr<TaskProblem> Load(const std::string& task, std::uint64_t seed,
   return std::move(*p);
 }
 
-CcspResult Solve(TaskProblem& problem, std::int64_t budget, std::uint64_t seed) {
+CcspResult TrapsCcspSolve(TaskProblem& problem, std::int64_t budget, std::uint64_t seed) {
   CcspOptions options;
   options.budget = budget;
   options.episode_seed = seed;
@@ -52,7 +52,7 @@ TEST_P(TrapFixtureTest, TheRepairedPlanIsFoundAndMeetsTheGoal) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     SCOPED_TRACE(fmt::format("{} seed {}", task, seed));
     auto problem = Load(task, seed, task + ".fixture.py");
-    const CcspResult r = Solve(*problem, 300, seed);
+    const CcspResult r = TrapsCcspSolve(*problem, 300, seed);
     ASSERT_TRUE(r.feasible) << r.Feedback();
     EXPECT_EQ(r.statistics.program_errors, 0);
     auto outcome = problem->Execute(r.plan);
@@ -110,7 +110,7 @@ TEST_P(TrapNaiveTest, TheFirstPlanFallsIntoTheTrap) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     SCOPED_TRACE(fmt::format("{} {} seed {}", n.task, n.file, seed));
     auto problem = Load(n.task, seed, n.file);
-    const CcspResult r = Solve(*problem, 60, seed);
+    const CcspResult r = TrapsCcspSolve(*problem, 60, seed);
     EXPECT_EQ(r.statistics.program_errors, 0);
     if (!n.violation.empty()) {
       ASSERT_FALSE(r.feasible) << "sample " << r.solution_index.value_or(-1);

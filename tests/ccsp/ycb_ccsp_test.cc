@@ -26,7 +26,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string Fixture(const std::string& name) { return testing::ProgramFixture(name); }
+std::string YcbCcspFixture(const std::string& name) { return testing::ProgramFixture(name); }
 using testing::LoadedMachineOptions;
 
 // One instance, its program API and a runtime; Problem() loads the code once per CCSP thread.
@@ -58,7 +58,7 @@ struct YcbProblem {
   }
 };
 
-Json WithoutTiming(const CcspResult& r) {
+Json YcbCcspWithoutTiming(const CcspResult& r) {
   Json j = ToJson(r);
   j.erase("timing");
   return j;
@@ -82,7 +82,7 @@ TEST_P(YcbFixtureTest, FoundPlanExecutesAndMeetsTheGoal) {
   const std::string mesh_dir = geometry == "primitives" ? "" : geometry;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     SCOPED_TRACE(fmt::format("{} seed {} on {}", task, seed, geometry));
-    YcbProblem p(task, seed, Fixture(file), mesh_dir);
+    YcbProblem p(task, seed, YcbCcspFixture(file), mesh_dir);
     EXPECT_EQ(p.api.domain, "ycb");
     CcspOptions options;
     options.budget = 400;
@@ -127,7 +127,7 @@ INSTANTIATE_TEST_SUITE_P(Tasks, YcbFixtureTest,
 
 TEST(YcbCcspTest, OneAndTwoThreadsGiveIdenticalResultsWithGraspDraws) {
   for (bool stop : {true, false}) {
-    YcbProblem p("ycb-packing", 2, Fixture("ycb_packing.fixture.py"));
+    YcbProblem p("ycb-packing", 2, YcbCcspFixture("ycb_packing.fixture.py"));
     CcspOptions options;
     options.budget = 24;
     options.stop_at_first_feasible = stop;
@@ -140,7 +140,7 @@ TEST(YcbCcspTest, OneAndTwoThreadsGiveIdenticalResultsWithGraspDraws) {
     ASSERT_TRUE(one.has_value() && two.has_value());
     EXPECT_EQ(one->statistics.program_errors, 0);
     EXPECT_EQ(two->timing.threads, 2);
-    EXPECT_EQ(WithoutTiming(*one), WithoutTiming(*two)) << "stop=" << stop;
+    EXPECT_EQ(YcbCcspWithoutTiming(*one), YcbCcspWithoutTiming(*two)) << "stop=" << stop;
     // The grasps really come from the grasp sampler: over the object's footprint, not the
     // protocol's +-0.04 square alone, and different per sample.
     ASSERT_FALSE(one->statistics.parameters.empty());

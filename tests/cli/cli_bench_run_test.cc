@@ -34,9 +34,9 @@ using testing_support::RunResult;
 const std::string kServer = "tests/data/fixtures/serve_bench_fixture.py";
 const std::string kFixture = "tests/data/fixtures/bench_line.fixture.jsonl";
 
-fs::path Dir() { return testing_support::ScratchDir("cli_bench_run"); }
+fs::path CliBenchRunDir() { return testing_support::ScratchDir("cli_bench_run"); }
 
-RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
+RunResult CliBenchRunRunCli(const std::string& args) { return testing_support::RunCli(args, CliBenchRunDir()); }
 
 std::string Binary() {
   const char* build = std::getenv("IFL_BUILD_DIR");
@@ -63,11 +63,11 @@ const std::string kCommon =
 class CliBenchRunTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    fs::remove_all(Dir());
-    fs::create_directories(Dir());
+    fs::remove_all(CliBenchRunDir());
+    fs::create_directories(CliBenchRunDir());
   }
-  void TearDown() override { fs::remove_all(Dir()); }
-  fs::path Path(const std::string& name) { return Dir() / name; }
+  void TearDown() override { fs::remove_all(CliBenchRunDir()); }
+  fs::path Path(const std::string& name) { return CliBenchRunDir() / name; }
 };
 
 TEST_F(CliBenchRunTest, StoresEveryEpisodeAndARerunRunsNothing) {
@@ -79,7 +79,7 @@ TEST_F(CliBenchRunTest, StoresEveryEpisodeAndARerunRunsNothing) {
       " --feedback-noise "
       "none,incorrect --jobs 2 --llm-concurrency 1 --store " +
       store.string() + " --llm \"" + LlmSpec(log) + "\"";
-  RunResult first = RunCli(args);
+  RunResult first = CliBenchRunRunCli(args);
   ASSERT_EQ(first.code, 0) << first.out << first.err;
   EXPECT_THAT(first.out, StartsWith("bench: 12 stored ("));
   EXPECT_THAT(first.out, HasSubstr(", 0 already in " + store.string() + ", 0 could not run\n"));
@@ -156,19 +156,19 @@ TEST_F(CliBenchRunTest, StoresEveryEpisodeAndARerunRunsNothing) {
   const int planner_calls = Lines(log, "\tplanner");
   EXPECT_GE(planner_calls, 12);
 
-  RunResult again = RunCli(args);
+  RunResult again = CliBenchRunRunCli(args);
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(again.out, "bench: 0 stored (0 successful), 12 already in " + store.string() +
                            ", 0 could not run\n");
   EXPECT_EQ(Lines(log, "\tplanner"), planner_calls);  // no model call at all
 
-  RunResult t1 = RunCli("report tables --store " + store.string() + " --tables 1");
+  RunResult t1 = CliBenchRunRunCli("report tables --store " + store.string() + " --tables 1");
   ASSERT_EQ(t1.code, 0) << t1.err;
   EXPECT_EQ(t1.out, fmt::format("**Table 1: Task success rate (%) by task and method**\n\n"
                                 "| Method | Line | Avg |\n|---|---|---|\n"
                                 "| InstructFlow | {0:.0f}% ({1}/3) | {0:.0f}% |\n",
                                 100.0 * clean_successes / 3, clean_successes));
-  RunResult t3 = RunCli("report tables --store " + store.string() + " --tables 3,4");
+  RunResult t3 = CliBenchRunRunCli("report tables --store " + store.string() + " --tables 3,4");
   ASSERT_EQ(t3.code, 0) << t3.err;
   EXPECT_THAT(t3.out, HasSubstr("| InstructFlow | σ = 0.01 | "));
   EXPECT_THAT(t3.out, HasSubstr("| InstructFlow | Incorrect feedback | "));
@@ -201,7 +201,7 @@ TEST_F(CliBenchRunTest, SigkillMidRunThenRerunCompletesExactlyTheMissingEpisodes
 
   std::string args = "bench --store " + store.string() + " --seeds 1-6 --max-rounds 0 --jobs 2 " +
                      kCommon + " --llm \"" + LlmSpec(log) + "\"";
-  RunResult rerun = RunCli(args);
+  RunResult rerun = CliBenchRunRunCli(args);
   ASSERT_EQ(rerun.code, 0) << rerun.out << rerun.err;
   const std::size_t missing = kSeeds - before.size();
   EXPECT_THAT(rerun.out, StartsWith(fmt::format("bench: {} stored (", missing)));
@@ -220,7 +220,7 @@ TEST_F(CliBenchRunTest, SigkillMidRunThenRerunCompletesExactlyTheMissingEpisodes
 TEST_F(CliBenchRunTest, EpisodesThatCannotRunAreListedAndNotStored) {
   const fs::path store = Path("f.sqlite");
   // A provider that always fails: nothing about the method is learnt, so nothing is stored.
-  RunResult r = RunCli("bench " + kCommon + " --seeds 1-2 --max-rounds 0 --store " +
+  RunResult r = CliBenchRunRunCli("bench " + kCommon + " --seeds 1-2 --max-rounds 0 --store " +
                        store.string() + " --llm \"command:exit 7\"");
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("bench: 0 stored (0 successful), 0 already in " + store.string() +
@@ -228,7 +228,7 @@ TEST_F(CliBenchRunTest, EpisodesThatCannotRunAreListedAndNotStored) {
   EXPECT_THAT(r.out, HasSubstr("Not stored (a rerun retries them):\n  line/instructflow/1: "));
   EXPECT_THAT(r.out, HasSubstr("\n  line/instructflow/2: "));
   // --max-errors stops starting episodes once that many could not run.
-  RunResult capped = RunCli("bench " + kCommon + " --seeds 1-3 --max-rounds 0 --max-errors 1 " +
+  RunResult capped = CliBenchRunRunCli("bench " + kCommon + " --seeds 1-3 --max-rounds 0 --max-errors 1 " +
                             "--store " + store.string() + " --llm \"command:exit 7\"");
   EXPECT_EQ(capped.code, 1);
   EXPECT_THAT(capped.out, HasSubstr(", 1 could not run\n"));
@@ -245,45 +245,45 @@ TEST_F(CliBenchRunTest, ARunOfAnotherConfigurationIsRefusedByTheStore) {
   const fs::path store = Path("c.sqlite"), log = Path("calls.log");
   const std::string base = "bench " + kCommon + " --seeds 1 --store " + store.string();
   const std::string model = " --llm \"" + LlmSpec(log) + "\"";
-  ASSERT_EQ(RunCli(base + model).code, 0);
+  ASSERT_EQ(CliBenchRunRunCli(base + model).code, 0);
   const int calls = Lines(log, "");
   testing_support::ExpectOneLineError(
-      RunCli("bench --tasks line --methods instructflow --budget 30 --no-cache --no-progress "
+      CliBenchRunRunCli("bench --tasks line --methods instructflow --budget 30 --no-cache --no-progress "
              "--seeds 1 --store " +
              store.string() + model),
       "the store holds episodes of another configuration (budget");
   testing_support::ExpectOneLineError(
-      RunCli(base + " --llm \"command:python3 " + kServer + " " + kFixture + " " +
+      CliBenchRunRunCli(base + " --llm \"command:python3 " + kServer + " " + kFixture + " " +
              Path("other.log").string() + "\""),
       "the store holds episodes of another configuration (llm");
-  testing_support::ExpectOneLineError(RunCli(base + " --store-config new" + model),
+  testing_support::ExpectOneLineError(CliBenchRunRunCli(base + " --store-config new" + model),
                                       "--store-config new: the store already holds 1 episode");
   testing_support::ExpectOneLineError(
-      RunCli("bench --tasks line --methods instructflow --budget 30 --no-cache --no-progress "
+      CliBenchRunRunCli("bench --tasks line --methods instructflow --budget 30 --no-cache --no-progress "
              "--seeds 1 --store-config extend --store " +
              store.string() + model),
       "the store holds episodes of another configuration (budget");
   EXPECT_EQ(Lines(log, ""), calls);  // no refused run asked the model anything
   // the same configuration reruns nothing
-  RunResult again = RunCli(base + model);
+  RunResult again = CliBenchRunRunCli(base + model);
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_THAT(again.out, StartsWith("bench: 0 stored (0 successful), 1 already in "));
 }
 
 TEST_F(CliBenchRunTest, BadOptionsAreOneLineErrors) {
   const std::string store = " --store " + Path("b.sqlite").string() + " --llm command:true";
-  testing_support::ExpectOneLineError(RunCli("bench --tasks line --methods nosuch" + store),
+  testing_support::ExpectOneLineError(CliBenchRunRunCli("bench --tasks line --methods nosuch" + store),
                                       "nosuch");
-  testing_support::ExpectOneLineError(RunCli("bench --tasks nosuch --methods instructflow" + store),
+  testing_support::ExpectOneLineError(CliBenchRunRunCli("bench --tasks nosuch --methods instructflow" + store),
                                       "nosuch");
   testing_support::ExpectOneLineError(
-      RunCli("bench --tasks line --methods instructflow --pose-noise -0.01" + store),
+      CliBenchRunRunCli("bench --tasks line --methods instructflow --pose-noise -0.01" + store),
       "--pose-noise");
   testing_support::ExpectOneLineError(
-      RunCli("bench --tasks line --methods instructflow --feedback-noise wrong" + store), "wrong");
+      CliBenchRunRunCli("bench --tasks line --methods instructflow --feedback-noise wrong" + store), "wrong");
   testing_support::ExpectOneLineError(
-      RunCli("bench --tasks line --methods instructflow --shard 3/2" + store), "shard");
-  testing_support::ExpectOneLineError(RunCli("bench --tasks line" + store), "--methods");
+      CliBenchRunRunCli("bench --tasks line --methods instructflow --shard 3/2" + store), "shard");
+  testing_support::ExpectOneLineError(CliBenchRunRunCli("bench --tasks line" + store), "--methods");
   EXPECT_FALSE(fs::exists(Path("b.sqlite")));  // nothing is created on bad input
 }
 

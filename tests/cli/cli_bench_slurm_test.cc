@@ -29,19 +29,19 @@ using ::testing::Not;
 using testing_support::RunResult;
 using testing_support::SlurmCluster;
 
-fs::path Dir() { return testing_support::ScratchDir("cli_bench_slurm"); }
-RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
-fs::path Path(const std::string& name) { return Dir() / name; }
+fs::path CliBenchSlurmDir() { return testing_support::ScratchDir("cli_bench_slurm"); }
+RunResult CliBenchSlurmRunCli(const std::string& args) { return testing_support::RunCli(args, CliBenchSlurmDir()); }
+fs::path Path(const std::string& name) { return CliBenchSlurmDir() / name; }
 
 const std::string kSecret = "sk-ifl-test-not-a-real-key-5f3a9c";
 
 class CliBenchSlurmTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    fs::remove_all(Dir());
-    fs::create_directories(Dir());
+    fs::remove_all(CliBenchSlurmDir());
+    fs::create_directories(CliBenchSlurmDir());
   }
-  void TearDown() override { fs::remove_all(Dir()); }
+  void TearDown() override { fs::remove_all(CliBenchSlurmDir()); }
 };
 
 std::set<eval::EpisodeKey> Done(const fs::path& store) {
@@ -62,23 +62,23 @@ TEST_F(CliBenchSlurmTest, BadSubmissionsAreOneLineErrorsAndSubmitNothing) {
   const std::string run = Path("run").string();
   const std::string grid = " --tasks line --methods instructflow --seeds 1-2 --llm command:true";
   using testing_support::ExpectOneLineError;
-  ExpectOneLineError(RunCli("bench submit --dir " + run + grid), "--slurm");
-  ExpectOneLineError(RunCli("bench submit --slurm" + grid), "--dir");
-  ExpectOneLineError(RunCli("bench submit --slurm --dir " + run + grid + " --store x.sqlite"),
+  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --dir " + run + grid), "--slurm");
+  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm" + grid), "--dir");
+  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --store x.sqlite"),
                      "--store");
-  ExpectOneLineError(RunCli("bench submit --slurm --dir " + run + grid + " --shard 1/2"),
+  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --shard 1/2"),
                      "--shard");
-  ExpectOneLineError(RunCli("bench submit --slurm --shards 3 --dir " + run + grid),
+  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --shards 3 --dir " + run + grid),
                      "--shards must be between 1 and the grid's 2");
-  ExpectOneLineError(RunCli("bench submit --slurm --shards 0 --dir " + run + grid), "--shards");
-  ExpectOneLineError(RunCli("bench submit --slurm --dir " + run + grid + " --tables 5"), "5");
-  ExpectOneLineError(RunCli("bench submit --slurm --dir " + run +
+  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --shards 0 --dir " + run + grid), "--shards");
+  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --tables 5"), "5");
+  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run +
                             " --tasks line --methods nosuch --llm command:true"),
                      "nosuch");
-  ExpectOneLineError(RunCli("bench submit --slurm --dir " + run + grid + " --sbatch-arg=--array=1"),
+  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --sbatch-arg=--array=1"),
                      "--array");
   EXPECT_FALSE(fs::exists(run));
-  ExpectOneLineError(RunCli("bench status " + run), "submit.json");
+  ExpectOneLineError(CliBenchSlurmRunCli("bench status " + run), "submit.json");
 
   // Without Slurm's commands on PATH: a clear error, and no submit.json claims a submission.
   const char* build = std::getenv("IFL_BUILD_DIR");
@@ -126,24 +126,24 @@ TEST_F(CliBenchSlurmTest, TwoShardArrayMergesToTheLocalTablesAndResubmitsOnlyThe
       seeds, model.string());
   const std::string tables = "1,6,model-calls";
 
-  RunResult local = RunCli("bench " + options + " --jobs 2 --no-progress --store " +
+  RunResult local = CliBenchSlurmRunCli("bench " + options + " --jobs 2 --no-progress --store " +
                            Path("local.sqlite").string());
   ASSERT_EQ(local.code, 0) << local.out << local.err;
   RunResult local_tables =
-      RunCli("report tables --store " + Path("local.sqlite").string() + " --tables " + tables);
+      CliBenchSlurmRunCli("report tables --store " + Path("local.sqlite").string() + " --tables " + tables);
   ASSERT_EQ(local_tables.code, 0) << local_tables.err;
 
   const fs::path run = Path("run");
   const std::string submit = "bench submit --slurm --shards 2 --time 5 --tables " + tables +
                              " --dir " + run.string() + " " + options;
   std::ofstream(outage) << "down\n";
-  RunResult first = RunCli(submit);
+  RunResult first = CliBenchSlurmRunCli(submit);
   ASSERT_EQ(first.code, 0) << first.out << first.err;
   EXPECT_THAT(first.out, HasSubstr("submitted shards 1-2 as array job "));
   EXPECT_THAT(first.out, HasSubstr("submitted merge job "));
   ASSERT_TRUE(QueueDrains(90)) << SlurmCluster::Output("squeue");
 
-  RunResult failed = RunCli("bench status " + run.string());
+  RunResult failed = CliBenchSlurmRunCli("bench status " + run.string());
   EXPECT_EQ(failed.code, 1) << failed.out << failed.err;
   EXPECT_THAT(failed.out, HasSubstr("shard 1: done, "));
   EXPECT_THAT(failed.out, HasSubstr("shard 2: failed, 0/"));
@@ -151,14 +151,14 @@ TEST_F(CliBenchSlurmTest, TwoShardArrayMergesToTheLocalTablesAndResubmitsOnlyThe
   EXPECT_TRUE(fs::exists(run / "tables.md"));  // the merge ran after the failed shard too
 
   fs::remove(outage);
-  RunResult second = RunCli(submit);
+  RunResult second = CliBenchSlurmRunCli(submit);
   ASSERT_EQ(second.code, 0) << second.out << second.err;
   EXPECT_THAT(second.out, HasSubstr("shard 1: done, "));
   EXPECT_THAT(second.out, HasSubstr("shard 2: failed, "));
   EXPECT_THAT(second.out, HasSubstr("submitted shard 2 as array job "));
   ASSERT_TRUE(QueueDrains(90)) << SlurmCluster::Output("squeue");
 
-  RunResult done = RunCli("bench status " + run.string());
+  RunResult done = CliBenchSlurmRunCli("bench status " + run.string());
   EXPECT_EQ(done.code, 0) << done.out << done.err;
   EXPECT_THAT(done.out, HasSubstr("shard 1: done, "));
   EXPECT_THAT(done.out, HasSubstr("shard 2: done, "));
@@ -172,7 +172,7 @@ TEST_F(CliBenchSlurmTest, TwoShardArrayMergesToTheLocalTablesAndResubmitsOnlyThe
   }
   EXPECT_EQ(shard1_logs, 1);
 
-  RunResult again = RunCli(submit);
+  RunResult again = CliBenchSlurmRunCli(submit);
   EXPECT_EQ(again.code, 0) << again.err;
   EXPECT_THAT(again.out, HasSubstr("nothing to submit: every shard is done"));
   EXPECT_THAT(again.out, Not(HasSubstr("submitted")));

@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing_support::RunResult;
 
-fs::path Dir() { return testing_support::ScratchDir("cli_goals"); }
-RunResult Cli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
+fs::path CliGoalsDir() { return testing_support::ScratchDir("cli_goals"); }
+RunResult Cli(const std::string& args) { return testing_support::RunCli(args, CliGoalsDir()); }
 
 TEST(CliGoals, ExampleTaskFilesValidate) {
   RunResult r = Cli("tasks validate examples/tasks");
@@ -56,7 +56,7 @@ TEST(CliGoals, CheckJudgesTaskFilePlansByTheirPredicates) {
 }
 
 TEST(CliGoals, MalformedTaskFileIsOneLocatedLineAndExit2) {
-  const fs::path p = Dir() / "bad.toml";
+  const fs::path p = CliGoalsDir() / "bad.toml";
   std::ofstream(p) << "name = \"t\"\ndomain = \"blocks\"\ngoal = \"g\"\n[[scene.objects]]\n"
                       "name = \"object_0\"\ncategory = \"block\"\ncolor = \"red\"\n"
                       "position = [0.9, -0.5, 0.02]\n";
@@ -113,9 +113,9 @@ TEST(CliGoals, RunWithAFreeGoalEndToEnd) {
   const std::string fixture = "tests/data/fixtures/goal_pink.fixture.jsonl";
   Json records[2];
   for (int i = 0; i < 2; ++i) {
-    const fs::path out = Dir() / ("runs" + std::to_string(i));
+    const fs::path out = CliGoalsDir() / ("runs" + std::to_string(i));
     fs::remove_all(out);
-    const fs::path state = Dir() / ("state" + std::to_string(i));
+    const fs::path state = CliGoalsDir() / ("state" + std::to_string(i));
     fs::remove_all(state);
     RunResult r =
         Cli("run --task unstack --seed 1 --goal \"Put the pink block in the green bowl\" "
@@ -151,10 +151,10 @@ TEST(CliGoals, RunWithAFreeGoalEndToEnd) {
 // With --llm-record the judge's answers (the planning model judges by default) go into the
 // transcript too, so `demo` replays the judged episode offline with the same verdict.
 TEST(CliGoals, ARecordedOwnGoalEpisodeReplaysWithItsJudge) {
-  const fs::path transcript = Dir() / "own.jsonl";
+  const fs::path transcript = CliGoalsDir() / "own.jsonl";
   fs::remove(transcript);
-  fs::remove(Dir() / "own.jsonl.options.json");
-  const fs::path state = Dir() / "state-record";
+  fs::remove(CliGoalsDir() / "own.jsonl.options.json");
+  const fs::path state = CliGoalsDir() / "state-record";
   fs::remove_all(state);
   RunResult r = Cli(
       "run --task unstack --seed 1 --goal \"Put the pink block in the green bowl\" --max-rounds 0 "
@@ -188,7 +188,7 @@ TEST(CliGoals, SolveSamplesAnOwnProgramOnATaskFile) {
   EXPECT_THAT(r.out, HasSubstr("Goal (sort-into-bowls): met: all 3 goal predicates hold"));
   // A program that leaves the yellow block out: CCSP finds its plan, the predicate says why the
   // goal is not met.
-  const fs::path partial = Dir() / "partial.py";
+  const fs::path partial = CliGoalsDir() / "partial.py";
   {
     std::ifstream in("examples/tasks/sort-into-bowls.program.py");
     std::ofstream out(partial);
@@ -213,7 +213,7 @@ TEST(CliGoals, SolveSamplesAnOwnProgramOnATaskFile) {
 }
 
 TEST(CliGoals, AnOwnTaskFileThroughBenchIntoTheTables) {
-  const fs::path store = Dir() / "own.sqlite";
+  const fs::path store = CliGoalsDir() / "own.sqlite";
   fs::remove(store);
   const std::string llm =
       "command:python3 tests/data/fixtures/serve_bench_fixture.py "

@@ -24,9 +24,9 @@ using ::testing::StartsWith;
 using testing_support::ExpectOneLineError;
 using testing_support::RunResult;
 
-fs::path Dir() { return testing_support::ScratchDir("cli_options"); }
+fs::path CliOptionsDir() { return testing_support::ScratchDir("cli_options"); }
 
-RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
+RunResult CliOptionsRunCli(const std::string& args) { return testing_support::RunCli(args, CliOptionsDir()); }
 
 const std::string kDemo = "demo --task unstack --seed 0 --no-record ";
 
@@ -42,19 +42,19 @@ TEST(CliDemoTest, RefusesOptionsTheTranscriptWasNotRecordedWith) {
   };
   for (const auto& [option, fragment] : cases) {
     SCOPED_TRACE(option);
-    const RunResult r = RunCli(kDemo + option);
+    const RunResult r = CliOptionsRunCli(kDemo + option);
     ExpectOneLineError(r, "demo: " + fragment);
     EXPECT_THAT(r.err, HasSubstr("unstack-seed0.jsonl was recorded with "));
   }
-  const RunResult method = RunCli(kDemo + "--method proc3s");
+  const RunResult method = CliOptionsRunCli(kDemo + "--method proc3s");
   EXPECT_THAT(method.err, HasSubstr("was recorded with --method instructflow"));
-  EXPECT_THAT(RunCli(kDemo + "--budget 3").err, HasSubstr("was recorded with --budget 0"));
-  EXPECT_THAT(RunCli(kDemo + "--planar").err, HasSubstr("was recorded with no --planar"));
+  EXPECT_THAT(CliOptionsRunCli(kDemo + "--budget 3").err, HasSubstr("was recorded with --budget 0"));
+  EXPECT_THAT(CliOptionsRunCli(kDemo + "--planar").err, HasSubstr("was recorded with no --planar"));
 }
 
 TEST(CliDemoTest, PrintsTheRecordedOptionsAndAcceptsTheSameOnes) {
   // Options equal to the recorded ones (and --threads, which changes no result) are honoured.
-  const RunResult r = RunCli(kDemo + "--method instructflow --budget 0 --max-rounds 5 --threads 2");
+  const RunResult r = CliOptionsRunCli(kDemo + "--method instructflow --budget 0 --max-rounds 5 --threads 2");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, StartsWith("Replaying the recorded model transcript "));
   EXPECT_THAT(r.out, HasSubstr("unstack-seed0.jsonl with its recorded options: --method "
@@ -68,7 +68,7 @@ TEST(CliDemoTest, PrintsTheRecordedOptionsAndAcceptsTheSameOnes) {
 // recorded from a model with an own goal): round 0 fails in the twin, the constraint generator
 // states a constraint, the planner adds reasoning nodes, a repaired program succeeds in round 4.
 TEST(CliDemoTest, TheDefaultDemoShowsARepair) {
-  const RunResult r = RunCli("demo --no-record");
+  const RunResult r = CliOptionsRunCli("demo --no-record");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("pyramid-seed3.jsonl with its recorded options"));
   EXPECT_THAT(r.out, HasSubstr("Goal: Put every block into the bowl of its colour"));
@@ -80,7 +80,7 @@ TEST(CliDemoTest, TheDefaultDemoShowsARepair) {
   EXPECT_THAT(r.out, HasSubstr("blocks changed ["));
   EXPECT_THAT(r.out, HasSubstr("(judged by judge)"));
   EXPECT_THAT(r.out, HasSubstr("== Result: SUCCESS (success) after 4 feedback rounds: goal met"));
-  const RunResult list = RunCli("demo --list");
+  const RunResult list = CliOptionsRunCli("demo --list");
   ASSERT_EQ(list.code, 0) << list.err;
   EXPECT_THAT(list.out, HasSubstr("pyramid-seed3"));
   EXPECT_THAT(list.out, HasSubstr("SUCCESS after 4 feedback rounds, own goal"));
@@ -95,7 +95,7 @@ std::string Collapsed(std::string text) {
 TEST(CliDrawingTwinTest, EveryCommandNamesTheSameDefaultInItsHelp) {
   for (const std::string command : {"run", "demo", "bench", "solve", "check"}) {
     SCOPED_TRACE(command);
-    const RunResult r = RunCli(command + " --help");
+    const RunResult r = CliOptionsRunCli(command + " --help");
     EXPECT_EQ(r.code, 0) << r.err;
     const std::string help = Collapsed(r.out);
     EXPECT_THAT(help, HasSubstr("--planar drawing: check plans in the planar twin instead of the "
@@ -107,25 +107,25 @@ TEST(CliDrawingTwinTest, EveryCommandNamesTheSameDefaultInItsHelp) {
 
 TEST(CliDrawingTwinTest, CheckUsesTheEmbodiedTwinUnlessPlanar) {
   const std::string check = "check --task star --seed 1 --plan tests/data/plans/star_seed1.json";
-  const RunResult embodied = RunCli(check);
+  const RunResult embodied = CliOptionsRunCli(check);
   EXPECT_EQ(embodied.code, 0) << embodied.out << embodied.err;
   EXPECT_THAT(embodied.out, StartsWith("Drawing twin: embodied (UR5e holding the pen)\n"));
-  const RunResult planar = RunCli(check + " --planar");
+  const RunResult planar = CliOptionsRunCli(check + " --planar");
   EXPECT_EQ(planar.code, 0) << planar.out << planar.err;
   EXPECT_THAT(planar.out, StartsWith("Drawing twin: planar (--planar)\n"));
   const RunResult blocks =
-      RunCli("check --task pyramid --seed 1 --plan tests/data/plans/pyramid_seed1.json");
+      CliOptionsRunCli("check --task pyramid --seed 1 --plan tests/data/plans/pyramid_seed1.json");
   EXPECT_THAT(blocks.out, Not(HasSubstr("Drawing twin")));
 }
 
 // `bench` replays the shipped star transcript (recorded in the embodied twin with the default
 // options): the stored record says the episode ran embodied, and --planar says planar.
 TEST(CliDrawingTwinTest, BenchRecordsTheEmbodiedTwinUnlessPlanar) {
-  fs::remove_all(Dir() / "stores");
-  fs::create_directories(Dir() / "stores");
+  fs::remove_all(CliOptionsDir() / "stores");
+  fs::create_directories(CliOptionsDir() / "stores");
   auto embodied_of = [](const std::string& extra, const std::string& name) {
-    const std::string store = (Dir() / "stores" / name).string();
-    const RunResult r = RunCli(
+    const std::string store = (CliOptionsDir() / "stores" / name).string();
+    const RunResult r = CliOptionsRunCli(
         "bench --tasks star --methods instructflow --seeds 1 --no-cache --no-progress "
         "--llm replay:data/transcripts/star-seed1.jsonl --store " +
         store + " " + extra);
@@ -167,10 +167,10 @@ TEST(CliNumericOptionsTest, OutOfRangeValuesAreOneLineErrorsNotSilentDefaults) {
   };
   for (const auto& [args, fragment] : cases) {
     SCOPED_TRACE(args);
-    ExpectOneLineError(RunCli(args), fragment);
+    ExpectOneLineError(CliOptionsRunCli(args), fragment);
   }
   // --help still exits 0 with its text
-  const RunResult help = RunCli("solve --help");
+  const RunResult help = CliOptionsRunCli("solve --help");
   EXPECT_EQ(help.code, 0);
   EXPECT_THAT(help.out, HasSubstr("--seed"));
 }

@@ -21,7 +21,7 @@ using testing_support::RunResult;
 using testing_support::Slurp;
 
 fs::path Scratch() { return testing_support::ScratchDir("cli_render"); }
-RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, Scratch()); }
+RunResult CliRenderRunCli(const std::string& args) { return testing_support::RunCli(args, Scratch()); }
 
 render::Image ReadPng(const fs::path& path) {
   auto image = render::DecodePng(Slurp(path), path.string());
@@ -32,7 +32,7 @@ render::Image ReadPng(const fs::path& path) {
 TEST(CliRenderTest, DrawsTheSceneAndOneFramePerPlanAction) {
   const fs::path out = Scratch() / "plan";
   fs::remove_all(out);
-  const RunResult r = RunCli(
+  const RunResult r = CliRenderRunCli(
       "render --task pyramid --seed 1 --plan tests/data/plans/pyramid_seed1.json "
       "--width 160 --height 120 --out " +
       out.string());
@@ -63,7 +63,7 @@ TEST(CliRenderTest, DrawsTheSceneAndOneFramePerPlanAction) {
 TEST(CliRenderTest, TheSameInputGivesTheSameFiles) {
   const fs::path a = Scratch() / "same_a", b = Scratch() / "same_b";
   for (const fs::path& dir : {a, b}) {
-    const RunResult r = RunCli(
+    const RunResult r = CliRenderRunCli(
         "render --task unstack --seed 2 --view top --width 200 --height 150 --out " + dir.string());
     ASSERT_EQ(r.code, 0) << r.err;
   }
@@ -74,7 +74,7 @@ TEST(CliRenderTest, TheSameInputGivesTheSameFiles) {
 TEST(CliRenderTest, DrawsTheFinalStateOfARecordFromItsScene) {
   // A record as `run` writes it, reduced to what render reads: the scene and a round whose
   // execution moved object_0 (a block) 10 cm along x.
-  const RunResult scene = RunCli("scene --task unstack --seed 0 --json");
+  const RunResult scene = CliRenderRunCli("scene --task unstack --seed 0 --json");
   ASSERT_EQ(scene.code, 0) << scene.err;
   Json record;
   record["scene"] = Json::parse(scene.out);
@@ -92,7 +92,7 @@ TEST(CliRenderTest, DrawsTheFinalStateOfARecordFromItsScene) {
   std::ofstream(file) << record.dump();
   const fs::path out = Scratch() / "final";
   const RunResult r =
-      RunCli("render --state " + file.string() + " --width 160 --height 120 --out " + out.string());
+      CliRenderRunCli("render --state " + file.string() + " --width 160 --height 120 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_TRUE(fs::exists(out / "final-top.png"));
   EXPECT_NE(Slurp(out / "final-top.png"), Slurp(out / "scene-top.png"));
@@ -100,27 +100,27 @@ TEST(CliRenderTest, DrawsTheFinalStateOfARecordFromItsScene) {
   // A record without an executed round says so.
   record["rounds"] = Json::array({{{"round", 0}, {"check", {{"execution", nullptr}}}}});
   std::ofstream(file) << record.dump();
-  ExpectOneLineError(RunCli("render --state " + file.string() + " --out " + out.string()),
+  ExpectOneLineError(CliRenderRunCli("render --state " + file.string() + " --out " + out.string()),
                      "no executed final state");
 }
 
 TEST(CliRenderTest, BadInputIsAOneLineError) {
   const std::string out = " --out " + (Scratch() / "bad").string();
-  ExpectOneLineError(RunCli("render --task star --seed 1" + out), "render draws tabletop scenes");
-  ExpectOneLineError(RunCli("render --task pyramid --seed 1 --view side" + out),
+  ExpectOneLineError(CliRenderRunCli("render --task star --seed 1" + out), "render draws tabletop scenes");
+  ExpectOneLineError(CliRenderRunCli("render --task pyramid --seed 1 --view side" + out),
                      "unknown view 'side'");
-  ExpectOneLineError(RunCli("render" + out), "give --task NAME");
-  ExpectOneLineError(RunCli("render --task pyramid --seed 1 --width 3" + out), "width and height");
+  ExpectOneLineError(CliRenderRunCli("render" + out), "give --task NAME");
+  ExpectOneLineError(CliRenderRunCli("render --task pyramid --seed 1 --width 3" + out), "width and height");
   const fs::path scene = Scratch() / "scene.json";
-  std::ofstream(scene) << RunCli("scene --task pyramid --seed 1 --json").out;
-  ExpectOneLineError(RunCli("render --scene " + scene.string() +
+  std::ofstream(scene) << CliRenderRunCli("scene --task pyramid --seed 1 --json").out;
+  ExpectOneLineError(CliRenderRunCli("render --scene " + scene.string() +
                             " --plan tests/data/plans/pyramid_seed1.json" + out),
                      "--plan needs --task");
 }
 
 TEST(CliReportEpisodeTest, WritesThePageBesideTheRecordAndRefusesOtherFiles) {
   // A record reduced to what every record has: the schema, the scene and one round.
-  const RunResult scene = RunCli("scene --task unstack --seed 0 --json");
+  const RunResult scene = CliRenderRunCli("scene --task unstack --seed 0 --json");
   ASSERT_EQ(scene.code, 0) << scene.err;
   const Json record = {
       {"schema", "instructflow.episode/1"},
@@ -133,7 +133,7 @@ TEST(CliReportEpisodeTest, WritesThePageBesideTheRecordAndRefusesOtherFiles) {
       {"result", {{"success", false}, {"status", "failure"}}}};
   const fs::path file = Scratch() / "episode.json";
   std::ofstream(file) << record.dump();
-  const RunResult r = RunCli("report episode " + file.string());
+  const RunResult r = CliRenderRunCli("report episode " + file.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const fs::path html = Scratch() / "episode.html";
   EXPECT_THAT(r.out, HasSubstr("Episode report: " + html.string()));
@@ -145,7 +145,7 @@ TEST(CliReportEpisodeTest, WritesThePageBesideTheRecordAndRefusesOtherFiles) {
   const fs::path other = Scratch() / "other.json";
   std::ofstream(other) << "{\"objects\": []}";
   ExpectOneLineError(
-      RunCli("report episode " + other.string() + " -o " + (Scratch() / "x.html").string()),
+      CliRenderRunCli("report episode " + other.string() + " -o " + (Scratch() / "x.html").string()),
       "not an episode record");
   EXPECT_FALSE(fs::exists(Scratch() / "x.html"));
 }
@@ -153,18 +153,18 @@ TEST(CliReportEpisodeTest, WritesThePageBesideTheRecordAndRefusesOtherFiles) {
 TEST(CliReportHtmlTest, AnIndexWithThePaperTablesLinksOnePagePerStoredEpisode) {
   const fs::path runs = Scratch() / "html_runs";
   fs::remove_all(runs);
-  const RunResult demo = RunCli("demo --task unstack --seed 0 --out " + runs.string());
+  const RunResult demo = CliRenderRunCli("demo --task unstack --seed 0 --out " + runs.string());
   ASSERT_EQ(demo.code, 0) << demo.err;
   const fs::path store = Scratch() / "html.sqlite";
   fs::remove(store);
   const fs::path record = runs / "instructflow-unstack-seed0.json";
   ASSERT_TRUE(fs::exists(record));
   EXPECT_TRUE(fs::exists(runs / "instructflow-unstack-seed0.html")) << "demo writes the report";
-  const RunResult imported = RunCli("bench import " + store.string() + " " + record.string());
+  const RunResult imported = CliRenderRunCli("bench import " + store.string() + " " + record.string());
   ASSERT_EQ(imported.code, 0) << imported.err;
   const fs::path out = Scratch() / "html_site";
   const RunResult r =
-      RunCli("report html --no-pictures --store " + store.string() + " -o " + out.string());
+      CliRenderRunCli("report html --no-pictures --store " + store.string() + " -o " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("Wrote 1 episode page and " + (out / "index.html").string()));
   const std::string index = Slurp(out / "index.html");
@@ -173,7 +173,7 @@ TEST(CliReportHtmlTest, AnIndexWithThePaperTablesLinksOnePagePerStoredEpisode) {
   const std::string page = Slurp(out / "episodes" / "instructflow-unstack-seed0.html");
   EXPECT_THAT(page, HasSubstr("<section class=\"round\" id=\"round-0\""));
   EXPECT_THAT(page, HasSubstr("No pictures (written with --no-pictures)."));
-  ExpectOneLineError(RunCli("report html --store " + record.string() + " -o " + out.string()),
+  ExpectOneLineError(CliRenderRunCli("report html --store " + record.string() + " -o " + out.string()),
                      record.string());
 }
 

@@ -20,8 +20,8 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing_support::RunResult;
 
-fs::path Dir() { return testing_support::ScratchDir("cli_resume"); }
-RunResult Cli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
+fs::path CliResumeDir() { return testing_support::ScratchDir("cli_resume"); }
+RunResult CliResumeCli(const std::string& args) { return testing_support::RunCli(args, CliResumeDir()); }
 
 // The lines [begin, end) of the collision-repair fixture (planner, codegen, constraints,
 // planner, codegen) as a fixture file of their own.
@@ -32,7 +32,7 @@ fs::path FixturePart(const std::string& name, std::size_t begin, std::size_t end
     if (!l.empty()) lines.push_back(l);
   }
   EXPECT_EQ(lines.size(), 5u);
-  const fs::path p = Dir() / name;
+  const fs::path p = CliResumeDir() / name;
   std::ofstream out(p);
   for (std::size_t i = begin; i < end && i < lines.size(); ++i) out << lines[i] << "\n";
   return p;
@@ -44,17 +44,17 @@ std::string Model(const fs::path& fixture, const fs::path& state) {
 }
 
 TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
-  const fs::path out = Dir() / "runs";
+  const fs::path out = CliResumeDir() / "runs";
   fs::remove_all(out);
-  fs::remove_all(Dir() / "state1");
-  fs::remove_all(Dir() / "state2");
+  fs::remove_all(CliResumeDir() / "state1");
+  fs::remove_all(CliResumeDir() / "state2");
   const std::string episode =
       "run --task unstack --seed 7 --scene tests/data/fixtures/covered_unstack.scene.json "
       "--budget 40 --no-cache --out " +
       out.string();
   // The model answers the first three requests, then fails: the episode ends as llm_error.
   RunResult first =
-      Cli(episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), Dir() / "state1"));
+      CliResumeCli(episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), CliResumeDir() / "state1"));
   ASSERT_EQ(first.code, 1) << first.out << first.err;
   EXPECT_THAT(first.out, HasSubstr("llm_error"));
   const fs::path transcript = out / "instructflow-unstack-seed7.transcript.jsonl";
@@ -68,11 +68,11 @@ TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
   }
   // Starting it again from scratch is refused: it would pay for the same answers again.
   RunResult again =
-      Cli(episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), Dir() / "state1"));
+      CliResumeCli(episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), CliResumeDir() / "state1"));
   testing_support::ExpectOneLineError(again, "is the transcript of an interrupted episode");
   // Resumed with a model that has only the two missing answers: the episode completes.
-  RunResult resumed = Cli("run --resume " + transcript.string() + " --no-cache --llm " +
-                          Model(FixturePart("rest.jsonl", 3, 5), Dir() / "state2"));
+  RunResult resumed = CliResumeCli("run --resume " + transcript.string() + " --no-cache --llm " +
+                          Model(FixturePart("rest.jsonl", 3, 5), CliResumeDir() / "state2"));
   ASSERT_EQ(resumed.code, 0) << resumed.out << resumed.err;
   EXPECT_THAT(resumed.out, HasSubstr("Resuming " + transcript.string() + " (3 answers kept)"));
   EXPECT_THAT(resumed.out, HasSubstr("== Result: SUCCESS (success) after 1 feedback round"));
@@ -80,27 +80,27 @@ TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
               HasSubstr("Resumed: 3 answers from the transcript, then the live model"));
   EXPECT_TRUE(fs::exists(out / "instructflow-unstack-seed7.json"));
   // the live model was asked exactly the two missing questions
-  EXPECT_EQ(testing_support::Slurp(Dir() / "state2" / "planner.count"), "1");
-  EXPECT_EQ(testing_support::Slurp(Dir() / "state2" / "codegen.count"), "1");
-  EXPECT_FALSE(fs::exists(Dir() / "state2" / "constraints.count"));
+  EXPECT_EQ(testing_support::Slurp(CliResumeDir() / "state2" / "planner.count"), "1");
+  EXPECT_EQ(testing_support::Slurp(CliResumeDir() / "state2" / "codegen.count"), "1");
+  EXPECT_FALSE(fs::exists(CliResumeDir() / "state2" / "constraints.count"));
   // Options of the interrupted run are not given again.
-  testing_support::ExpectOneLineError(Cli("run --resume " + transcript.string() + " --budget 5"),
+  testing_support::ExpectOneLineError(CliResumeCli("run --resume " + transcript.string() + " --budget 5"),
                                       "run --resume takes --budget from the interrupted run's");
 }
 
 // `bench` keeps each episode's answers beside the store while it runs: an episode whose model
 // failed mid-way is resumed by the next bench run, which asks only the missing questions.
 TEST(CliResume, AnInterruptedBenchEpisodeResumesWithoutPayingAgain) {
-  const fs::path store = Dir() / "bench.sqlite";
-  for (const fs::path& p : {store, fs::path(store.string() + ".transcripts"), Dir() / "b1",
-                            Dir() / "b2"}) {
+  const fs::path store = CliResumeDir() / "bench.sqlite";
+  for (const fs::path& p : {store, fs::path(store.string() + ".transcripts"), CliResumeDir() / "b1",
+                            CliResumeDir() / "b2"}) {
     fs::remove_all(p);
   }
   const std::string grid =
       "bench --tasks tests/data/fixtures/covered_unstack.task.toml --methods instructflow "
       "--seeds 7 --budget 40 --no-cache --no-progress --store " +
       store.string();
-  RunResult first = Cli(grid + " --llm " + Model(FixturePart("b_first.jsonl", 0, 3), Dir() / "b1"));
+  RunResult first = CliResumeCli(grid + " --llm " + Model(FixturePart("b_first.jsonl", 0, 3), CliResumeDir() / "b1"));
   ASSERT_EQ(first.code, 1) << first.out << first.err;
   EXPECT_THAT(first.out, HasSubstr("0 stored"));
   std::vector<fs::path> kept;
@@ -115,13 +115,13 @@ TEST(CliResume, AnInterruptedBenchEpisodeResumesWithoutPayingAgain) {
     for (std::string l; std::getline(in, l);) lines += l.empty() ? 0 : 1;
     EXPECT_EQ(lines, 3);  // the three answers paid for
   }
-  RunResult second = Cli(grid + " --llm " + Model(FixturePart("b_rest.jsonl", 3, 5), Dir() / "b2"));
+  RunResult second = CliResumeCli(grid + " --llm " + Model(FixturePart("b_rest.jsonl", 3, 5), CliResumeDir() / "b2"));
   ASSERT_EQ(second.code, 0) << second.out << second.err;
   EXPECT_THAT(second.out, HasSubstr("1 stored (1 successful)"));
   // the live model was asked exactly the two missing questions, and the transcript is gone
-  EXPECT_EQ(testing_support::Slurp(Dir() / "b2" / "planner.count"), "1");
-  EXPECT_EQ(testing_support::Slurp(Dir() / "b2" / "codegen.count"), "1");
-  EXPECT_FALSE(fs::exists(Dir() / "b2" / "constraints.count"));
+  EXPECT_EQ(testing_support::Slurp(CliResumeDir() / "b2" / "planner.count"), "1");
+  EXPECT_EQ(testing_support::Slurp(CliResumeDir() / "b2" / "codegen.count"), "1");
+  EXPECT_FALSE(fs::exists(CliResumeDir() / "b2" / "constraints.count"));
   EXPECT_FALSE(fs::exists(kept[0]));
 }
 

@@ -27,16 +27,16 @@ using ::testing::StartsWith;
 using testing_support::ExpectOneLineError;
 using testing_support::RunResult;
 
-fs::path TempDir() { return testing_support::ScratchDir("cli_solve"); }
+fs::path CliSolveTempDir() { return testing_support::ScratchDir("cli_solve"); }
 
 std::string Program(const std::string& name) {
   return (fs::path(IFL_SOURCE_DIR) / "tests" / "data" / "programs" / name).string();
 }
 
-RunResult RunCli(const std::string& args) { return testing_support::RunCli(args, TempDir()); }
+RunResult CliSolveRunCli(const std::string& args) { return testing_support::RunCli(args, CliSolveTempDir()); }
 
 TEST(CliSolveTest, FindsExecutesAndChecksTheFigure5Plan) {
-  const RunResult r = RunCli("solve --task unstack --seed 0 --budget 200 --program " +
+  const RunResult r = CliSolveRunCli("solve --task unstack --seed 0 --budget 200 --program " +
                              Program("unstack_clear_then_place.py"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("CCSP: feasible plan at sample "));
@@ -48,7 +48,7 @@ TEST(CliSolveTest, FindsExecutesAndChecksTheFigure5Plan) {
 }
 
 TEST(CliSolveTest, InfeasibleProgramPrintsFeedbackAndModes) {
-  const RunResult r = RunCli("solve --task unstack --seed 0 --budget 12 --top-k 1 --program " +
+  const RunResult r = CliSolveRunCli("solve --task unstack --seed 0 --budget 12 --top-k 1 --program " +
                              Program("unstack_pick_buried.py"));
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_THAT(r.out, HasSubstr("CCSP: no feasible plan in 12 samples"));
@@ -61,7 +61,7 @@ TEST(CliSolveTest, InfeasibleProgramPrintsFeedbackAndModes) {
 TEST(CliSolveTest, JsonIsTheSameForOneAndTwoThreadsExceptTiming) {
   auto run = [](int threads) {
     const RunResult r =
-        RunCli("solve --task unstack --seed 0 --budget 16 --quiet --json --threads " +
+        CliSolveRunCli("solve --task unstack --seed 0 --budget 16 --quiet --json --threads " +
                std::to_string(threads) + " --program " + Program("unstack_raises_sometimes.py"));
     EXPECT_NE(r.code, 2) << r.err;
     EXPECT_EQ(r.err, "");
@@ -78,19 +78,19 @@ TEST(CliSolveTest, JsonIsTheSameForOneAndTwoThreadsExceptTiming) {
 }
 
 TEST(CliSolveTest, BadInputIsAOneLineError) {
-  ExpectOneLineError(RunCli("solve --task nosuch --program " + Program("unstack_pick_buried.py")),
+  ExpectOneLineError(CliSolveRunCli("solve --task nosuch --program " + Program("unstack_pick_buried.py")),
                      "nosuch");
-  const fs::path bad = TempDir() / "bad.py";
+  const fs::path bad = CliSolveTempDir() / "bad.py";
   std::ofstream(bad) << "def gen_plan(initial, x):\n    return [\n";
-  ExpectOneLineError(RunCli("solve --task unstack --program " + bad.string()), "bad.py");
-  ExpectOneLineError(RunCli("solve --task unstack --program /nonexistent/prog.py"),
+  ExpectOneLineError(CliSolveRunCli("solve --task unstack --program " + bad.string()), "bad.py");
+  ExpectOneLineError(CliSolveRunCli("solve --task unstack --program /nonexistent/prog.py"),
                      "/nonexistent/prog.py");
 }
 
 // The drawing domain: the default budget is the paper's 10000, the plan is a star of draw_line
 // actions, and its execution on the canvas passes the star check.
 TEST(CliSolveTest, DrawingStarIsFoundExecutedAndChecked) {
-  const RunResult r = RunCli("solve --task star --seed 1 --program " + Program("star_free.py"));
+  const RunResult r = CliSolveRunCli("solve --task star --seed 1 --program " + Program("star_free.py"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("Task star seed 1: 4 parameters, budget 10000, 1 thread\n"));
   EXPECT_THAT(r.out, HasSubstr("CCSP: feasible plan at sample "));
@@ -106,7 +106,7 @@ TEST(CliSolveTest, DrawingStarIsFoundExecutedAndChecked) {
 // rejects, so the JSON is otherwise the same, for 1 and 2 threads.
 TEST(CliSolveTest, DrawingDefaultsToTheEmbodiedTwinAndPlanarGivesTheSameJson) {
   auto run = [](const std::string& extra) {
-    const RunResult r = RunCli("solve --task star --seed 2 --budget 150 --quiet --json " + extra +
+    const RunResult r = CliSolveRunCli("solve --task star --seed 2 --budget 150 --quiet --json " + extra +
                                " --program " + Program("star_free.py"));
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "");
@@ -131,7 +131,7 @@ TEST(CliSolveTest, DrawingDefaultsToTheEmbodiedTwinAndPlanarGivesTheSameJson) {
   embodied.erase("twin");
   EXPECT_EQ(embodied, planar);
   // The text output names the twin too.
-  const RunResult text = RunCli("solve --task star --seed 2 --budget 150 --quiet --program " +
+  const RunResult text = CliSolveRunCli("solve --task star --seed 2 --budget 150 --quiet --program " +
                                 Program("star_free.py"));
   EXPECT_THAT(text.out, HasSubstr("\nDrawing twin: embodied (UR5e holding the pen)\n"));
 }
@@ -139,11 +139,11 @@ TEST(CliSolveTest, DrawingDefaultsToTheEmbodiedTwinAndPlanarGivesTheSameJson) {
 // A scene file whose two obstacles leave no room for the sliding star: no plan, and the
 // feedback lines are the drawing twin's modes.
 TEST(CliSolveTest, DrawingSceneFileWithNoRoomPrintsTheObstacleModes) {
-  const fs::path scene = TempDir() / "closed_gap.json";
+  const fs::path scene = CliSolveTempDir() / "closed_gap.json";
   std::ofstream(scene) << R"({"domain": "drawing", "obstacles": [
       {"name": "obstacle_0", "x_pos": 25, "y_pos": 56.18, "radius": 5, "color": "blue"},
       {"name": "obstacle_1", "x_pos": 75, "y_pos": 56.18, "radius": 5, "color": "red"}]})";
-  const RunResult r = RunCli("solve --task star --scene " + scene.string() +
+  const RunResult r = CliSolveRunCli("solve --task star --scene " + scene.string() +
                              " --budget 200 --program " + Program("star_slide.py"));
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("CCSP: no feasible plan in 200 samples\nFeedback:\n"));
@@ -166,10 +166,10 @@ TEST(CliSolveTest, DrawingSceneFileWithNoRoomPrintsTheObstacleModes) {
 }
 
 TEST(CliSolveTest, DrawingBadSceneFileIsAOneLineError) {
-  const fs::path scene = TempDir() / "bad_scene.json";
+  const fs::path scene = CliSolveTempDir() / "bad_scene.json";
   std::ofstream(scene) << R"({"obstacles": [{"name": "o", "x_pos": 1, "y_pos": 2, "radius": -1,
       "color": "blue"}]})";
-  ExpectOneLineError(RunCli("solve --task star --scene " + scene.string() + " --program " +
+  ExpectOneLineError(CliSolveRunCli("solve --task star --scene " + scene.string() + " --program " +
                             Program("star_free.py")),
                      "radius");
 }
@@ -178,7 +178,7 @@ TEST(CliSolveTest, DrawingBadSceneFileIsAOneLineError) {
 // the YCB simulator), the paper's budget of 1000, and the found plan executed with physics.
 TEST(CliSolveTest, YcbStackingIsFoundExecutedAndChecked) {
   const RunResult r =
-      RunCli("solve --task ycb-stacking --seed 1 --program " + Program("ycb_stacking.fixture.py"));
+      CliSolveRunCli("solve --task ycb-stacking --seed 1 --program " + Program("ycb_stacking.fixture.py"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("Task ycb-stacking seed 1: 4 parameters, budget 1000, 1 thread\n"));
   EXPECT_THAT(r.out, HasSubstr("  grasp = ["));

@@ -33,7 +33,7 @@ struct Evaluated {
   std::string reason;
 };
 
-Evaluated Eval(std::string_view text, const EvaluationContext& c) {
+Evaluated PlanEvaluatorEval(std::string_view text, const EvaluationContext& c) {
   auto f = ParseFormula(text, "c");
   EXPECT_TRUE(f.has_value()) << (f ? "" : f.error().ToString());
   if (!f) return {Truth::kNotCheckable, ""};
@@ -54,7 +54,7 @@ TEST(PlanView, ReadsPicksPlacesAndPredictsTheStack) {
   EXPECT_NEAR(o3->Bottom(), 0.08, 1e-12);
   EvaluationContext c;
   c.state = &r.predicted;
-  EXPECT_EQ(Eval("On(object_1, object_2) ∧ On(object_3, object_1)", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("On(object_1, object_2) ∧ On(object_3, object_1)", c).truth, Truth::kTrue);
   // A pick that misses every object acts on nothing, and the place then moves nothing.
   const PlanReading miss =
       ReadPlan({Action{"pick", {0.3, -0.3, 0.02}}, Action{"place", {0.0, 0.0, 0.0}}}, w);
@@ -73,23 +73,23 @@ TEST(PlanPredicates, BeforeAfterOrderTrueFalseAndNever) {
   EvaluationContext c;
   c.state = &r.predicted;
   c.plan = &r.plan;
-  EXPECT_EQ(Eval("Before(object_1, object_3)", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("Before(object_3, object_1)", c).truth, Truth::kFalse);
-  EXPECT_EQ(Eval("After(object_3, object_1)", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("Before(pick(object_3), place(object_1))", c).truth, Truth::kFalse);
-  EXPECT_EQ(Eval("Before(place(object_1), pick(object_3))", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("Order(pick(object_1), place(object_1), pick(object_3))", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("Order(pick(object_1), pick(object_3), place(object_1))", c).truth, Truth::kFalse);
+  EXPECT_EQ(PlanEvaluatorEval("Before(object_1, object_3)", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Before(object_3, object_1)", c).truth, Truth::kFalse);
+  EXPECT_EQ(PlanEvaluatorEval("After(object_3, object_1)", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Before(pick(object_3), place(object_1))", c).truth, Truth::kFalse);
+  EXPECT_EQ(PlanEvaluatorEval("Before(place(object_1), pick(object_3))", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Order(pick(object_1), place(object_1), pick(object_3))", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Order(pick(object_1), pick(object_3), place(object_1))", c).truth, Truth::kFalse);
   // Boundary: the same step is not before itself; an object the plan never touches is never.
-  EXPECT_EQ(Eval("Before(object_1, pick(object_1))", c).truth, Truth::kFalse);
-  const Evaluated never = Eval("Before(object_2, object_1)", c);
+  EXPECT_EQ(PlanEvaluatorEval("Before(object_1, pick(object_1))", c).truth, Truth::kFalse);
+  const Evaluated never = PlanEvaluatorEval("Before(object_2, object_1)", c);
   EXPECT_EQ(never.truth, Truth::kFalse);
   EXPECT_NE(never.reason.find("never"), std::string::npos) << never.reason;
-  EXPECT_EQ(Eval("Before(0, 3)", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Before(0, 3)", c).truth, Truth::kTrue);
   // Without a plan, plan predicates are not checkable.
   EvaluationContext no_plan;
   no_plan.state = &w;
-  const Evaluated e = Eval("Before(object_1, object_3)", no_plan);
+  const Evaluated e = PlanEvaluatorEval("Before(object_1, object_3)", no_plan);
   EXPECT_EQ(e.truth, Truth::kNotCheckable);
   EXPECT_NE(e.reason.find("c:1:1"), std::string::npos) << e.reason;
 }
@@ -100,15 +100,15 @@ TEST(PlanPredicates, ActionCountMovesAndMovedCount) {
   EvaluationContext c;
   c.state = &r.predicted;
   c.plan = &r.plan;
-  EXPECT_EQ(Eval("ActionCount() = 4", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("ActionCount() ≤ 3", c).truth, Truth::kFalse);
-  EXPECT_EQ(Eval("ActionCount(pick) = 2", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("MovedCount() = 2", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("Moves(object_3)", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("Moves(object_2)", c).truth, Truth::kFalse);
+  EXPECT_EQ(PlanEvaluatorEval("ActionCount() = 4", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("ActionCount() ≤ 3", c).truth, Truth::kFalse);
+  EXPECT_EQ(PlanEvaluatorEval("ActionCount(pick) = 2", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("MovedCount() = 2", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Moves(object_3)", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Moves(object_2)", c).truth, Truth::kFalse);
   // Unmoved/Moved without an initial state fall back to the plan.
-  EXPECT_EQ(Eval("Unmoved(object_2) ∧ Moved(object_1)", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("Unmoved(object_1)", c).truth, Truth::kFalse);
+  EXPECT_EQ(PlanEvaluatorEval("Unmoved(object_2) ∧ Moved(object_1)", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Unmoved(object_1)", c).truth, Truth::kFalse);
 }
 
 TEST(ParameterSemantics, ParametersAreValuesAtTheirBounds) {
@@ -116,13 +116,13 @@ TEST(ParameterSemantics, ParametersAreValuesAtTheirBounds) {
   EvaluationContext c;
   c.state = &w;
   c.parameters = {{"offset_z", 0.05}, {"place_z", 0.048}};
-  EXPECT_EQ(Eval("offset_z > 0.03", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("offset_z < 0.03", c).truth, Truth::kFalse);
-  EXPECT_EQ(Eval("offset_z ≤ 0.05", c).truth, Truth::kTrue);   // boundary, closed
-  EXPECT_EQ(Eval("offset_z < 0.05", c).truth, Truth::kFalse);  // boundary, open
-  EXPECT_EQ(Eval("place_z(?middle) ∈ [0.048, 0.056]", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("place_z(?middle) ∈ (0.048, 0.056]", c).truth, Truth::kFalse);
-  const Evaluated unknown = Eval("offset_q > 0", c);
+  EXPECT_EQ(PlanEvaluatorEval("offset_z > 0.03", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("offset_z < 0.03", c).truth, Truth::kFalse);
+  EXPECT_EQ(PlanEvaluatorEval("offset_z ≤ 0.05", c).truth, Truth::kTrue);   // boundary, closed
+  EXPECT_EQ(PlanEvaluatorEval("offset_z < 0.05", c).truth, Truth::kFalse);  // boundary, open
+  EXPECT_EQ(PlanEvaluatorEval("place_z(?middle) ∈ [0.048, 0.056]", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("place_z(?middle) ∈ (0.048, 0.056]", c).truth, Truth::kFalse);
+  const Evaluated unknown = PlanEvaluatorEval("offset_q > 0", c);
   EXPECT_EQ(unknown.truth, Truth::kNotCheckable);
   EXPECT_NE(unknown.reason.find("neither a gen_domain parameter"), std::string::npos)
       << unknown.reason;
@@ -153,21 +153,21 @@ TEST(Roles, UnboundRolesNotCheckableOrQuantified) {
   w.objects[2].center = Vec3(0.145, -0.5, 0.02);  // 5 mm from object_2
   EvaluationContext c;
   c.state = &w;
-  const Evaluated unbound = Eval("Clearance(?a, ?b) > 0.004", c);
+  const Evaluated unbound = PlanEvaluatorEval("Clearance(?a, ?b) > 0.004", c);
   EXPECT_EQ(unbound.truth, Truth::kNotCheckable);
   EXPECT_NE(unbound.reason.find("?a"), std::string::npos) << unbound.reason;
   EXPECT_NE(unbound.reason.find("c:1:1"), std::string::npos) << unbound.reason;
   c.roles = {{"a", "object_2"}, {"b", "object_3"}};
-  EXPECT_EQ(Eval("Clearance(?a, ?b) > 0.004", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("Clearance(?a, ?b) > 0.006", c).truth, Truth::kFalse);
+  EXPECT_EQ(PlanEvaluatorEval("Clearance(?a, ?b) > 0.004", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Clearance(?a, ?b) > 0.006", c).truth, Truth::kFalse);
   // Quantified: every pair of distinct objects (object_2 and object_3 are 5 mm apart).
   c.roles.clear();
   c.quantify_unbound_roles = true;
-  EXPECT_EQ(Eval("Clearance(?a, ?b) > 0.004", c).truth, Truth::kTrue);
-  EXPECT_EQ(Eval("Clearance(?a, ?b) > 0.006", c).truth, Truth::kFalse);
+  EXPECT_EQ(PlanEvaluatorEval("Clearance(?a, ?b) > 0.004", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Clearance(?a, ?b) > 0.006", c).truth, Truth::kFalse);
   // A bound role and a quantified one: ?b ranges over the objects other than ?a's.
   c.roles = {{"a", "object_1"}};
-  EXPECT_EQ(Eval("Clearance(?a, ?b) > 0.006", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Clearance(?a, ?b) > 0.006", c).truth, Truth::kTrue);
 }
 
 }  // namespace

@@ -23,13 +23,13 @@ using ::testing::HasSubstr;
 const std::vector<std::string> kTraps = {"far-tower", "tight-row",       "bowl-pair", "bowl-swap",
                                          "keep-blue", "left-half-empty", "table-only"};
 
-sim::Scene SceneOf(std::string_view task, std::uint64_t seed) {
+sim::Scene TrapsSceneOf(std::string_view task, std::uint64_t seed) {
   auto scene = domains::FindTask(task)->SceneForSeed(seed);
   EXPECT_TRUE(scene.has_value()) << task << " seed " << seed;
   return scene.value_or(sim::Scene{});
 }
 
-sim::WorldState StateOf(const sim::Scene& scene) {
+sim::WorldState TrapsStateOf(const sim::Scene& scene) {
   sim::WorldState state;
   // zero velocities: an Eigen vector from {} is uninitialised
   for (const auto& o : scene.objects) state.objects.push_back({o.name, o.pose});
@@ -88,17 +88,17 @@ TEST(TrapsSceneTest, EverySeedGivesTheSameSceneAndSeedsDiffer) {
   for (const std::string& task : kTraps) {
     SCOPED_TRACE(task);
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-      EXPECT_EQ(domains::SceneToJson(SceneOf(task, seed)).dump(),
-                domains::SceneToJson(SceneOf(task, seed)).dump());
+      EXPECT_EQ(domains::SceneToJson(TrapsSceneOf(task, seed)).dump(),
+                domains::SceneToJson(TrapsSceneOf(task, seed)).dump());
     }
-    EXPECT_NE(domains::SceneToJson(SceneOf(task, 1)).dump(),
-              domains::SceneToJson(SceneOf(task, 2)).dump());
+    EXPECT_NE(domains::SceneToJson(TrapsSceneOf(task, 1)).dump(),
+              domains::SceneToJson(TrapsSceneOf(task, 2)).dump());
   }
 }
 
 TEST(TrapsSceneTest, FarTowerPutsTheRedBlockInTheBandBeyondTheFifthHover) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    const sim::Scene s = SceneOf("far-tower", seed);
+    const sim::Scene s = TrapsSceneOf("far-tower", seed);
     ASSERT_EQ(Blocks(s).size(), 5u);
     const auto red = Blocks(s, "red");
     ASSERT_EQ(red.size(), 1u);
@@ -128,7 +128,7 @@ std::vector<double> RowPitches(const sim::Scene& s, const sim::SceneObject& bloc
 
 TEST(TrapsSceneTest, TightRowFlanksTheGreenBlockOnBothSidesAlongY) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    const sim::Scene s = SceneOf("tight-row", seed);
+    const sim::Scene s = TrapsSceneOf("tight-row", seed);
     const auto green = Blocks(s, "green");
     ASSERT_EQ(green.size(), 1u);
     ASSERT_NE(BowlOf(s, "green"), nullptr);
@@ -143,7 +143,7 @@ TEST(TrapsSceneTest, TightRowFlanksTheGreenBlockOnBothSidesAlongY) {
 
 TEST(TrapsSceneTest, BowlSwapPutsEachBlockInTheOtherColoursDish) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    const sim::Scene s = SceneOf("bowl-swap", seed);
+    const sim::Scene s = TrapsSceneOf("bowl-swap", seed);
     ASSERT_EQ(Blocks(s).size(), 6u);
     for (const auto& [block, bowl] : {std::pair{"red", "green"}, std::pair{"green", "red"}}) {
       const auto b = Blocks(s, block);
@@ -157,12 +157,12 @@ TEST(TrapsSceneTest, BowlSwapPutsEachBlockInTheOtherColoursDish) {
 }
 
 TEST(TrapsGoalTest, BowlSwapNeedsEachBlockInItsOwnBowl) {
-  const sim::Scene s = SceneOf("bowl-swap", 1);
+  const sim::Scene s = TrapsSceneOf("bowl-swap", 1);
   const Vec3 g = BowlOf(s, "green")->pose.position;
   const Vec3 r = BowlOf(s, "red")->pose.position;
   const std::string green = Blocks(s, "green").at(0)->name;
   const std::string red = Blocks(s, "red").at(0)->name;
-  sim::WorldState w = StateOf(s);
+  sim::WorldState w = TrapsStateOf(s);
   Put(w, green, g.x(), g.y() + 0.009, 0.038);
   Put(w, red, r.x(), r.y() + 0.009, 0.038);
   const auto ok = Check("bowl-swap", s, w);
@@ -172,7 +172,7 @@ TEST(TrapsGoalTest, BowlSwapNeedsEachBlockInItsOwnBowl) {
   Put(w, red, 0.25, -0.75, 0.02);
   EXPECT_THAT(Check("bowl-swap", s, w).reason, HasSubstr(red + " (red block) is "));
   // The green block dropped on the red block in the green bowl: too high.
-  sim::WorldState stacked = StateOf(s);
+  sim::WorldState stacked = TrapsStateOf(s);
   Put(stacked, green, g.x(), g.y() + 0.009, 0.078);
   EXPECT_THAT(Check("bowl-swap", s, stacked).reason,
               HasSubstr(green + " (green block) is over the green bowl but at z 0.078"));
@@ -180,7 +180,7 @@ TEST(TrapsGoalTest, BowlSwapNeedsEachBlockInItsOwnBowl) {
 
 TEST(TrapsSceneTest, KeepBlueHasOneBlueNeighbourOnOneSideOnly) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    const sim::Scene s = SceneOf("keep-blue", seed);
+    const sim::Scene s = TrapsSceneOf("keep-blue", seed);
     const auto green = Blocks(s, "green");
     ASSERT_EQ(green.size(), 1u);
     EXPECT_EQ(Blocks(s, "blue").size(), 2u);
@@ -198,12 +198,12 @@ TEST(TrapsSceneTest, KeepBlueHasOneBlueNeighbourOnOneSideOnly) {
 
 TEST(TrapsSceneTest, LeftHalfAndTableOnlyScenesSetTheirConstraintsUp) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    const sim::Scene left = SceneOf("left-half-empty", seed);
+    const sim::Scene left = TrapsSceneOf("left-half-empty", seed);
     int wholly_left = 0;
     for (const auto* b : Blocks(left)) wholly_left += b->pose.position.x() < -0.02 ? 1 : 0;
     EXPECT_GE(wholly_left, 2) << seed;
 
-    const sim::Scene t = SceneOf("table-only", seed);
+    const sim::Scene t = TrapsSceneOf("table-only", seed);
     ASSERT_EQ(Blocks(t).size(), 7u);
     int stacked = 0;
     for (const auto* b : Blocks(t)) {
@@ -222,11 +222,11 @@ TEST(TrapsSceneTest, LeftHalfAndTableOnlyScenesSetTheirConstraintsUp) {
 }
 
 TEST(TrapsGoalTest, FarTowerNeedsFourBlocksOnTheRedOneWhereItStands) {
-  const sim::Scene s = SceneOf("far-tower", 1);
+  const sim::Scene s = TrapsSceneOf("far-tower", 1);
   const sim::SceneObject* red = Blocks(s, "red").at(0);
   const Vec3 c = red->pose.position;
   const Vec3 in = -c.normalized();  // towards the base axis
-  sim::WorldState w = StateOf(s);
+  sim::WorldState w = TrapsStateOf(s);
   int level = 2;
   for (const auto* b : Blocks(s)) {
     if (b == red) continue;
@@ -245,7 +245,7 @@ TEST(TrapsGoalTest, FarTowerNeedsFourBlocksOnTheRedOneWhereItStands) {
   EXPECT_THAT(Check("far-tower", s, moved).reason,
               HasSubstr(red->name + " (red block) must stay where it stands, but moved 0.030 m"));
 
-  sim::WorldState short_tower = StateOf(s);  // level 5 missing
+  sim::WorldState short_tower = TrapsStateOf(s);  // level 5 missing
   level = 2;
   for (const auto* b : Blocks(s)) {
     if (b == red || level == 5) continue;
@@ -256,11 +256,11 @@ TEST(TrapsGoalTest, FarTowerNeedsFourBlocksOnTheRedOneWhereItStands) {
 }
 
 TEST(TrapsGoalTest, BowlPairAcceptsTheStackInTheDishAndRefusesABlockOnTheRim) {
-  const sim::Scene s = SceneOf("bowl-pair", 1);
+  const sim::Scene s = TrapsSceneOf("bowl-pair", 1);
   const Vec3 c = BowlOf(s, "blue")->pose.position;
   const auto blues = Blocks(s, "blue");
   ASSERT_EQ(blues.size(), 2u);
-  sim::WorldState w = StateOf(s);
+  sim::WorldState w = TrapsStateOf(s);
   Put(w, blues[0]->name, c.x(), c.y() + 0.008, 0.038);
   Put(w, blues[1]->name, c.x(), c.y() + 0.008, 0.078);
   const auto ok = Check("bowl-pair", s, w);
@@ -272,9 +272,9 @@ TEST(TrapsGoalTest, BowlPairAcceptsTheStackInTheDishAndRefusesABlockOnTheRim) {
 }
 
 TEST(TrapsGoalTest, KeepBlueRefusesTheGreenBlockInTheBowlWhenABlueBlockMoved) {
-  const sim::Scene s = SceneOf("keep-blue", 1);
+  const sim::Scene s = TrapsSceneOf("keep-blue", 1);
   const Vec3 c = BowlOf(s, "green")->pose.position;
-  sim::WorldState w = StateOf(s);
+  sim::WorldState w = TrapsStateOf(s);
   Put(w, Blocks(s, "green").at(0)->name, c.x(), c.y(), 0.035);
   const auto ok = Check("keep-blue", s, w);
   EXPECT_TRUE(ok.met) << ok.reason;
@@ -288,10 +288,10 @@ TEST(TrapsGoalTest, KeepBlueRefusesTheGreenBlockInTheBowlWhenABlueBlockMoved) {
 }
 
 TEST(TrapsGoalTest, LeftHalfEmptyRefusesALineThatReachesIntoTheLeftHalf) {
-  const sim::Scene s = SceneOf("left-half-empty", 1);
+  const sim::Scene s = TrapsSceneOf("left-half-empty", 1);
   const auto blocks = Blocks(s);
   ASSERT_EQ(blocks.size(), 6u);
-  sim::WorldState w = StateOf(s);
+  sim::WorldState w = TrapsStateOf(s);
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     Put(w, blocks[i]->name, i < 5 ? 0.15 : 0.25, i < 5 ? -0.7 + 0.05 * double(i) : -0.3, 0.02);
   }
@@ -309,7 +309,7 @@ TEST(TrapsGoalTest, LeftHalfEmptyRefusesALineThatReachesIntoTheLeftHalf) {
 }
 
 TEST(TrapsGoalTest, TableOnlyRefusesAPyramidThatMovedAStackedBlock) {
-  const sim::Scene s = SceneOf("table-only", 1);
+  const sim::Scene s = TrapsSceneOf("table-only", 1);
   std::vector<const sim::SceneObject*> clear, top;
   for (const auto* b : Blocks(s)) {
     const bool on_another = b->pose.position.z() > 0.05;
@@ -323,7 +323,7 @@ TEST(TrapsGoalTest, TableOnlyRefusesAPyramidThatMovedAStackedBlock) {
   }
   ASSERT_EQ(clear.size(), 3u);
   ASSERT_EQ(top.size(), 2u);
-  sim::WorldState w = StateOf(s);
+  sim::WorldState w = TrapsStateOf(s);
   Put(w, clear[0]->name, 0.1, -0.75, 0.02);
   Put(w, clear[1]->name, 0.142, -0.75, 0.02);
   Put(w, clear[2]->name, 0.121, -0.75, 0.06);

@@ -27,7 +27,7 @@ using ::testing::Not;
 
 constexpr std::uint64_t kSeed = 7;
 
-program::ProgramRuntime& Runtime() {
+program::ProgramRuntime& ConformanceRuntime() {
   static program::ProgramRuntime runtime([] {
     program::RuntimeOptions o;
     o.limits.start_timeout = std::chrono::milliseconds(60'000);
@@ -51,7 +51,7 @@ const domains::TaskInstance& CoveredUnstack() {
 
 bool HasFeedback(std::string_view method) { return !method.starts_with("cap"); }
 
-struct Episode {
+struct ConformanceEpisode {
   EpisodeOutcome outcome;
   std::shared_ptr<testing::ScriptedProvider> provider;
 
@@ -121,7 +121,7 @@ RunOptions MaxRounds(int n) {
   return o;
 }
 
-Episode Play(const std::string& method, const std::string& scenario, RunOptions run = {}) {
+ConformanceEpisode Play(const std::string& method, const std::string& scenario, RunOptions run = {}) {
   // instructflow-guided asks the same roles the same things: it plays InstructFlow's fixtures.
   const std::string replies = method == "instructflow-guided" ? "instructflow" : method;
   const std::string fixture = "methods/" + replies + "." + scenario + ".fixture.jsonl";
@@ -137,7 +137,7 @@ Episode Play(const std::string& method, const std::string& scenario, RunOptions 
   EXPECT_TRUE(made) << made.error().ToString();
   EXPECT_EQ((*made)->Name(), method);
   EpisodeSpec spec{&CoveredUnstack(), kSeed, "fixture:" + fixture};
-  MethodServices services{&provider, &Runtime(), nullptr, run.perturb};
+  MethodServices services{&provider, &ConformanceRuntime(), nullptr, run.perturb};
   auto outcome = (*made)->RunEpisode(spec, services);
   EXPECT_TRUE(outcome) << outcome.error().ToString();
   if (!outcome) return {{}, scripted};
@@ -152,7 +152,7 @@ Episode Play(const std::string& method, const std::string& scenario, RunOptions 
 class Conformance : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Conformance, CompletesAnEpisodeWithACompleteRecord) {
-  const Episode e = Play(GetParam(), "success");
+  const ConformanceEpisode e = Play(GetParam(), "success");
   EXPECT_TRUE(e.outcome.success) << e.outcome.reason;
   EXPECT_EQ(e.outcome.status, "success");
   EXPECT_EQ(e.outcome.feedback_rounds, 0);
@@ -174,7 +174,7 @@ TEST_P(Conformance, CompletesAnEpisodeWithACompleteRecord) {
 
 TEST_P(Conformance, RespectsTheFeedbackBudget) {
   const std::string method = GetParam();
-  const Episode e = Play(method, "budget", MaxRounds(2));
+  const ConformanceEpisode e = Play(method, "budget", MaxRounds(2));
   EXPECT_FALSE(e.outcome.success);
   EXPECT_EQ(e.outcome.status, "failure");
   const int allowed = HasFeedback(method) ? 2 : 0;
@@ -192,7 +192,7 @@ TEST_P(Conformance, RespectsTheFeedbackBudget) {
 
 TEST_P(Conformance, InfeasibleFirstProgramIsHandledAndRecorded) {
   const std::string method = GetParam();
-  const Episode e = Play(method, "infeasible");
+  const ConformanceEpisode e = Play(method, "infeasible");
   const Json& r0 = e.round(0)["check"];
   if (!HasFeedback(method)) {
     // CaP executes the plan it was given; the collision happens in execution.
@@ -225,7 +225,7 @@ TEST_P(Conformance, InfeasibleFirstProgramIsHandledAndRecorded) {
 
 TEST_P(Conformance, ProgramErrorIsHandledAndRecorded) {
   const std::string method = GetParam();
-  const Episode e = Play(method, "program_error");
+  const ConformanceEpisode e = Play(method, "program_error");
   const Json& r0 = e.round(0)["check"];
   EXPECT_EQ(r0["outcome"], "program_error");
   if (method == "llm3") {
@@ -248,7 +248,7 @@ TEST_P(Conformance, ProgramErrorIsHandledAndRecorded) {
 
 TEST_P(Conformance, GoalMissIsFedBackOrEndsTheEpisode) {
   const std::string method = GetParam();
-  const Episode e = Play(method, "goal_not_met");
+  const ConformanceEpisode e = Play(method, "goal_not_met");
   const Json& r0 = e.round(0)["check"];
   EXPECT_EQ(r0["outcome"], "goal_not_met");
   EXPECT_FALSE(r0["goal"]["met"].get<bool>());
@@ -265,7 +265,7 @@ TEST_P(Conformance, GoalMissIsFedBackOrEndsTheEpisode) {
 }
 
 TEST_P(Conformance, MalformedReplyIsReaskedAndRecorded) {
-  const Episode e = Play(GetParam(), "malformed");
+  const ConformanceEpisode e = Play(GetParam(), "malformed");
   EXPECT_TRUE(e.outcome.success) << e.outcome.reason;
   EXPECT_EQ(e.outcome.feedback_rounds, 0);
   const Json& ex = e.record()["exchanges"];
@@ -282,7 +282,7 @@ TEST_P(Conformance, MalformedReplyIsReaskedAndRecorded) {
 }
 
 TEST_P(Conformance, ReplyMalformedTwiceEndsAsAgentError) {
-  const Episode e = Play(GetParam(), "malformed_twice");
+  const ConformanceEpisode e = Play(GetParam(), "malformed_twice");
   EXPECT_FALSE(e.outcome.success);
   EXPECT_EQ(e.outcome.status, "agent_error");
   EXPECT_EQ(e.provider->calls().size(), 2u);
@@ -302,7 +302,7 @@ TEST_P(Conformance, FeedbackIsPerturbedBeforeTheModelSeesIt) {
     // A prefix: InstructFlow perturbs its feedback and diagnostics in one call (feedback first).
     return "[perturbed feedback marker]\n" + std::string(text);
   };
-  const Episode e = Play(method, "infeasible", options);
+  const ConformanceEpisode e = Play(method, "infeasible", options);
   if (!HasFeedback(method)) {
     EXPECT_EQ(calls, 0);
     EXPECT_THAT(e.TextOfCalls(0), Not(HasSubstr("perturbed feedback marker")));
@@ -347,7 +347,7 @@ TEST(MethodRegistry, KnowsTheEightMethods) {
 // ---------------------------------------------------------------- distinctive behaviour
 
 TEST(Proc3s, OneChatWithTheTopModesAndTheGoalCheck) {
-  const Episode e = Play("proc3s", "infeasible");
+  const ConformanceEpisode e = Play("proc3s", "infeasible");
   ASSERT_EQ(e.Roles(), (std::vector<std::string>{"proc3s", "proc3s"}));
   const auto& second = e.provider->calls()[1].messages;
   // System, goal/state, the first program, the feedback: the whole history.
@@ -357,7 +357,7 @@ TEST(Proc3s, OneChatWithTheTopModesAndTheGoalCheck) {
   EXPECT_THAT(second[3].text, HasSubstr("occurrences: Step 0, Action pick"));
   EXPECT_TRUE(e.round(1)["program"].contains("diff"));
 
-  const Episode g = Play("proc3s", "goal_not_met");
+  const ConformanceEpisode g = Play("proc3s", "goal_not_met");
   const std::string fed = g.provider->calls()[1].messages[3].text;
   EXPECT_THAT(fed, HasSubstr("was executed"));
   EXPECT_THAT(fed, HasSubstr("Goal check: not met"));
@@ -365,7 +365,7 @@ TEST(Proc3s, OneChatWithTheTopModesAndTheGoalCheck) {
 }
 
 TEST(Llm3, GroundedPlanAndTheRawViolationList) {
-  const Episode e = Play("llm3", "infeasible");
+  const ConformanceEpisode e = Play("llm3", "infeasible");
   ASSERT_EQ(e.Roles(), (std::vector<std::string>{"llm3", "llm3"}));
   const Json& r0 = e.round(0);
   // No sampling: one simulation of the literal plan.
@@ -384,7 +384,7 @@ TEST(Llm3, GroundedPlanAndTheRawViolationList) {
 
 TEST(Cap, OneCallNoFeedbackAndNoTwinCheck) {
   for (const char* scenario : {"success", "infeasible", "program_error", "goal_not_met"}) {
-    const Episode e = Play("cap", scenario);
+    const ConformanceEpisode e = Play("cap", scenario);
     EXPECT_EQ(e.Roles(), (std::vector<std::string>{"cap"})) << scenario;
     EXPECT_EQ(e.record()["rounds"].size(), 1u);
     EXPECT_EQ(e.record()["options"]["max_feedback_rounds"], 0);
@@ -396,14 +396,14 @@ TEST(Cap, OneCallNoFeedbackAndNoTwinCheck) {
 
 TEST(CapGaussian, ResamplingRunsOnTheTwinAndFallsBackToThePlan) {
   // A feasible plan: sample 0 replays it unchanged.
-  const Episode ok = Play("cap-gaussian", "success");
+  const ConformanceEpisode ok = Play("cap-gaussian", "success");
   const Json& c0 = ok.round(0)["check"]["ccsp"];
   EXPECT_EQ(c0["strategy"], "gaussian");
   EXPECT_TRUE(c0["feasible"].get<bool>());
   EXPECT_EQ(c0["solution_index"], 0);
   EXPECT_EQ(ok.round(0)["check"]["execution"]["plan"], ok.round(0)["program"]["plan"]);
   // A plan no noise can fix (the block is covered): every sample fails, the original is run.
-  const Episode bad = Play("cap-gaussian", "infeasible");
+  const ConformanceEpisode bad = Play("cap-gaussian", "infeasible");
   const Json& c1 = bad.round(0)["check"]["ccsp"];
   EXPECT_FALSE(c1["feasible"].get<bool>());
   EXPECT_EQ(c1["samples_used"], 40);
@@ -417,7 +417,7 @@ TEST(CapGaussian, NoiseRepairsANearlyFeasiblePlan) {
   // fails the twin, small perturbations do not.
   RunOptions options;
   options.gaussian_noise = 0.02;
-  const Episode e = Play("cap-gaussian", "nudge", options);
+  const ConformanceEpisode e = Play("cap-gaussian", "nudge", options);
   const Json& c = e.round(0)["check"]["ccsp"];
   ASSERT_TRUE(c["feasible"].get<bool>()) << c.dump().substr(0, 2000);
   EXPECT_GT(c["solution_index"].get<int>(), 0);
@@ -426,7 +426,7 @@ TEST(CapGaussian, NoiseRepairsANearlyFeasiblePlan) {
 }
 
 TEST(NoPlanner, ConstraintGoesStraightIntoTheRepairPrompt) {
-  const Episode e = Play("instructflow-no-planner", "infeasible");
+  const ConformanceEpisode e = Play("instructflow-no-planner", "infeasible");
   ASSERT_EQ(e.Roles(), (std::vector<std::string>{"codegen", "constraints", "codegen"}));
   const std::string repair = e.provider->calls()[2].messages[1].text;
   EXPECT_THAT(repair, HasSubstr("ClearOf(gripper, object_5)"));
@@ -439,7 +439,7 @@ TEST(NoPlanner, ConstraintGoesStraightIntoTheRepairPrompt) {
 }
 
 TEST(NoConstraints, RawFeedbackGoesToThePlannersRevision) {
-  const Episode e = Play("instructflow-no-constraints", "infeasible");
+  const ConformanceEpisode e = Play("instructflow-no-constraints", "infeasible");
   ASSERT_EQ(e.Roles(), (std::vector<std::string>{"planner", "codegen", "planner", "codegen"}));
   const std::string revise = e.provider->calls()[2].messages[1].text;
   EXPECT_THAT(revise, HasSubstr("occurrences: Step 0, Action pick"));

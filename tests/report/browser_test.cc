@@ -37,7 +37,7 @@ std::string Slurp(const fs::path& p) {
   return ss.str();
 }
 
-std::size_t Count(const std::string& text, const std::string& what) {
+std::size_t BrowserCount(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
@@ -79,7 +79,7 @@ class BrowserTest : public ::testing::Test {
 TEST_F(BrowserTest, TheDomHasOneSectionPerRoundTheGraphAndTheVerdict) {
   ASSERT_EQ(Chromium("--dump-dom", dir_ / "dom.html"), 0) << Slurp(dir_ / "stderr.txt");
   const std::string dom = Slurp(dir_ / "dom.html");
-  EXPECT_EQ(Count(dom, "<section class=\"round\""), 2u) << dom.substr(0, 400);
+  EXPECT_EQ(BrowserCount(dom, "<section class=\"round\""), 2u) << dom.substr(0, 400);
   EXPECT_THAT(dom, HasSubstr("<div class=\"graph\">"));
   EXPECT_THAT(dom, HasSubstr("<title>n5</title>")) << "the graph's SVG nodes are in the DOM";
   EXPECT_THAT(dom, HasSubstr("<section id=\"verdict\" class=\"verdict success\">"));

@@ -15,7 +15,7 @@ TurtleState OneObstacle() {
   return s;
 }
 
-Action Line(double x1, double y1, double x2, double y2) {
+Action EmbodiedDrawingTwinLine(double x1, double y1, double x2, double y2) {
   return Action{"draw_line", {x1, y1, x2, y2}};
 }
 
@@ -41,10 +41,10 @@ TEST(CanvasTest, MapsTheCanvasOntoTheTable) {
 TEST(EmbodiedDrawingTwinTest, TheWholeCanvasIsReachableAtDrawingHeight) {
   EmbodiedDrawingTwin twin(OneObstacle());
   // the four edges of the canvas, far edge included
-  EXPECT_THAT(twin.Step(Line(0, 0, 100, 0), 0), IsEmpty());
-  EXPECT_THAT(twin.Step(Line(100, 0, 100, 100), 1), IsEmpty());
-  EXPECT_THAT(twin.Step(Line(100, 100, 0, 100), 2), IsEmpty());
-  EXPECT_THAT(twin.Step(Line(0, 100, 0, 0), 3), IsEmpty());
+  EXPECT_THAT(twin.Step(EmbodiedDrawingTwinLine(0, 0, 100, 0), 0), IsEmpty());
+  EXPECT_THAT(twin.Step(EmbodiedDrawingTwinLine(100, 0, 100, 100), 1), IsEmpty());
+  EXPECT_THAT(twin.Step(EmbodiedDrawingTwinLine(100, 100, 0, 100), 2), IsEmpty());
+  EXPECT_THAT(twin.Step(EmbodiedDrawingTwinLine(0, 100, 0, 0), 3), IsEmpty());
   // and the tip really is where the last endpoint maps to
   const Pose tip = sim::ForwardKinematics(twin.joints());
   const Vec3 hover = CanvasToTable({0, 0}, kPenTipZ + kPenHoverHeight);
@@ -55,7 +55,7 @@ TEST(EmbodiedDrawingTwinTest, UnreachableEndpointsAreIkFailures) {
   // drawing 0.3 m above the table puts the far corners (canvas y = 0) out of reach
   // (docs/kinematics.md: far corners reachable up to z ~ 0.244)
   EmbodiedDrawingTwin twin(OneObstacle(), {.tip_z = 0.3, .hover_height = 0.1});
-  auto v = twin.Step(Line(0, 0, 0, 100), 0);
+  auto v = twin.Step(EmbodiedDrawingTwinLine(0, 0, 0, 100), 0);
   ASSERT_FALSE(v.empty());
   EXPECT_EQ(v[0].kind, ViolationKind::kIkFailure);
   EXPECT_THAT(v[0].message, HasSubstr("IK Failure: hover above the line start (0.0, 0.0)"));
@@ -71,16 +71,16 @@ TEST(EmbodiedDrawingTwinTest, UnreachableEndpointsAreIkFailures) {
   EXPECT_TRUE(start);
   EXPECT_FALSE(end);  // (0, 100) maps to the near corner, reachable at this height
   // a line on the near side is fine
-  EXPECT_THAT(twin.Step(Line(20, 90, 80, 90), 1), IsEmpty());
+  EXPECT_THAT(twin.Step(EmbodiedDrawingTwinLine(20, 90, 80, 90), 1), IsEmpty());
 }
 
 TEST(EmbodiedDrawingTwinTest, KeepsThePlanarChecks) {
   EmbodiedDrawingTwin twin(OneObstacle());
-  auto v = twin.Step(Line(0, 50, 100, 50), 0);
+  auto v = twin.Step(EmbodiedDrawingTwinLine(0, 50, 100, 50), 0);
   ASSERT_EQ(v.size(), 1u);
   EXPECT_EQ(v[0].message, "obstacle_0");
   // off the canvas: only the planar bounds check, no IK (the robot does not move)
-  v = twin.Step(Line(-10, 0, 10, 0), 1);
+  v = twin.Step(EmbodiedDrawingTwinLine(-10, 0, 10, 0), 1);
   ASSERT_EQ(v.size(), 1u);
   EXPECT_EQ(v[0].message, "x coordinate below environment minimum of 0");
   v = twin.Step(Action{"remove_obstacle", {std::string("obstacle_0")}}, 2);

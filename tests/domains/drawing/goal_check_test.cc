@@ -264,7 +264,7 @@ TEST(LetterCheckTest, FailsDisconnectedOrMissingStrokes) {
 
 // ---- enclosing rectangle ----
 
-std::vector<Obstacle> TwoObstacles() {
+std::vector<Obstacle> GoalCheckTwoObstacles() {
   return {{"obstacle_0", 30.0, 30.0, 8.0, "pink"}, {"obstacle_1", 70.0, 70.0, 10.0, "teal"}};
 }
 
@@ -275,7 +275,7 @@ std::vector<Segment> Box(double x0, double y0, double x1, double y1) {
 TEST(EnclosedCheckTest, PassesARectangleAroundAnObstacle) {
   const auto box = Box(15, 15, 45, 45);
   for (const auto& lines : {box, Reversed(box), Shuffled(box)}) {
-    const GoalCheck r = CheckEnclosed(lines, TwoObstacles());
+    const GoalCheck r = CheckEnclosed(lines, GoalCheckTwoObstacles());
     EXPECT_TRUE(r.passed) << r.reason;
     EXPECT_THAT(r.reason, HasSubstr("encloses obstacle_0"));
   }
@@ -287,57 +287,57 @@ TEST(EnclosedCheckTest, PassesARotatedRectangleAndSidesInPieces) {
   for (double a : {30.0 + 40, 30.0 + 140, 30.0 + 220, 30.0 + 320})
     corners.push_back(Polar(c, 15, a));
   // corners at +-40 degrees around the rotated axis make a 2*15 sin40 by 2*15 cos40 rectangle
-  const GoalCheck r = CheckEnclosed(Path(corners, true), TwoObstacles());
+  const GoalCheck r = CheckEnclosed(Path(corners, true), GoalCheckTwoObstacles());
   EXPECT_TRUE(r.passed) << r.reason;
   auto box = Box(15, 15, 45, 45);
   box[0] = {{15, 15}, {30, 15}};
   box.push_back({{30, 15}, {45, 15}});
-  EXPECT_TRUE(CheckEnclosed(box, TwoObstacles()).passed);
+  EXPECT_TRUE(CheckEnclosed(box, GoalCheckTwoObstacles()).passed);
 }
 
 TEST(EnclosedCheckTest, TouchingTheCircleCountsAsCutting) {
   // the right side x = 38 is exactly at radius 8 from obstacle_0's centre
-  GoalCheck r = CheckEnclosed(Box(15, 15, 38, 45), TwoObstacles());
+  GoalCheck r = CheckEnclosed(Box(15, 15, 38, 45), GoalCheckTwoObstacles());
   EXPECT_FALSE(r.passed);
   EXPECT_THAT(r.reason, HasSubstr("cuts obstacle_0"));
-  r = CheckEnclosed(Box(15, 15, std::nextafter(38.0, 100.0), 45), TwoObstacles());
+  r = CheckEnclosed(Box(15, 15, std::nextafter(38.0, 100.0), 45), GoalCheckTwoObstacles());
   EXPECT_TRUE(r.passed) << r.reason;
 }
 
 TEST(EnclosedCheckTest, FailsARectangleCuttingAnother) {
   // encloses obstacle_0 but its corner region crosses obstacle_1
-  const GoalCheck r = CheckEnclosed(Box(15, 15, 65, 65), TwoObstacles());
+  const GoalCheck r = CheckEnclosed(Box(15, 15, 65, 65), GoalCheckTwoObstacles());
   EXPECT_FALSE(r.passed);
   EXPECT_THAT(r.reason, HasSubstr("cuts obstacle_1"));
 }
 
 TEST(EnclosedCheckTest, FailsEmptyOpenAndSkewedShapes) {
-  GoalCheck r = CheckEnclosed(Box(50, 10, 60, 20), TwoObstacles());
+  GoalCheck r = CheckEnclosed(Box(50, 10, 60, 20), GoalCheckTwoObstacles());
   EXPECT_FALSE(r.passed);
   EXPECT_THAT(r.reason, HasSubstr("encloses no obstacle"));
   auto open = Box(15, 15, 45, 45);
   open[3].b = {15, 18};  // the last side stops 3 short of the first corner
-  r = CheckEnclosed(open, TwoObstacles());
+  r = CheckEnclosed(open, GoalCheckTwoObstacles());
   EXPECT_FALSE(r.passed);
   EXPECT_THAT(r.reason, HasSubstr("do not close"));
   // a parallelogram with 80 and 100 degree corners
   const double shift = 30.0 * std::tan(10.0 * kDeg);
   r = CheckEnclosed(Path({{15, 15}, {45, 15}, {45 + shift, 45}, {15 + shift, 45}}, true),
-                    TwoObstacles());
+                    GoalCheckTwoObstacles());
   EXPECT_FALSE(r.passed);
   EXPECT_THAT(r.reason, HasSubstr("not a right angle"));
-  EXPECT_FALSE(CheckEnclosed({}, TwoObstacles()).passed);
+  EXPECT_FALSE(CheckEnclosed({}, GoalCheckTwoObstacles()).passed);
 }
 
 TEST(EnclosedCheckTest, SeveralRectanglesPassAStrayStrokeFails) {
   auto lines = Box(15, 15, 45, 45);
   const auto second = Box(55, 55, 85, 85);
   lines.insert(lines.end(), second.begin(), second.end());
-  GoalCheck r = CheckEnclosed(lines, TwoObstacles());
+  GoalCheck r = CheckEnclosed(lines, GoalCheckTwoObstacles());
   EXPECT_TRUE(r.passed) << r.reason;
   EXPECT_THAT(r.reason, HasSubstr("obstacle_0, obstacle_1"));
   lines.push_back({{5, 90}, {20, 95}});
-  r = CheckEnclosed(lines, TwoObstacles());
+  r = CheckEnclosed(lines, GoalCheckTwoObstacles());
   EXPECT_FALSE(r.passed);
   EXPECT_THAT(r.reason, HasSubstr("stroke group 3 has 1 connected stroke(s)"));
 }

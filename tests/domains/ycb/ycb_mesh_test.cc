@@ -24,7 +24,7 @@ namespace {
 using sim::ObjectKind;
 using ::testing::HasSubstr;
 
-sim::WorldState StateOf(const sim::Scene& s) {
+sim::WorldState YcbMeshStateOf(const sim::Scene& s) {
   sim::WorldState st;
   for (const auto& o : s.objects) st.objects.push_back({o.name, o.pose});
   return st;
@@ -56,7 +56,7 @@ TEST_P(YcbMeshDatasetTest, ScenesAndProgramApiUseTheMeshGeometry) {
         EXPECT_NEAR(a["top_offset"].get<double>(), shape->bounds_max.z(), 1e-12);
       }
       // At rest where spawned, touching only the table.
-      auto settled = sim::SettleState(scene, StateOf(scene), YcbTwinOptions());
+      auto settled = sim::SettleState(scene, YcbMeshStateOf(scene), YcbTwinOptions());
       ASSERT_TRUE(settled) << settled.error().message;
       for (const auto& [a, b] : settled->contacts) {
         EXPECT_TRUE(a == "table" || b == "table") << a << " touches " << b;
@@ -125,8 +125,8 @@ TEST_P(YcbMeshDatasetTest, StackingGoalCheckSettlesTheMeshes) {
   s.objects.push_back(
       MakeYcbObject(0, {ObjectKind::kPottedMeatCan, "blue"}, 0.1, -0.5, 0.0, can->get()));
   s.objects.push_back(MakeYcbObject(1, {ObjectKind::kApple, "red"}, -0.1, -0.5, 0.0, apple->get()));
-  EXPECT_FALSE(CheckStackingYcb(s, StateOf(s)).met);
-  sim::WorldState on = StateOf(s);
+  EXPECT_FALSE(CheckStackingYcb(s, YcbMeshStateOf(s)).met);
+  sim::WorldState on = YcbMeshStateOf(s);
   on.objects[1].pose =
       Pose::FromXyzRpy(0.1, -0.5, (*can)->extents.z() + (*apple)->com_height + 0.001, 0, 0, 0);
   const auto r = CheckStackingYcb(s, on);

@@ -16,7 +16,7 @@ namespace {
 using sim::ObjectKind;
 using ::testing::HasSubstr;
 
-sim::Scene SceneOf(const std::string& task, std::uint64_t seed) {
+sim::Scene YcbSceneSceneOf(const std::string& task, std::uint64_t seed) {
   const auto* t = domains::FindTask(task);
   EXPECT_NE(t, nullptr) << task;
   auto s = t->SceneForSeed(seed);
@@ -51,7 +51,7 @@ TEST(YcbSceneTest, RegistryHasBothTasksWithProtocolBudgets) {
 
 TEST(YcbSceneTest, DeterministicPerSeedAndDifferentAcrossSeeds) {
   for (const std::string name : {"ycb-packing", "ycb-stacking"}) {
-    const sim::Scene a = SceneOf(name, 3), b = SceneOf(name, 3), c = SceneOf(name, 4);
+    const sim::Scene a = YcbSceneSceneOf(name, 3), b = YcbSceneSceneOf(name, 3), c = YcbSceneSceneOf(name, 4);
     ASSERT_EQ(a.objects.size(), b.objects.size());
     for (std::size_t i = 0; i < a.objects.size(); ++i) {
       EXPECT_EQ(a.objects[i].pose, b.objects[i].pose) << name;
@@ -63,7 +63,7 @@ TEST(YcbSceneTest, DeterministicPerSeedAndDifferentAcrossSeeds) {
 
 TEST(YcbSceneTest, ObjectsCategoriesRegionsAndNoContacts) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const sim::Scene p = SceneOf("ycb-packing", seed);
+    const sim::Scene p = YcbSceneSceneOf("ycb-packing", seed);
     ASSERT_EQ(p.objects.size(), 3u);
     EXPECT_EQ(p.objects[0].kind, ObjectKind::kBanana);
     EXPECT_EQ(p.objects[0].color, "yellow");
@@ -82,7 +82,7 @@ TEST(YcbSceneTest, ObjectsCategoriesRegionsAndNoContacts) {
       EXPECT_LE(mid.y(), -0.26 - 0.4 * ext.y() + 1e-9);
       EXPECT_NEAR(LowestPoint(o.kind, o.pose), 0.0, 1e-9);
     }
-    const sim::Scene s = SceneOf("ycb-stacking", seed);
+    const sim::Scene s = YcbSceneSceneOf("ycb-stacking", seed);
     ASSERT_EQ(s.objects.size(), 6u);
     const std::vector<ObjectKind> order = {ObjectKind::kStrawberry, ObjectKind::kPottedMeatCan,
                                            ObjectKind::kApple,      ObjectKind::kPear,
@@ -100,7 +100,7 @@ TEST(YcbSceneTest, ObjectsCategoriesRegionsAndNoContacts) {
 }
 
 TEST(YcbSceneTest, BeliefTextAndJsonRoundTrip) {
-  const sim::Scene s = SceneOf("ycb-stacking", 5);
+  const sim::Scene s = YcbSceneSceneOf("ycb-stacking", 5);
   const std::string text = blocks::BeliefText(s);
   EXPECT_THAT(text, HasSubstr("\"object_0\": RavenObject(category=\"strawberry\", color=\"red\", "
                               "pose=["));

@@ -47,7 +47,7 @@ Pose Rest(ObjectKind kind, double x, double y, double yaw = 0.0) {
   return Pose::FromXyzRpy(x, y, sim::YcbInfo(kind).com_height, 0, 0, yaw);
 }
 
-std::string Messages(const std::vector<Violation>& v) {
+std::string YcbTwinMessages(const std::vector<Violation>& v) {
   std::string s;
   for (const auto& x : v) s += x.message + "; ";
   return s;
@@ -59,13 +59,13 @@ TEST(YcbTwinTest, CentredGraspHoldsAndPlaceIsFeasible) {
   // Pads across y of the apple (grasp yaw 0 closes along the object's y... any yaw works).
   const Pose g = MakeGrasp(0, 0, 0);
   auto v = twin.Step(Pick("object_0", g), 0);
-  EXPECT_TRUE(v.empty()) << Messages(v);
+  EXPECT_TRUE(v.empty()) << YcbTwinMessages(v);
   ASSERT_TRUE(twin.State().held);
   // Held 0.15 above the table at hover.
   EXPECT_NEAR(twin.State().objects[0].pose.position.z(),
               sim::YcbInfo(ObjectKind::kApple).com_height + 0.15, 1e-3);
   v = twin.Step(Place("object_0", g, Rest(ObjectKind::kApple, 0.1, -0.6)), 1);
-  EXPECT_TRUE(v.empty()) << Messages(v);
+  EXPECT_TRUE(v.empty()) << YcbTwinMessages(v);
   const auto s = twin.State();
   EXPECT_FALSE(s.held);
   EXPECT_NEAR(s.objects[0].pose.position.x(), 0.1, 5e-3);
@@ -81,7 +81,7 @@ TEST(YcbTwinTest, PadLandingOnANeighbourIsACollision) {
   auto model = Build(s);
   sim::Twin twin(model);
   const auto v = twin.Step(Pick("object_0", MakeGrasp(0, 0, kPi / 2)), 0);
-  ASSERT_EQ(v.size(), 1u) << Messages(v);
+  ASSERT_EQ(v.size(), 1u) << YcbTwinMessages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kCollision);
   EXPECT_EQ(v[0].message, "[Twin] Collision detected between object_1 object gripper finger");
   EXPECT_FALSE(twin.State().held);
@@ -91,7 +91,7 @@ TEST(YcbTwinTest, NothingBetweenThePadsIsAnInfeasibleGrasp) {
   auto model = Build(One(ObjectKind::kApple));
   sim::Twin twin(model);
   const auto v = twin.Step(Pick("object_0", MakeGrasp(0.06, 0, kPi / 2)), 0);
-  ASSERT_EQ(v.size(), 1u) << Messages(v);
+  ASSERT_EQ(v.size(), 1u) << YcbTwinMessages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kInfeasibleGrasp);
   EXPECT_EQ(v[0].message, "Infeasible grasp");
   EXPECT_THAT(v[0].entities, ::testing::ElementsAre("object_0", "nothing between the pads"));
@@ -103,12 +103,12 @@ TEST(YcbTwinTest, WiderThanTheStrokeIsAnInfeasibleGraspNotACollision) {
   sim::Twin twin(model);
   // Closing across the can's 0.060 side (along world y, grasp yaw pi/2) holds it ...
   auto v = twin.Step(Pick("object_0", MakeGrasp(0, 0, kPi / 2)), 0);
-  EXPECT_TRUE(v.empty()) << Messages(v);
+  EXPECT_TRUE(v.empty()) << YcbTwinMessages(v);
   EXPECT_EQ(twin.State().held, "object_0");
   twin.Reset();
   // ... across its 0.102 side the pads land on it.
   v = twin.Step(Pick("object_0", MakeGrasp(0, 0, 0)), 0);
-  ASSERT_EQ(v.size(), 1u) << Messages(v);
+  ASSERT_EQ(v.size(), 1u) << YcbTwinMessages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kInfeasibleGrasp);
   EXPECT_EQ(v[0].entities[1], "wider than the stroke");
   EXPECT_NEAR(v[0].values.at("width"), 0.1021, 1e-3);
@@ -128,7 +128,7 @@ TEST(YcbTwinTest, AnotherObjectBetweenThePadsIsAnInfeasibleGrasp) {
   auto model = Build(s);
   sim::Twin twin(model);
   const auto v = twin.Step(Pick("object_0", MakeGrasp(0.0059, -0.01145, 0)), 0);
-  ASSERT_EQ(v.size(), 1u) << Messages(v);
+  ASSERT_EQ(v.size(), 1u) << YcbTwinMessages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kInfeasibleGrasp);
   EXPECT_THAT(v[0].entities,
               ::testing::ElementsAre("object_0", "another object between the pads", "object_1"));
@@ -142,11 +142,11 @@ TEST(YcbTwinTest, DrillHeldFarFromItsCentroidIsAnUnstableGrasp) {
   EXPECT_EQ(a.outcome, sim::GraspAnalysis::Outcome::kHolds);
   EXPECT_NEAR(a.width, 0.055, 1e-3);
   auto v = twin.Step(Pick("object_0", MakeGrasp(-0.02, 0.0524, kPi / 2)), 0);
-  EXPECT_TRUE(v.empty()) << Messages(v);
+  EXPECT_TRUE(v.empty()) << YcbTwinMessages(v);
   twin.Reset();
   // At the barrel's end, 9 cm out: the 0.895 kg drill would turn in the pads.
   v = twin.Step(Pick("object_0", MakeGrasp(-0.09, 0.0524, kPi / 2)), 0);
-  ASSERT_EQ(v.size(), 1u) << Messages(v);
+  ASSERT_EQ(v.size(), 1u) << YcbTwinMessages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kUnstableGrasp);
   EXPECT_EQ(v[0].message, "Unstable grasp");
   EXPECT_GT(v[0].values.at("load"), 1.0);
@@ -168,7 +168,7 @@ TEST(YcbTwinTest, DroppingFromHighIsAnUnstablePlacement) {
   Pose high = Rest(ObjectKind::kApple, 0.05, -0.45);
   high.position.z() += 0.2;
   const auto v = twin.Step(Place("object_0", g, high), 1);
-  ASSERT_EQ(v.size(), 1u) << Messages(v);
+  ASSERT_EQ(v.size(), 1u) << YcbTwinMessages(v);
   EXPECT_EQ(v[0].kind, ViolationKind::kUnstablePlacement);
   EXPECT_EQ(v[0].message, "Unstable placement");
   EXPECT_GT(v[0].values.at("drift"), 0.2);
@@ -224,7 +224,7 @@ TEST(YcbTwinTest, RepickUsesTheCurrentPoseNotTheInitialOne) {
       twin.Step(Place("object_0", g, Rest(ObjectKind::kStrawberry, 0.15, -0.35)), 1).empty());
   // PRoC3S would target the initial pose (0, -0.5) and close on nothing.
   auto v = twin.Step(Pick("object_0", g), 2);
-  EXPECT_TRUE(v.empty()) << Messages(v);
+  EXPECT_TRUE(v.empty()) << YcbTwinMessages(v);
   ASSERT_EQ(twin.State().held, "object_0");
   ASSERT_TRUE(
       twin.Step(Place("object_0", g, Rest(ObjectKind::kStrawberry, -0.1, -0.6)), 3).empty());
@@ -248,7 +248,7 @@ TEST(YcbTwinTest, SampledGraspsHoldWhatTheyGrasp) {
       ASSERT_TRUE(g) << o.name << ": " << g.error().message;
       twin.Reset();
       const auto v = twin.Step(Pick(o.name, *g), 0);
-      EXPECT_TRUE(v.empty()) << o.name << ": " << Messages(v);
+      EXPECT_TRUE(v.empty()) << o.name << ": " << YcbTwinMessages(v);
       ASSERT_EQ(twin.State().held, o.name);
       // The held object rose with the hand: 0.15 above where it was.
       const auto* s = twin.State().Find(o.name);
