@@ -61,6 +61,12 @@ function(ifl_add_test)
     add_dependencies(${ARG_NAME} ${needed})
   endforeach()
   ifl_use_pch(${ARG_NAME} test)
+  # Unity batches, as for the module libraries: names in a test file's anonymous namespace must
+  # be unique within its test binary (prefix a helper with the file's name when they are not).
+  if(IFL_UNITY)
+    set_target_properties(${ARG_NAME} PROPERTIES UNITY_BUILD ON
+                                                 UNITY_BUILD_BATCH_SIZE ${IFL_UNITY_BATCH})
+  endif()
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()

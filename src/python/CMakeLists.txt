@@ -21,7 +21,8 @@ pybind11_add_module(ifl_python MODULE NO_EXTRAS
 set_target_properties(ifl_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${IFL_PYTHON_PACKAGE_DIR}
-  UNITY_BUILD OFF)
+  UNITY_BUILD ${IFL_UNITY}
+  UNITY_BUILD_BATCH_SIZE ${IFL_UNITY_BATCH})
 target_include_directories(ifl_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ifl_python PRIVATE ifl_build_flags)
 foreach(module IN LISTS IFL_MODULE_ORDER)

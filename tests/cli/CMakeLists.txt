@@ -18,4 +18,6 @@ ifl_add_test(NAME cli_test
     cli_render_test.cc
   DEPS ifl::eval ifl::domains ifl::render
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  NEEDS instructflow instructflow-worker)
+  NEEDS instructflow instructflow-worker
+  # The CLI tests run real episodes (the longest tests of the suite): scheduled first.
+  PROPERTIES COST 10)

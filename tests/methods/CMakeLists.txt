@@ -14,7 +14,9 @@ set_tests_properties(cli.run_record_demo_roundtrip PROPERTIES LABELS unit)
 add_test(NAME methods.shipped_transcripts_replay
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/methods/shipped_transcripts.sh $<TARGET_FILE:instructflow>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(methods.shipped_transcripts_replay PROPERTIES LABELS integration)
+# COST: the longest tests start first, so that on a clean clone (no CTest timing history yet)
+# `ctest -j2` does not leave them for the end (docs/build.md).
+set_tests_properties(methods.shipped_transcripts_replay PROPERTIES LABELS integration COST 60)
 
 # Every shipped transcript is listed in data/transcripts/README.md (and has an expected
 # outcome), and every repository path the documents name exists.
