@@ -255,43 +255,44 @@ int RunSolve() {
 }  // namespace
 
 Command SolveCommand() {
-  return {
-      "solve",
-      [](CLI::App& app) {
-        CLI::App* c = app.add_subcommand(
-            "solve", "run CCSP for a plan program on a task scene, execute the plan found");
-        ParsedSolveArgs().source.seed = 0;
-        ParsedSolveArgs().source.AddOptions(*c);
-        ParsedSolveArgs().source.AddGoalOptions(*c);
-        c->add_option("--program", ParsedSolveArgs().program,
-                      "a model reply with a ```python block, or a .py file")
-            ->required();
-        c->add_option("--threads", ParsedSolveArgs().threads, "worker threads")->capture_default_str();
-        c->add_option(
-            "--budget", ParsedSolveArgs().budget,
-            "sample budget (default: the paper's budget of the task, 1000; drawing 10000)");
-        c->add_option("--top-k", ParsedSolveArgs().top_k, "modes in the feedback text")->capture_default_str();
-        c->add_option(
-             "--batch", ParsedSolveArgs().batch,
-             "samples grounded per worker round trip (0: adaptive, from the measured costs)")
-            ->capture_default_str();
-        c->add_flag("--json", ParsedSolveArgs().json, "print the result as JSON");
-        c->add_flag("--quiet", ParsedSolveArgs().quiet, "no progress bar");
-        AddPlanarFlag(*c, ParsedSolveArgs().planar);
-        c->add_option("--ycb-dir", ParsedSolveArgs().ycb_dir,
-                      "YCB dataset folder: build YCB objects from "
-                      "<id>_<name>/google_16k/nontextured.ply as convex pieces");
-        c->add_option("--sampler", ParsedSolveArgs().sampler,
-                      "rejection (PRoC3S), guided (narrowed domain, pre-physics checks) or cem")
-            ->capture_default_str();
-        c->add_option(
-            "--constraint", ParsedSolveArgs().constraints,
-            "a constraint guiding --sampler guided/cem (repeatable; docs/constraints.md)");
-        c->add_option("--noise", ParsedSolveArgs().noise,
-                      "std. dev. (m) of Gaussian noise on executed place x, y (blocks)")
-            ->capture_default_str();
-      },
-      RunSolve};
+  return {"solve",
+          [](CLI::App& app) {
+            CLI::App* c = app.add_subcommand(
+                "solve", "run CCSP for a plan program on a task scene, execute the plan found");
+            ParsedSolveArgs().source.seed = 0;
+            ParsedSolveArgs().source.AddOptions(*c);
+            ParsedSolveArgs().source.AddGoalOptions(*c);
+            c->add_option("--program", ParsedSolveArgs().program,
+                          "a model reply with a ```python block, or a .py file")
+                ->required();
+            c->add_option("--threads", ParsedSolveArgs().threads, "worker threads")
+                ->capture_default_str();
+            c->add_option(
+                "--budget", ParsedSolveArgs().budget,
+                "sample budget (default: the paper's budget of the task, 1000; drawing 10000)");
+            c->add_option("--top-k", ParsedSolveArgs().top_k, "modes in the feedback text")
+                ->capture_default_str();
+            c->add_option(
+                 "--batch", ParsedSolveArgs().batch,
+                 "samples grounded per worker round trip (0: adaptive, from the measured costs)")
+                ->capture_default_str();
+            c->add_flag("--json", ParsedSolveArgs().json, "print the result as JSON");
+            c->add_flag("--quiet", ParsedSolveArgs().quiet, "no progress bar");
+            AddPlanarFlag(*c, ParsedSolveArgs().planar);
+            c->add_option("--ycb-dir", ParsedSolveArgs().ycb_dir,
+                          "YCB dataset folder: build YCB objects from "
+                          "<id>_<name>/google_16k/nontextured.ply as convex pieces");
+            c->add_option("--sampler", ParsedSolveArgs().sampler,
+                          "rejection (PRoC3S), guided (narrowed domain, pre-physics checks) or cem")
+                ->capture_default_str();
+            c->add_option(
+                "--constraint", ParsedSolveArgs().constraints,
+                "a constraint guiding --sampler guided/cem (repeatable; docs/constraints.md)");
+            c->add_option("--noise", ParsedSolveArgs().noise,
+                          "std. dev. (m) of Gaussian noise on executed place x, y (blocks)")
+                ->capture_default_str();
+          },
+          RunSolve};
 }
 
 }  // namespace ifl::cli

@@ -64,8 +64,8 @@ Result<std::string> Submit(const std::vector<std::string>& args,
 }
 
 Result<std::vector<QueuedJob>> Queue() {
-  IFL_ASSIGN_OR_RETURN(
-      auto output, RunSlurmCommand({"squeue", "--noheader", "--array", "--states=all", "--format=%F|%K|%T"}));
+  IFL_ASSIGN_OR_RETURN(auto output, RunSlurmCommand({"squeue", "--noheader", "--array",
+                                                     "--states=all", "--format=%F|%K|%T"}));
   if (output.exit_code != 0) {
     return MakeError(ErrorCode::kUnavailable, fmt::format("squeue: {}", Reason(output)));
   }

@@ -27,7 +27,7 @@ std::string CcspDrawingFixture(const std::string& name) { return testing::Progra
 using testing::LoadedMachineOptions;
 
 std::unique_ptr<TaskProblem> CcspDrawingMake(const std::string& task, std::uint64_t seed,
-                                  const std::string& program, bool embodied = false) {
+                                             const std::string& program, bool embodied = false) {
   auto p = TaskProblem::ForTask(task, seed, CcspDrawingFixture(program), {.embodied = embodied},
                                 LoadedMachineOptions());
   IFL_CHECK(p.has_value(), "{}", p.error().ToString());
@@ -103,7 +103,8 @@ TEST(CcspDrawingTest, SameResultsAndCountsFor1To4Threads) {
       for (int batch : {0, 16}) {
         options.threads = threads;
         options.ground_batch = batch;
-        auto q = CcspDrawingMake("star", 1, "star_free.py");  // fresh workers for every thread count
+        auto q =
+            CcspDrawingMake("star", 1, "star_free.py");  // fresh workers for every thread count
         const CcspResult r = CcspDrawingSolve(*q, options);
         EXPECT_EQ(r.timing.threads, threads);
         if (batch == 0 && !stop && threads == 1) {

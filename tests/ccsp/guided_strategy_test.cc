@@ -142,7 +142,8 @@ TEST(GuidedSampling, PrePhysicsChecksRedrawAndAreIdenticalAtAnyThreadCount) {
   for (const int threads : {1, 2, 4}) {
     o.threads = threads;
     o.ground_batch = threads == 4 ? 3 : 1;
-    EXPECT_EQ(GuidedStrategyDeterministic(GuidedStrategySolve(w, o)), reference) << threads << " threads";
+    EXPECT_EQ(GuidedStrategyDeterministic(GuidedStrategySolve(w, o)), reference)
+        << threads << " threads";
   }
 }
 
@@ -163,7 +164,8 @@ TEST(CemSampling, FindsTheCornerAndIsIdenticalAtAnyThreadCount) {
   const Json reference = GuidedStrategyDeterministic(r);
   for (const int threads : {2, 4}) {
     o.threads = threads;
-    EXPECT_EQ(GuidedStrategyDeterministic(GuidedStrategySolve(w, o)), reference) << threads << " threads";
+    EXPECT_EQ(GuidedStrategyDeterministic(GuidedStrategySolve(w, o)), reference)
+        << threads << " threads";
   }
 }
 

@@ -28,7 +28,9 @@ using testing_support::RunResult;
 
 fs::path Dir() { return testing_support::ScratchDir("cli_bench"); }
 
-RunResult CliBenchReportRunCli(const std::string& args) { return testing_support::RunCli(args, Dir()); }
+RunResult CliBenchReportRunCli(const std::string& args) {
+  return testing_support::RunCli(args, Dir());
+}
 
 const std::string kFixtures = "tests/data/fixtures/episodes/";
 
@@ -43,21 +45,23 @@ class CliBenchTest : public ::testing::Test {
 };
 
 TEST_F(CliBenchTest, ImportMergeAndPrintTables) {
-  RunResult a = CliBenchReportRunCli("bench import " + Store("a.sqlite") + " " + kFixtures + "pyramid-*.json");
+  RunResult a = CliBenchReportRunCli("bench import " + Store("a.sqlite") + " " + kFixtures +
+                                     "pyramid-*.json");
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_EQ(a.out,
             "imported 6 records into " + Store("a.sqlite") + ": 6 new, 0 identical, 0 conflicts\n");
-  RunResult b = CliBenchReportRunCli("bench import " + Store("b.sqlite") + " " + kFixtures + "star-*.json " +
-                       kFixtures + "pyramid-proc3s-1.json");
+  RunResult b = CliBenchReportRunCli("bench import " + Store("b.sqlite") + " " + kFixtures +
+                                     "star-*.json " + kFixtures + "pyramid-proc3s-1.json");
   ASSERT_EQ(b.code, 0) << b.err;
-  RunResult m = CliBenchReportRunCli("bench merge " + Store("all.sqlite") + " " + Store("a.sqlite") + " " +
-                       Store("b.sqlite"));
+  RunResult m = CliBenchReportRunCli("bench merge " + Store("all.sqlite") + " " +
+                                     Store("a.sqlite") + " " + Store("b.sqlite"));
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_EQ(m.out,
             "merged 2 stores into " + Store("all.sqlite") + ": 8 new, 1 identical, 0 conflicts\n");
   EXPECT_EQ(m.err, "");
 
-  RunResult md = CliBenchReportRunCli("report tables --store " + Store("all.sqlite") + " --tables 1");
+  RunResult md =
+      CliBenchReportRunCli("report tables --store " + Store("all.sqlite") + " --tables 1");
   ASSERT_EQ(md.code, 0) << md.err;
   EXPECT_EQ(md.out,
             "**Table 1: Task success rate (%) by task and method**\n\n"
@@ -65,10 +69,12 @@ TEST_F(CliBenchTest, ImportMergeAndPrintTables) {
             "|---|---|---|---|\n"
             "| PRoC3S | 100% (1/1) | 50% (1/2) | 75% |\n"
             "| InstructFlow | 100% (1/1) | 100% (2/2) | 100% |\n");
-  RunResult csv = CliBenchReportRunCli("report tables --store " + Store("all.sqlite") + " --format csv");
+  RunResult csv =
+      CliBenchReportRunCli("report tables --store " + Store("all.sqlite") + " --format csv");
   ASSERT_EQ(csv.code, 0) << csv.err;
   EXPECT_THAT(csv.out, HasSubstr("\ntable7,proc3s,pyramid,2,,100,50,clean\n"));
-  RunResult json = CliBenchReportRunCli("report tables --store " + Store("all.sqlite") + " --format json");
+  RunResult json =
+      CliBenchReportRunCli("report tables --store " + Store("all.sqlite") + " --format json");
   ASSERT_EQ(json.code, 0) << json.err;
   auto parsed = ParseJson(json.out, "stdout");
   ASSERT_TRUE(parsed) << parsed.error().ToString();
@@ -87,8 +93,8 @@ TEST_F(CliBenchTest, RobustnessTablesFromOneStore) {
   ASSERT_EQ(t.code, 0) << t.err;
   EXPECT_THAT(t.out, HasSubstr("| InstructFlow | Incorrect feedback | 50% (1/2) | 50% (1/2) | "
                                "50% | 50.0% |\n"));
-  RunResult csv =
-      CliBenchReportRunCli("report tables --store " + Store("n.sqlite") + " --tables 1,3 --format csv");
+  RunResult csv = CliBenchReportRunCli("report tables --store " + Store("n.sqlite") +
+                                       " --tables 1,3 --format csv");
   ASSERT_EQ(csv.code, 0) << csv.err;
   EXPECT_THAT(csv.out, HasSubstr("\ntable1,instructflow,pyramid,2,2,1,,clean\n"));
   EXPECT_THAT(csv.out, HasSubstr("\ntable3,instructflow,pyramid,2,0,0,,pose=0.02\n"));
@@ -101,12 +107,13 @@ TEST_F(CliBenchTest, MergeReportsConflicts) {
   ASSERT_TRUE(record);
   (*record)["metrics"]["wall_seconds"] = 51.0;
   std::ofstream(other) << record->dump();
-  ASSERT_EQ(
-      CliBenchReportRunCli("bench import " + Store("a.sqlite") + " " + kFixtures + "pyramid-proc3s-2.json").code,
-      0);
+  ASSERT_EQ(CliBenchReportRunCli("bench import " + Store("a.sqlite") + " " + kFixtures +
+                                 "pyramid-proc3s-2.json")
+                .code,
+            0);
   ASSERT_EQ(CliBenchReportRunCli("bench import " + Store("b.sqlite") + " " + other).code, 0);
-  RunResult m = CliBenchReportRunCli("bench merge " + Store("m.sqlite") + " " + Store("a.sqlite") + " " +
-                       Store("b.sqlite"));
+  RunResult m = CliBenchReportRunCli("bench merge " + Store("m.sqlite") + " " + Store("a.sqlite") +
+                                     " " + Store("b.sqlite"));
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_THAT(m.err, StartsWith("conflict: pyramid/proc3s/2: "));
   EXPECT_THAT(m.out, HasSubstr("1 new, 0 identical, 1 conflict\n"));
@@ -137,8 +144,10 @@ TEST_F(CliBenchTest, ImportKeepsTheSameRecordWhateverTheOrder) {
   const RunResult ba = CliBenchReportRunCli("bench import " + Store("ba.sqlite") + " " + a);
   ASSERT_EQ(ba.code, 0) << ba.err;
   EXPECT_THAT(ba.err, StartsWith("conflict: pyramid/proc3s/2 is stored with another record; "));
-  ASSERT_EQ(CliBenchReportRunCli("bench import " + Store("one_ab.sqlite") + " " + a + " " + b).code, 0);
-  ASSERT_EQ(CliBenchReportRunCli("bench import " + Store("one_ba.sqlite") + " " + b + " " + a).code, 0);
+  ASSERT_EQ(CliBenchReportRunCli("bench import " + Store("one_ab.sqlite") + " " + a + " " + b).code,
+            0);
+  ASSERT_EQ(CliBenchReportRunCli("bench import " + Store("one_ba.sqlite") + " " + b + " " + a).code,
+            0);
 
   // The two records differ, and the kept one is the smaller text in every order.
   auto text_a = ReadJsonFile(a);
@@ -154,8 +163,8 @@ TEST_F(CliBenchTest, ImportKeepsTheSameRecordWhateverTheOrder) {
   EXPECT_NE(ab.err.find("kept the stored one") == std::string::npos,
             ba.err.find("kept the stored one") == std::string::npos);
   // And merge agrees with import.
-  ASSERT_EQ(CliBenchReportRunCli("bench merge " + Store("m.sqlite") + " " + Store("ba.sqlite") + " " +
-                   Store("ab.sqlite"))
+  ASSERT_EQ(CliBenchReportRunCli("bench merge " + Store("m.sqlite") + " " + Store("ba.sqlite") +
+                                 " " + Store("ab.sqlite"))
                 .code,
             0);
   EXPECT_EQ(kept(Store("m.sqlite")), smaller);
@@ -164,19 +173,22 @@ TEST_F(CliBenchTest, ImportKeepsTheSameRecordWhateverTheOrder) {
 TEST_F(CliBenchTest, BadInputIsAOneLineErrorAndStoresNothing) {
   const std::string bad = (Dir() / "bad.json").string();
   std::ofstream(bad) << R"({"task": "star", "method": "cap", "seed": 1})";
-  RunResult r =
-      CliBenchReportRunCli("bench import " + Store("s.sqlite") + " " + kFixtures + "star-proc3s-1.json " + bad);
+  RunResult r = CliBenchReportRunCli("bench import " + Store("s.sqlite") + " " + kFixtures +
+                                     "star-proc3s-1.json " + bad);
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, StartsWith("instructflow: error: "));
   EXPECT_THAT(r.err, HasSubstr("bad.json: /success"));
   EXPECT_FALSE(fs::exists(Store("s.sqlite")));  // checked before anything is written
 
-  ASSERT_EQ(
-      CliBenchReportRunCli("bench import " + Store("s.sqlite") + " " + kFixtures + "star-proc3s-1.json").code, 0);
+  ASSERT_EQ(CliBenchReportRunCli("bench import " + Store("s.sqlite") + " " + kFixtures +
+                                 "star-proc3s-1.json")
+                .code,
+            0);
   RunResult t = CliBenchReportRunCli("report tables --store " + Store("s.sqlite") + " --tables 5");
   EXPECT_EQ(t.code, 2);
   EXPECT_THAT(t.err, HasSubstr("unknown table '5'"));
-  RunResult f = CliBenchReportRunCli("report tables --store " + Store("s.sqlite") + " --format xml");
+  RunResult f =
+      CliBenchReportRunCli("report tables --store " + Store("s.sqlite") + " --format xml");
   EXPECT_EQ(f.code, 2);
   EXPECT_THAT(f.err, HasSubstr("unknown format 'xml'"));
   std::ofstream(Dir() / "junk.sqlite") << "not a database";

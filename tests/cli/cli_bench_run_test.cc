@@ -36,7 +36,9 @@ const std::string kFixture = "tests/data/fixtures/bench_line.fixture.jsonl";
 
 fs::path CliBenchRunDir() { return testing_support::ScratchDir("cli_bench_run"); }
 
-RunResult CliBenchRunRunCli(const std::string& args) { return testing_support::RunCli(args, CliBenchRunDir()); }
+RunResult CliBenchRunRunCli(const std::string& args) {
+  return testing_support::RunCli(args, CliBenchRunDir());
+}
 
 std::string Binary() {
   const char* build = std::getenv("IFL_BUILD_DIR");
@@ -221,15 +223,16 @@ TEST_F(CliBenchRunTest, EpisodesThatCannotRunAreListedAndNotStored) {
   const fs::path store = Path("f.sqlite");
   // A provider that always fails: nothing about the method is learnt, so nothing is stored.
   RunResult r = CliBenchRunRunCli("bench " + kCommon + " --seeds 1-2 --max-rounds 0 --store " +
-                       store.string() + " --llm \"command:exit 7\"");
+                                  store.string() + " --llm \"command:exit 7\"");
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("bench: 0 stored (0 successful), 0 already in " + store.string() +
                                ", 2 could not run\n"));
   EXPECT_THAT(r.out, HasSubstr("Not stored (a rerun retries them):\n  line/instructflow/1: "));
   EXPECT_THAT(r.out, HasSubstr("\n  line/instructflow/2: "));
   // --max-errors stops starting episodes once that many could not run.
-  RunResult capped = CliBenchRunRunCli("bench " + kCommon + " --seeds 1-3 --max-rounds 0 --max-errors 1 " +
-                            "--store " + store.string() + " --llm \"command:exit 7\"");
+  RunResult capped =
+      CliBenchRunRunCli("bench " + kCommon + " --seeds 1-3 --max-rounds 0 --max-errors 1 " +
+                        "--store " + store.string() + " --llm \"command:exit 7\"");
   EXPECT_EQ(capped.code, 1);
   EXPECT_THAT(capped.out, HasSubstr(", 1 could not run\n"));
   EXPECT_THAT(capped.out, HasSubstr("\n2 episodes not started: --max-errors 1 was reached\n"));
@@ -248,20 +251,22 @@ TEST_F(CliBenchRunTest, ARunOfAnotherConfigurationIsRefusedByTheStore) {
   ASSERT_EQ(CliBenchRunRunCli(base + model).code, 0);
   const int calls = Lines(log, "");
   testing_support::ExpectOneLineError(
-      CliBenchRunRunCli("bench --tasks line --methods instructflow --budget 30 --no-cache --no-progress "
-             "--seeds 1 --store " +
-             store.string() + model),
+      CliBenchRunRunCli(
+          "bench --tasks line --methods instructflow --budget 30 --no-cache --no-progress "
+          "--seeds 1 --store " +
+          store.string() + model),
       "the store holds episodes of another configuration (budget");
   testing_support::ExpectOneLineError(
       CliBenchRunRunCli(base + " --llm \"command:python3 " + kServer + " " + kFixture + " " +
-             Path("other.log").string() + "\""),
+                        Path("other.log").string() + "\""),
       "the store holds episodes of another configuration (llm");
   testing_support::ExpectOneLineError(CliBenchRunRunCli(base + " --store-config new" + model),
                                       "--store-config new: the store already holds 1 episode");
   testing_support::ExpectOneLineError(
-      CliBenchRunRunCli("bench --tasks line --methods instructflow --budget 30 --no-cache --no-progress "
-             "--seeds 1 --store-config extend --store " +
-             store.string() + model),
+      CliBenchRunRunCli(
+          "bench --tasks line --methods instructflow --budget 30 --no-cache --no-progress "
+          "--seeds 1 --store-config extend --store " +
+          store.string() + model),
       "the store holds episodes of another configuration (budget");
   EXPECT_EQ(Lines(log, ""), calls);  // no refused run asked the model anything
   // the same configuration reruns nothing
@@ -272,15 +277,16 @@ TEST_F(CliBenchRunTest, ARunOfAnotherConfigurationIsRefusedByTheStore) {
 
 TEST_F(CliBenchRunTest, BadOptionsAreOneLineErrors) {
   const std::string store = " --store " + Path("b.sqlite").string() + " --llm command:true";
-  testing_support::ExpectOneLineError(CliBenchRunRunCli("bench --tasks line --methods nosuch" + store),
-                                      "nosuch");
-  testing_support::ExpectOneLineError(CliBenchRunRunCli("bench --tasks nosuch --methods instructflow" + store),
-                                      "nosuch");
+  testing_support::ExpectOneLineError(
+      CliBenchRunRunCli("bench --tasks line --methods nosuch" + store), "nosuch");
+  testing_support::ExpectOneLineError(
+      CliBenchRunRunCli("bench --tasks nosuch --methods instructflow" + store), "nosuch");
   testing_support::ExpectOneLineError(
       CliBenchRunRunCli("bench --tasks line --methods instructflow --pose-noise -0.01" + store),
       "--pose-noise");
   testing_support::ExpectOneLineError(
-      CliBenchRunRunCli("bench --tasks line --methods instructflow --feedback-noise wrong" + store), "wrong");
+      CliBenchRunRunCli("bench --tasks line --methods instructflow --feedback-noise wrong" + store),
+      "wrong");
   testing_support::ExpectOneLineError(
       CliBenchRunRunCli("bench --tasks line --methods instructflow --shard 3/2" + store), "shard");
   testing_support::ExpectOneLineError(CliBenchRunRunCli("bench --tasks line" + store), "--methods");

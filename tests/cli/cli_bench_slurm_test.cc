@@ -30,7 +30,9 @@ using testing_support::RunResult;
 using testing_support::SlurmCluster;
 
 fs::path CliBenchSlurmDir() { return testing_support::ScratchDir("cli_bench_slurm"); }
-RunResult CliBenchSlurmRunCli(const std::string& args) { return testing_support::RunCli(args, CliBenchSlurmDir()); }
+RunResult CliBenchSlurmRunCli(const std::string& args) {
+  return testing_support::RunCli(args, CliBenchSlurmDir());
+}
 fs::path Path(const std::string& name) { return CliBenchSlurmDir() / name; }
 
 const std::string kSecret = "sk-ifl-test-not-a-real-key-5f3a9c";
@@ -64,19 +66,23 @@ TEST_F(CliBenchSlurmTest, BadSubmissionsAreOneLineErrorsAndSubmitNothing) {
   using testing_support::ExpectOneLineError;
   ExpectOneLineError(CliBenchSlurmRunCli("bench submit --dir " + run + grid), "--slurm");
   ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm" + grid), "--dir");
-  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --store x.sqlite"),
-                     "--store");
-  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --shard 1/2"),
-                     "--shard");
+  ExpectOneLineError(
+      CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --store x.sqlite"),
+      "--store");
+  ExpectOneLineError(
+      CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --shard 1/2"), "--shard");
   ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --shards 3 --dir " + run + grid),
                      "--shards must be between 1 and the grid's 2");
-  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --shards 0 --dir " + run + grid), "--shards");
-  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --tables 5"), "5");
+  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --shards 0 --dir " + run + grid),
+                     "--shards");
+  ExpectOneLineError(
+      CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --tables 5"), "5");
   ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run +
-                            " --tasks line --methods nosuch --llm command:true"),
+                                         " --tasks line --methods nosuch --llm command:true"),
                      "nosuch");
-  ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --sbatch-arg=--array=1"),
-                     "--array");
+  ExpectOneLineError(
+      CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --sbatch-arg=--array=1"),
+      "--array");
   EXPECT_FALSE(fs::exists(run));
   ExpectOneLineError(CliBenchSlurmRunCli("bench status " + run), "submit.json");
 
@@ -127,10 +133,10 @@ TEST_F(CliBenchSlurmTest, TwoShardArrayMergesToTheLocalTablesAndResubmitsOnlyThe
   const std::string tables = "1,6,model-calls";
 
   RunResult local = CliBenchSlurmRunCli("bench " + options + " --jobs 2 --no-progress --store " +
-                           Path("local.sqlite").string());
+                                        Path("local.sqlite").string());
   ASSERT_EQ(local.code, 0) << local.out << local.err;
-  RunResult local_tables =
-      CliBenchSlurmRunCli("report tables --store " + Path("local.sqlite").string() + " --tables " + tables);
+  RunResult local_tables = CliBenchSlurmRunCli(
+      "report tables --store " + Path("local.sqlite").string() + " --tables " + tables);
   ASSERT_EQ(local_tables.code, 0) << local_tables.err;
 
   const fs::path run = Path("run");

@@ -26,7 +26,9 @@ using testing_support::RunResult;
 
 fs::path CliOptionsDir() { return testing_support::ScratchDir("cli_options"); }
 
-RunResult CliOptionsRunCli(const std::string& args) { return testing_support::RunCli(args, CliOptionsDir()); }
+RunResult CliOptionsRunCli(const std::string& args) {
+  return testing_support::RunCli(args, CliOptionsDir());
+}
 
 const std::string kDemo = "demo --task unstack --seed 0 --no-record ";
 
@@ -48,13 +50,15 @@ TEST(CliDemoTest, RefusesOptionsTheTranscriptWasNotRecordedWith) {
   }
   const RunResult method = CliOptionsRunCli(kDemo + "--method proc3s");
   EXPECT_THAT(method.err, HasSubstr("was recorded with --method instructflow"));
-  EXPECT_THAT(CliOptionsRunCli(kDemo + "--budget 3").err, HasSubstr("was recorded with --budget 0"));
+  EXPECT_THAT(CliOptionsRunCli(kDemo + "--budget 3").err,
+              HasSubstr("was recorded with --budget 0"));
   EXPECT_THAT(CliOptionsRunCli(kDemo + "--planar").err, HasSubstr("was recorded with no --planar"));
 }
 
 TEST(CliDemoTest, PrintsTheRecordedOptionsAndAcceptsTheSameOnes) {
   // Options equal to the recorded ones (and --threads, which changes no result) are honoured.
-  const RunResult r = CliOptionsRunCli(kDemo + "--method instructflow --budget 0 --max-rounds 5 --threads 2");
+  const RunResult r =
+      CliOptionsRunCli(kDemo + "--method instructflow --budget 0 --max-rounds 5 --threads 2");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, StartsWith("Replaying the recorded model transcript "));
   EXPECT_THAT(r.out, HasSubstr("unstack-seed0.jsonl with its recorded options: --method "

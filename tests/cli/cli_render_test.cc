@@ -21,7 +21,9 @@ using testing_support::RunResult;
 using testing_support::Slurp;
 
 fs::path Scratch() { return testing_support::ScratchDir("cli_render"); }
-RunResult CliRenderRunCli(const std::string& args) { return testing_support::RunCli(args, Scratch()); }
+RunResult CliRenderRunCli(const std::string& args) {
+  return testing_support::RunCli(args, Scratch());
+}
 
 render::Image ReadPng(const fs::path& path) {
   auto image = render::DecodePng(Slurp(path), path.string());
@@ -91,8 +93,8 @@ TEST(CliRenderTest, DrawsTheFinalStateOfARecordFromItsScene) {
   const fs::path file = Scratch() / "record.json";
   std::ofstream(file) << record.dump();
   const fs::path out = Scratch() / "final";
-  const RunResult r =
-      CliRenderRunCli("render --state " + file.string() + " --width 160 --height 120 --out " + out.string());
+  const RunResult r = CliRenderRunCli("render --state " + file.string() +
+                                      " --width 160 --height 120 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_TRUE(fs::exists(out / "final-top.png"));
   EXPECT_NE(Slurp(out / "final-top.png"), Slurp(out / "scene-top.png"));
@@ -106,15 +108,17 @@ TEST(CliRenderTest, DrawsTheFinalStateOfARecordFromItsScene) {
 
 TEST(CliRenderTest, BadInputIsAOneLineError) {
   const std::string out = " --out " + (Scratch() / "bad").string();
-  ExpectOneLineError(CliRenderRunCli("render --task star --seed 1" + out), "render draws tabletop scenes");
+  ExpectOneLineError(CliRenderRunCli("render --task star --seed 1" + out),
+                     "render draws tabletop scenes");
   ExpectOneLineError(CliRenderRunCli("render --task pyramid --seed 1 --view side" + out),
                      "unknown view 'side'");
   ExpectOneLineError(CliRenderRunCli("render" + out), "give --task NAME");
-  ExpectOneLineError(CliRenderRunCli("render --task pyramid --seed 1 --width 3" + out), "width and height");
+  ExpectOneLineError(CliRenderRunCli("render --task pyramid --seed 1 --width 3" + out),
+                     "width and height");
   const fs::path scene = Scratch() / "scene.json";
   std::ofstream(scene) << CliRenderRunCli("scene --task pyramid --seed 1 --json").out;
   ExpectOneLineError(CliRenderRunCli("render --scene " + scene.string() +
-                            " --plan tests/data/plans/pyramid_seed1.json" + out),
+                                     " --plan tests/data/plans/pyramid_seed1.json" + out),
                      "--plan needs --task");
 }
 
@@ -144,9 +148,9 @@ TEST(CliReportEpisodeTest, WritesThePageBesideTheRecordAndRefusesOtherFiles) {
 
   const fs::path other = Scratch() / "other.json";
   std::ofstream(other) << "{\"objects\": []}";
-  ExpectOneLineError(
-      CliRenderRunCli("report episode " + other.string() + " -o " + (Scratch() / "x.html").string()),
-      "not an episode record");
+  ExpectOneLineError(CliRenderRunCli("report episode " + other.string() + " -o " +
+                                     (Scratch() / "x.html").string()),
+                     "not an episode record");
   EXPECT_FALSE(fs::exists(Scratch() / "x.html"));
 }
 
@@ -160,11 +164,12 @@ TEST(CliReportHtmlTest, AnIndexWithThePaperTablesLinksOnePagePerStoredEpisode) {
   const fs::path record = runs / "instructflow-unstack-seed0.json";
   ASSERT_TRUE(fs::exists(record));
   EXPECT_TRUE(fs::exists(runs / "instructflow-unstack-seed0.html")) << "demo writes the report";
-  const RunResult imported = CliRenderRunCli("bench import " + store.string() + " " + record.string());
+  const RunResult imported =
+      CliRenderRunCli("bench import " + store.string() + " " + record.string());
   ASSERT_EQ(imported.code, 0) << imported.err;
   const fs::path out = Scratch() / "html_site";
-  const RunResult r =
-      CliRenderRunCli("report html --no-pictures --store " + store.string() + " -o " + out.string());
+  const RunResult r = CliRenderRunCli("report html --no-pictures --store " + store.string() +
+                                      " -o " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("Wrote 1 episode page and " + (out / "index.html").string()));
   const std::string index = Slurp(out / "index.html");
@@ -173,8 +178,9 @@ TEST(CliReportHtmlTest, AnIndexWithThePaperTablesLinksOnePagePerStoredEpisode) {
   const std::string page = Slurp(out / "episodes" / "instructflow-unstack-seed0.html");
   EXPECT_THAT(page, HasSubstr("<section class=\"round\" id=\"round-0\""));
   EXPECT_THAT(page, HasSubstr("No pictures (written with --no-pictures)."));
-  ExpectOneLineError(CliRenderRunCli("report html --store " + record.string() + " -o " + out.string()),
-                     record.string());
+  ExpectOneLineError(
+      CliRenderRunCli("report html --store " + record.string() + " -o " + out.string()),
+      record.string());
 }
 
 }  // namespace

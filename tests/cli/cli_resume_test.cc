@@ -21,7 +21,9 @@ using ::testing::HasSubstr;
 using testing_support::RunResult;
 
 fs::path CliResumeDir() { return testing_support::ScratchDir("cli_resume"); }
-RunResult CliResumeCli(const std::string& args) { return testing_support::RunCli(args, CliResumeDir()); }
+RunResult CliResumeCli(const std::string& args) {
+  return testing_support::RunCli(args, CliResumeDir());
+}
 
 // The lines [begin, end) of the collision-repair fixture (planner, codegen, constraints,
 // planner, codegen) as a fixture file of their own.
@@ -53,8 +55,8 @@ TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
       "--budget 40 --no-cache --out " +
       out.string();
   // The model answers the first three requests, then fails: the episode ends as llm_error.
-  RunResult first =
-      CliResumeCli(episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), CliResumeDir() / "state1"));
+  RunResult first = CliResumeCli(
+      episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), CliResumeDir() / "state1"));
   ASSERT_EQ(first.code, 1) << first.out << first.err;
   EXPECT_THAT(first.out, HasSubstr("llm_error"));
   const fs::path transcript = out / "instructflow-unstack-seed7.transcript.jsonl";
@@ -67,12 +69,13 @@ TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
     EXPECT_EQ(lines, 3);  // every answer paid for is kept
   }
   // Starting it again from scratch is refused: it would pay for the same answers again.
-  RunResult again =
-      CliResumeCli(episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), CliResumeDir() / "state1"));
+  RunResult again = CliResumeCli(
+      episode + " --llm " + Model(FixturePart("first.jsonl", 0, 3), CliResumeDir() / "state1"));
   testing_support::ExpectOneLineError(again, "is the transcript of an interrupted episode");
   // Resumed with a model that has only the two missing answers: the episode completes.
-  RunResult resumed = CliResumeCli("run --resume " + transcript.string() + " --no-cache --llm " +
-                          Model(FixturePart("rest.jsonl", 3, 5), CliResumeDir() / "state2"));
+  RunResult resumed =
+      CliResumeCli("run --resume " + transcript.string() + " --no-cache --llm " +
+                   Model(FixturePart("rest.jsonl", 3, 5), CliResumeDir() / "state2"));
   ASSERT_EQ(resumed.code, 0) << resumed.out << resumed.err;
   EXPECT_THAT(resumed.out, HasSubstr("Resuming " + transcript.string() + " (3 answers kept)"));
   EXPECT_THAT(resumed.out, HasSubstr("== Result: SUCCESS (success) after 1 feedback round"));
@@ -84,8 +87,9 @@ TEST(CliResume, AnInterruptedEpisodeResumesWithoutPayingAgain) {
   EXPECT_EQ(testing_support::Slurp(CliResumeDir() / "state2" / "codegen.count"), "1");
   EXPECT_FALSE(fs::exists(CliResumeDir() / "state2" / "constraints.count"));
   // Options of the interrupted run are not given again.
-  testing_support::ExpectOneLineError(CliResumeCli("run --resume " + transcript.string() + " --budget 5"),
-                                      "run --resume takes --budget from the interrupted run's");
+  testing_support::ExpectOneLineError(
+      CliResumeCli("run --resume " + transcript.string() + " --budget 5"),
+      "run --resume takes --budget from the interrupted run's");
 }
 
 // `bench` keeps each episode's answers beside the store while it runs: an episode whose model
@@ -100,7 +104,8 @@ TEST(CliResume, AnInterruptedBenchEpisodeResumesWithoutPayingAgain) {
       "bench --tasks tests/data/fixtures/covered_unstack.task.toml --methods instructflow "
       "--seeds 7 --budget 40 --no-cache --no-progress --store " +
       store.string();
-  RunResult first = CliResumeCli(grid + " --llm " + Model(FixturePart("b_first.jsonl", 0, 3), CliResumeDir() / "b1"));
+  RunResult first = CliResumeCli(grid + " --llm " +
+                                 Model(FixturePart("b_first.jsonl", 0, 3), CliResumeDir() / "b1"));
   ASSERT_EQ(first.code, 1) << first.out << first.err;
   EXPECT_THAT(first.out, HasSubstr("0 stored"));
   std::vector<fs::path> kept;
@@ -115,7 +120,8 @@ TEST(CliResume, AnInterruptedBenchEpisodeResumesWithoutPayingAgain) {
     for (std::string l; std::getline(in, l);) lines += l.empty() ? 0 : 1;
     EXPECT_EQ(lines, 3);  // the three answers paid for
   }
-  RunResult second = CliResumeCli(grid + " --llm " + Model(FixturePart("b_rest.jsonl", 3, 5), CliResumeDir() / "b2"));
+  RunResult second = CliResumeCli(grid + " --llm " +
+                                  Model(FixturePart("b_rest.jsonl", 3, 5), CliResumeDir() / "b2"));
   ASSERT_EQ(second.code, 0) << second.out << second.err;
   EXPECT_THAT(second.out, HasSubstr("1 stored (1 successful)"));
   // the live model was asked exactly the two missing questions, and the transcript is gone

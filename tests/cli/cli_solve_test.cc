@@ -33,11 +33,13 @@ std::string Program(const std::string& name) {
   return (fs::path(IFL_SOURCE_DIR) / "tests" / "data" / "programs" / name).string();
 }
 
-RunResult CliSolveRunCli(const std::string& args) { return testing_support::RunCli(args, CliSolveTempDir()); }
+RunResult CliSolveRunCli(const std::string& args) {
+  return testing_support::RunCli(args, CliSolveTempDir());
+}
 
 TEST(CliSolveTest, FindsExecutesAndChecksTheFigure5Plan) {
   const RunResult r = CliSolveRunCli("solve --task unstack --seed 0 --budget 200 --program " +
-                             Program("unstack_clear_then_place.py"));
+                                     Program("unstack_clear_then_place.py"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("CCSP: feasible plan at sample "));
   EXPECT_THAT(r.out, HasSubstr("  x_clear1 = "));
@@ -48,8 +50,9 @@ TEST(CliSolveTest, FindsExecutesAndChecksTheFigure5Plan) {
 }
 
 TEST(CliSolveTest, InfeasibleProgramPrintsFeedbackAndModes) {
-  const RunResult r = CliSolveRunCli("solve --task unstack --seed 0 --budget 12 --top-k 1 --program " +
-                             Program("unstack_pick_buried.py"));
+  const RunResult r =
+      CliSolveRunCli("solve --task unstack --seed 0 --budget 12 --top-k 1 --program " +
+                     Program("unstack_pick_buried.py"));
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_THAT(r.out, HasSubstr("CCSP: no feasible plan in 12 samples"));
   EXPECT_THAT(r.out, HasSubstr("12 occurrences: Step 0, Action pick, Violation: [Twin] Collision "
@@ -60,9 +63,9 @@ TEST(CliSolveTest, InfeasibleProgramPrintsFeedbackAndModes) {
 
 TEST(CliSolveTest, JsonIsTheSameForOneAndTwoThreadsExceptTiming) {
   auto run = [](int threads) {
-    const RunResult r =
-        CliSolveRunCli("solve --task unstack --seed 0 --budget 16 --quiet --json --threads " +
-               std::to_string(threads) + " --program " + Program("unstack_raises_sometimes.py"));
+    const RunResult r = CliSolveRunCli(
+        "solve --task unstack --seed 0 --budget 16 --quiet --json --threads " +
+        std::to_string(threads) + " --program " + Program("unstack_raises_sometimes.py"));
     EXPECT_NE(r.code, 2) << r.err;
     EXPECT_EQ(r.err, "");
     auto j = ParseJson(r.out, "stdout");
@@ -78,8 +81,9 @@ TEST(CliSolveTest, JsonIsTheSameForOneAndTwoThreadsExceptTiming) {
 }
 
 TEST(CliSolveTest, BadInputIsAOneLineError) {
-  ExpectOneLineError(CliSolveRunCli("solve --task nosuch --program " + Program("unstack_pick_buried.py")),
-                     "nosuch");
+  ExpectOneLineError(
+      CliSolveRunCli("solve --task nosuch --program " + Program("unstack_pick_buried.py")),
+      "nosuch");
   const fs::path bad = CliSolveTempDir() / "bad.py";
   std::ofstream(bad) << "def gen_plan(initial, x):\n    return [\n";
   ExpectOneLineError(CliSolveRunCli("solve --task unstack --program " + bad.string()), "bad.py");
@@ -90,7 +94,8 @@ TEST(CliSolveTest, BadInputIsAOneLineError) {
 // The drawing domain: the default budget is the paper's 10000, the plan is a star of draw_line
 // actions, and its execution on the canvas passes the star check.
 TEST(CliSolveTest, DrawingStarIsFoundExecutedAndChecked) {
-  const RunResult r = CliSolveRunCli("solve --task star --seed 1 --program " + Program("star_free.py"));
+  const RunResult r =
+      CliSolveRunCli("solve --task star --seed 1 --program " + Program("star_free.py"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("Task star seed 1: 4 parameters, budget 10000, 1 thread\n"));
   EXPECT_THAT(r.out, HasSubstr("CCSP: feasible plan at sample "));
@@ -106,8 +111,8 @@ TEST(CliSolveTest, DrawingStarIsFoundExecutedAndChecked) {
 // rejects, so the JSON is otherwise the same, for 1 and 2 threads.
 TEST(CliSolveTest, DrawingDefaultsToTheEmbodiedTwinAndPlanarGivesTheSameJson) {
   auto run = [](const std::string& extra) {
-    const RunResult r = CliSolveRunCli("solve --task star --seed 2 --budget 150 --quiet --json " + extra +
-                               " --program " + Program("star_free.py"));
+    const RunResult r = CliSolveRunCli("solve --task star --seed 2 --budget 150 --quiet --json " +
+                                       extra + " --program " + Program("star_free.py"));
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "");
     auto j = ParseJson(r.out, "stdout");
@@ -131,8 +136,8 @@ TEST(CliSolveTest, DrawingDefaultsToTheEmbodiedTwinAndPlanarGivesTheSameJson) {
   embodied.erase("twin");
   EXPECT_EQ(embodied, planar);
   // The text output names the twin too.
-  const RunResult text = CliSolveRunCli("solve --task star --seed 2 --budget 150 --quiet --program " +
-                                Program("star_free.py"));
+  const RunResult text = CliSolveRunCli(
+      "solve --task star --seed 2 --budget 150 --quiet --program " + Program("star_free.py"));
   EXPECT_THAT(text.out, HasSubstr("\nDrawing twin: embodied (UR5e holding the pen)\n"));
 }
 
@@ -144,7 +149,7 @@ TEST(CliSolveTest, DrawingSceneFileWithNoRoomPrintsTheObstacleModes) {
       {"name": "obstacle_0", "x_pos": 25, "y_pos": 56.18, "radius": 5, "color": "blue"},
       {"name": "obstacle_1", "x_pos": 75, "y_pos": 56.18, "radius": 5, "color": "red"}]})";
   const RunResult r = CliSolveRunCli("solve --task star --scene " + scene.string() +
-                             " --budget 200 --program " + Program("star_slide.py"));
+                                     " --budget 200 --program " + Program("star_slide.py"));
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("CCSP: no feasible plan in 200 samples\nFeedback:\n"));
   const std::string feedback = r.out.substr(r.out.find("Feedback:\n") + 10);
@@ -170,15 +175,15 @@ TEST(CliSolveTest, DrawingBadSceneFileIsAOneLineError) {
   std::ofstream(scene) << R"({"obstacles": [{"name": "o", "x_pos": 1, "y_pos": 2, "radius": -1,
       "color": "blue"}]})";
   ExpectOneLineError(CliSolveRunCli("solve --task star --scene " + scene.string() + " --program " +
-                            Program("star_free.py")),
+                                    Program("star_free.py")),
                      "radius");
 }
 
 // YCB through the same command: the instance's YCB program API (GraspSampler(object) drawn by
 // the YCB simulator), the paper's budget of 1000, and the found plan executed with physics.
 TEST(CliSolveTest, YcbStackingIsFoundExecutedAndChecked) {
-  const RunResult r =
-      CliSolveRunCli("solve --task ycb-stacking --seed 1 --program " + Program("ycb_stacking.fixture.py"));
+  const RunResult r = CliSolveRunCli("solve --task ycb-stacking --seed 1 --program " +
+                                     Program("ycb_stacking.fixture.py"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("Task ycb-stacking seed 1: 4 parameters, budget 1000, 1 thread\n"));
   EXPECT_THAT(r.out, HasSubstr("  grasp = ["));

@@ -54,7 +54,8 @@ TEST(PlanView, ReadsPicksPlacesAndPredictsTheStack) {
   EXPECT_NEAR(o3->Bottom(), 0.08, 1e-12);
   EvaluationContext c;
   c.state = &r.predicted;
-  EXPECT_EQ(PlanEvaluatorEval("On(object_1, object_2) ∧ On(object_3, object_1)", c).truth, Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("On(object_1, object_2) ∧ On(object_3, object_1)", c).truth,
+            Truth::kTrue);
   // A pick that misses every object acts on nothing, and the place then moves nothing.
   const PlanReading miss =
       ReadPlan({Action{"pick", {0.3, -0.3, 0.02}}, Action{"place", {0.0, 0.0, 0.0}}}, w);
@@ -78,8 +79,10 @@ TEST(PlanPredicates, BeforeAfterOrderTrueFalseAndNever) {
   EXPECT_EQ(PlanEvaluatorEval("After(object_3, object_1)", c).truth, Truth::kTrue);
   EXPECT_EQ(PlanEvaluatorEval("Before(pick(object_3), place(object_1))", c).truth, Truth::kFalse);
   EXPECT_EQ(PlanEvaluatorEval("Before(place(object_1), pick(object_3))", c).truth, Truth::kTrue);
-  EXPECT_EQ(PlanEvaluatorEval("Order(pick(object_1), place(object_1), pick(object_3))", c).truth, Truth::kTrue);
-  EXPECT_EQ(PlanEvaluatorEval("Order(pick(object_1), pick(object_3), place(object_1))", c).truth, Truth::kFalse);
+  EXPECT_EQ(PlanEvaluatorEval("Order(pick(object_1), place(object_1), pick(object_3))", c).truth,
+            Truth::kTrue);
+  EXPECT_EQ(PlanEvaluatorEval("Order(pick(object_1), pick(object_3), place(object_1))", c).truth,
+            Truth::kFalse);
   // Boundary: the same step is not before itself; an object the plan never touches is never.
   EXPECT_EQ(PlanEvaluatorEval("Before(object_1, pick(object_1))", c).truth, Truth::kFalse);
   const Evaluated never = PlanEvaluatorEval("Before(object_2, object_1)", c);

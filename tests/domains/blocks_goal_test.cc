@@ -27,7 +27,7 @@ sim::WorldState BlocksGoalStateOf(const sim::Scene& scene) {
 }
 
 void BlocksGoalPut(sim::WorldState& state, const std::string& name, double x, double y, double z,
-         double yaw = 0.0) {
+                   double yaw = 0.0) {
   for (auto& o : state.objects) {
     if (o.name == name) {
       o.pose = Pose::FromXyzRpy(x, y, z, 0.0, 0.0, yaw);
@@ -47,7 +47,8 @@ std::vector<std::string> BlockNames(const sim::Scene& scene, std::string_view co
   return out;
 }
 
-domains::GoalResult BlocksGoalCheck(std::string_view task, const sim::Scene& s, const sim::WorldState& w) {
+domains::GoalResult BlocksGoalCheck(std::string_view task, const sim::Scene& s,
+                                    const sim::WorldState& w) {
   return domains::FindTask(task)->check(s, w);
 }
 
@@ -105,7 +106,8 @@ TEST(GoalTest, LineSuccessAndNearMiss) {
   const sim::Scene s = BlocksGoalSceneOf("line");
   const auto b = BlockNames(s);
   sim::WorldState w = BlocksGoalStateOf(s);
-  for (int i = 0; i < 5; ++i) BlocksGoalPut(w, b[std::size_t(i)], -0.2 + 0.08 * i, -0.6 + 0.02 * i, 0.02);
+  for (int i = 0; i < 5; ++i)
+    BlocksGoalPut(w, b[std::size_t(i)], -0.2 + 0.08 * i, -0.6 + 0.02 * i, 0.02);
   BlocksGoalPut(w, b[5], 0.25, -0.3, 0.02);
   const auto ok = BlocksGoalCheck("line", s, w);
   EXPECT_TRUE(ok.met) << ok.reason;
@@ -215,7 +217,8 @@ TEST(GoalTest, Tower4SuccessAndNearMiss) {
   const auto b = BlockNames(s);
   ASSERT_EQ(b.size(), 4u);
   sim::WorldState w = BlocksGoalStateOf(s);
-  for (int i = 0; i < 4; ++i) BlocksGoalPut(w, b[std::size_t(i)], 0.1 + 0.002 * i, -0.5, 0.02 + 0.04 * i);
+  for (int i = 0; i < 4; ++i)
+    BlocksGoalPut(w, b[std::size_t(i)], 0.1 + 0.002 * i, -0.5, 0.02 + 0.04 * i);
   const auto ok = BlocksGoalCheck("tower-4", s, w);
   EXPECT_TRUE(ok.met) << ok.reason;
 

@@ -121,7 +121,8 @@ RunOptions MaxRounds(int n) {
   return o;
 }
 
-ConformanceEpisode Play(const std::string& method, const std::string& scenario, RunOptions run = {}) {
+ConformanceEpisode Play(const std::string& method, const std::string& scenario,
+                        RunOptions run = {}) {
   // instructflow-guided asks the same roles the same things: it plays InstructFlow's fixtures.
   const std::string replies = method == "instructflow-guided" ? "instructflow" : method;
   const std::string fixture = "methods/" + replies + "." + scenario + ".fixture.jsonl";

@@ -116,7 +116,8 @@ sim::WorldState RunFeasible(const domains::Task& task, const sim::Scene& scene, 
   EXPECT_TRUE(task.validate_plan(plan, "plan"));
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const auto v = twin.Step(plan[i], static_cast<int>(i));
-    EXPECT_TRUE(v.empty()) << "step " << i << " " << plan[i].ToString() << ": " << YcbGoalMessages(v);
+    EXPECT_TRUE(v.empty()) << "step " << i << " " << plan[i].ToString() << ": "
+                           << YcbGoalMessages(v);
   }
   return twin.State();
 }

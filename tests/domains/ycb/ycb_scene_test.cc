@@ -51,7 +51,8 @@ TEST(YcbSceneTest, RegistryHasBothTasksWithProtocolBudgets) {
 
 TEST(YcbSceneTest, DeterministicPerSeedAndDifferentAcrossSeeds) {
   for (const std::string name : {"ycb-packing", "ycb-stacking"}) {
-    const sim::Scene a = YcbSceneSceneOf(name, 3), b = YcbSceneSceneOf(name, 3), c = YcbSceneSceneOf(name, 4);
+    const sim::Scene a = YcbSceneSceneOf(name, 3), b = YcbSceneSceneOf(name, 3),
+                     c = YcbSceneSceneOf(name, 4);
     ASSERT_EQ(a.objects.size(), b.objects.size());
     for (std::size_t i = 0; i < a.objects.size(); ++i) {
       EXPECT_EQ(a.objects[i].pose, b.objects[i].pose) << name;
