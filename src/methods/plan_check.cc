@@ -60,10 +60,13 @@ std::vector<agents::FailureExample> FindExamples(program::Grounder& grounder,
   std::size_t missing = wanted.size();
   if (missing == 0) return {};
   std::unique_ptr<sim::PlanSimulator> simulator = instance.MakeSimulator();
+  // Grasps drawn by GraspSampler(object) come from the simulator's grasp source, as in CCSP.
+  sim::GraspSource* grasps = simulator->grasp_source();
+  if (grasps == nullptr && ccsp::NeedsGraspSource(grounder.domain())) return {};
   Rng rng = Rng::Derive({options.episode_seed, options.round, 0x6578616d706c65 /* "example" */});
   constexpr int kAttempts = 64;
   for (int i = 0; i < kAttempts && missing > 0; ++i) {
-    program::ParameterVector values = ccsp::DrawParameters(grounder.domain(), rng);
+    program::ParameterVector values = ccsp::DrawParameters(grounder.domain(), rng, grasps).values;
     auto plan = grounder.Ground(values, std::uint64_t(i));
     if (!plan) continue;
     ccsp::SampleOutcome outcome = ccsp::EvaluatePlan(*simulator, *plan, true);

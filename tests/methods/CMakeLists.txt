@@ -1,7 +1,7 @@
 # The InstructFlow loop, the conformance suite of all methods, and own goals, task files and
 # the goal judge (docs/own-tasks.md).
 ifl_add_test(NAME methods_test
-  SRCS loop_test.cc conformance_test.cc goal_test.cc evidence_test.cc
+  SRCS loop_test.cc conformance_test.cc goal_test.cc evidence_test.cc plan_check_test.cc
   DEPS ifl::methods ifl_test_support
   NEEDS instructflow-worker)
 
