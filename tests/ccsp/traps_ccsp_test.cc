@@ -64,14 +64,16 @@ TEST_P(TrapFixtureTest, TheRepairedPlanIsFoundAndMeetsTheGoal) {
 
 INSTANTIATE_TEST_SUITE_P(Traps, TrapFixtureTest,
                          ::testing::Values("far-tower", "tight-row", "bowl-pair", "bowl-swap",
-                                           "keep-blue", "left-half-empty", "table-only"),
+                                           "keep-blue", "left-half-empty", "table-only",
+                                           "crowded-row", "raise-can"),
                          [](const auto& param_info) { return Name(param_info.param); });
 
 // A naive program and how its trap shows: `violation` in the CCSP feedback of a run that finds
 // no plan, or (empty violation) a plan whose execution misses the goal with `goal_reason`. For
 // a collision, `blocker` says which object the gripper hits: "neighbour" (a block other than
 // the green one), "blue" or "red" (a block of that colour), "stacked" (a block that starts on
-// another block).
+// another block), "beyond" (a block more than 0.1 m from the green block: a neighbour's
+// neighbour).
 struct Naive {
   std::string task;
   std::string file;
@@ -95,6 +97,13 @@ void ExpectBlocker(const TaskProblem& problem, const std::string& message,
   ASSERT_NE(o, nullptr) << name;
   if (blocker == "neighbour") {
     EXPECT_NE(o->color, "green") << message;
+  } else if (blocker == "beyond") {
+    const sim::Scene& scene = *problem.instance().ObservedTabletopScene();
+    const auto green = std::find_if(scene.objects.begin(), scene.objects.end(), [](const auto& g) {
+      return g.kind == sim::ObjectKind::kBlock && g.color == "green";
+    });
+    ASSERT_NE(green, scene.objects.end());
+    EXPECT_GT((o->pose.position - green->pose.position).norm(), 0.1) << message;
   } else if (blocker == "blue" || blocker == "red") {
     EXPECT_EQ(o->color, blocker) << message;
   } else {
@@ -147,13 +156,47 @@ INSTANTIATE_TEST_SUITE_P(
         Naive{"left-half-empty", "left-half-empty.naive.py", "",
               "the left half of the table (x < 0) must be empty: "},
         Naive{"table-only", "table-only.naive.py",
-              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "stacked"}),
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "stacked"},
+        Naive{"crowded-row", "crowded-row.naive.py",
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "neighbour"},
+        Naive{"crowded-row", "crowded-row.one-out.py",
+              "Step 0, Action pick, Violation: [Twin] Collision detected between", "", "beyond"}),
     [](const auto& param_info) {
       std::string f = param_info.param.file.substr(0, param_info.param.file.size() - 3);
       std::replace(f.begin(), f.end(), '-', '_');
       std::replace(f.begin(), f.end(), '.', '_');
       return f;
     });
+
+// raise-can (YCB): the can on the object with the highest top, the apple, whose top is round.
+// Either CCSP finds no plan and at least 50 of the 60 samples end in an unstable placement, or
+// the sample it accepts is a slide whose drift stayed under the YCB threshold (0.1): the can
+// ends on the table and the goal check refuses it. Seed 1 takes the first branch, seed 2 the
+// second (its 14th sample).
+TEST(TrapYcbNaiveTest, TheCanPutOnTheRoundAppleSlidesOff) {
+  const std::string unstable = "Step 1, Action place, Violation: Unstable placement";
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE(fmt::format("raise-can seed {}", seed));
+    auto problem = Load("raise-can", seed, "raise-can.naive.py");
+    const CcspResult r = TrapsCcspSolve(*problem, 60, seed);
+    EXPECT_EQ(r.statistics.program_errors, 0);
+    if (!r.modes.empty()) {
+      EXPECT_THAT(r.modes.front().Text(), HasSubstr(unstable));
+    }
+    if (!r.feasible) {
+      ASSERT_FALSE(r.modes.empty());
+      EXPECT_GE(r.modes.front().count, 50);
+      continue;
+    }
+    // Every sample before the accepted one slid off.
+    ASSERT_FALSE(r.modes.empty());
+    EXPECT_EQ(r.modes.front().count, r.statistics.samples - 1);
+    auto outcome = problem->Execute(r.plan);
+    ASSERT_TRUE(outcome.has_value()) << outcome.error().ToString();
+    EXPECT_FALSE(outcome->goal.met);
+    EXPECT_THAT(outcome->goal.reason, HasSubstr("(potted_meat_can) rests on no other object"));
+  }
+}
 
 }  // namespace
 }  // namespace ifl::ccsp
