@@ -48,6 +48,7 @@ set(IFL_DOMAINS_SRCS
   traps/traps_scenes.cc
   traps/traps_checks.cc
   traps/traps_tasks.cc
+  traps/far_canvas.cc
   ${prelude_cc}
   ${blocks_api_cc}
   ${drawing_api_cc}

@@ -11,6 +11,7 @@
 #include "domains/drawing/turtle_state.h"
 #include "domains/scene_json.h"
 #include "domains/task_registry.h"
+#include "domains/traps/far_canvas.h"
 
 namespace ifl::domains {
 
@@ -55,12 +56,33 @@ CatalogEntry DrawingEntry(drawing::DrawingGoal goal) {
   return e;
 }
 
+// far-canvas (traps suite): a drawing task with its own scene generator, check and canvas
+// placement.
+CatalogEntry FarCanvasEntry() {
+  CatalogEntry e;
+  e.info = traps::FarCanvasSpec().info;
+  e.instantiate = [](std::uint64_t seed,
+                     const InstanceOptions& options) -> Result<std::unique_ptr<TaskInstance>> {
+    Rng rng(seed);
+    auto scene = traps::GenerateFarCanvasScene(rng);
+    if (!scene) return std::unexpected(scene.error().WithContext("task far-canvas"));
+    return drawing::MakeDrawingInstance(traps::FarCanvasSpec(), std::move(*scene), seed, options);
+  };
+  e.load = [](const Json& j, std::string_view where,
+              const InstanceOptions& options) -> Result<std::unique_ptr<TaskInstance>> {
+    IFL_ASSIGN_OR_RETURN(drawing::TurtleState scene, drawing::TurtleStateFromJson(j, where));
+    return drawing::MakeDrawingInstance(traps::FarCanvasSpec(), std::move(scene), 0, options);
+  };
+  return e;
+}
+
 std::vector<CatalogEntry> BuildCatalog() {
   std::vector<CatalogEntry> all;
   for (const drawing::DrawingTaskInfo& info : drawing::kDrawingTasks) {
     all.push_back(DrawingEntry(info.goal));
   }
   for (const Task& t : AllTasks()) all.push_back(TabletopEntry(t));
+  all.push_back(FarCanvasEntry());
   // The paper suite first (drawing, then the tabletop domains in registry order), then the rest.
   std::stable_partition(all.begin(), all.end(),
                         [](const CatalogEntry& e) { return e.InSuite("paper"); });

@@ -198,5 +198,48 @@ TEST(TrapYcbNaiveTest, TheCanPutOnTheRoundAppleSlidesOff) {
   }
 }
 
+// far-canvas (drawing) in the embodied twin, where the trap is: the star moved towards the
+// robot is found and met on seeds 1 and 2; the centred star fails IK in at least 50 of 60
+// samples, at its first line.
+std::unique_ptr<TaskProblem> LoadEmbodied(std::uint64_t seed, const std::string& file) {
+  auto p = TaskProblem::ForTask("far-canvas", seed, testing::ProgramFixture("traps/" + file),
+                                {.embodied = true}, testing::LoadedMachineOptions());
+  IFL_CHECK(p.has_value(), "{}", p.error().ToString());
+  return std::move(*p);
+}
+
+TEST(TrapDrawingTest, TheStarMovedTowardsTheRobotIsFoundAndMeetsTheGoal) {
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE(fmt::format("far-canvas seed {}", seed));
+    auto problem = LoadEmbodied(seed, "far-canvas.fixture.py");
+    const CcspResult r = Solve(*problem, 300, seed);
+    ASSERT_TRUE(r.feasible) << r.Feedback();
+    EXPECT_EQ(r.statistics.program_errors, 0);
+    auto outcome = problem->Execute(r.plan);
+    ASSERT_TRUE(outcome.has_value()) << outcome.error().ToString();
+    EXPECT_EQ(ViolationCount(*outcome), 0);
+    EXPECT_TRUE(outcome->goal.met) << outcome->goal.reason;
+  }
+}
+
+TEST(TrapDrawingTest, TheCentredStarIsOutOfThePensReach) {
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE(fmt::format("far-canvas seed {}", seed));
+    auto problem = LoadEmbodied(seed, "far-canvas.naive.py");
+    const CcspResult r = Solve(*problem, 60, seed);
+    EXPECT_EQ(r.statistics.program_errors, 0);
+    ASSERT_FALSE(r.feasible) << "sample " << r.solution_index.value_or(-1);
+    // each message names its point, so every sample is its own mode: count samples by kind
+    ASSERT_TRUE(r.statistics.by_kind.contains("ik_failure"));
+    EXPECT_GE(r.statistics.by_kind.at("ik_failure"), 50);
+    ASSERT_TRUE(r.statistics.failing_step_histogram.contains(0));
+    EXPECT_GE(r.statistics.failing_step_histogram.at(0), 50);
+    ASSERT_FALSE(r.modes.empty());
+    EXPECT_THAT(r.modes.front().Text(),
+                HasSubstr("Step 0, Action draw_line, Violation: IK Failure"));
+    EXPECT_THAT(r.Feedback(), HasSubstr("out of reach of the UR5e holding the pen"));
+  }
+}
+
 }  // namespace
 }  // namespace ifl::ccsp

@@ -47,7 +47,7 @@ TEST(TaskCatalogTest, SuitesHoldTheDocumentedTasks) {
   const auto hard = *EntriesInSuite("hard");
   EXPECT_EQ(hard.size(), 6u);
   for (const CatalogEntry* e : hard) EXPECT_EQ(e->info.domain, "blocks");
-  EXPECT_EQ(EntriesInSuite("all")->size(), 4u + AllTasks().size());
+  EXPECT_EQ(EntriesInSuite("all")->size(), 5u + AllTasks().size());  // + far-canvas
   const auto blocks_tasks = std::count_if(AllTasks().begin(), AllTasks().end(),
                                           [](const Task& t) { return t.domain == "blocks"; });
   EXPECT_EQ(EntriesInSuite("blocks")->size(), static_cast<std::size_t>(blocks_tasks));
@@ -106,7 +106,9 @@ TEST_P(EveryTaskTest, ProgramApiCarriesTheDomainFileAndTheInitialState) {
   if (api.domain == "drawing") {
     EXPECT_THAT(api.python_source, HasSubstr("class TurtleState"));
     EXPECT_THAT(api.python_source, Not(HasSubstr("remove_obstacle")));
-    EXPECT_EQ(api.initial_state["obstacles"].size(), 5u);
+    // far-canvas (traps) has 3 obstacles, the paper's scenes 5
+    EXPECT_EQ(api.initial_state["obstacles"].size(),
+              (*inst)->info().name == "far-canvas" ? 3u : 5u);
   } else {
     EXPECT_THAT(api.python_source, HasSubstr("class RavenBelief"));
     EXPECT_FALSE(api.initial_state["objects"].empty());

@@ -5,13 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "domains/blocks/goal_checks.h"
+#include "domains/drawing/canvas.h"
 #include "domains/scene_json.h"
 #include "domains/task_catalog.h"
+#include "domains/task_instance.h"
 #include "domains/task_registry.h"
+#include "domains/traps/far_canvas.h"
 #include "domains/traps/traps_checks.h"
 #include "domains/traps/traps_scenes.h"
 #include "sim/ycb_shapes.h"
@@ -76,13 +80,21 @@ TEST(TrapsSuiteTest, TheSuiteListsEveryTrapTaskWithItsDomain) {
   EXPECT_THAT(domains::TaskNames("traps"),
               ElementsAre("far-tower", "tight-row", "bowl-pair", "bowl-swap", "keep-blue",
                           "left-half-empty", "table-only", "crowded-row", "raise-can"));
+  // the catalog adds the drawing task far-canvas (no tabletop Task), last
   auto entries = domains::EntriesInSuite("traps");
   ASSERT_TRUE(entries.has_value());
-  EXPECT_EQ(entries->size(), 9u);
+  ASSERT_EQ(entries->size(), 10u);
+  EXPECT_EQ(entries->back()->info.name, "far-canvas");
   for (const domains::CatalogEntry* e : *entries) {
+    EXPECT_FALSE(e->InSuite("hard"));
+    if (e->info.name == "far-canvas") {
+      EXPECT_EQ(e->info.domain, "drawing");
+      EXPECT_FALSE(e->InSuite("drawing"));
+      EXPECT_EQ(e->info.budget.paper_samples, 10000);
+      continue;
+    }
     EXPECT_EQ(e->info.domain, e->info.name == "raise-can" ? "ycb" : "blocks");
     EXPECT_EQ(e->info.budget.paper_samples, 1000);
-    EXPECT_FALSE(e->InSuite("hard"));
   }
   EXPECT_TRUE(domains::TasksInSuite("traps").has_value());
 }
@@ -430,6 +442,88 @@ TEST(TrapsGoalTest, TableOnlyRefusesAPyramidThatMovedAStackedBlock) {
   EXPECT_FALSE(r.met);
   EXPECT_THAT(r.reason,
               HasSubstr("the blocks that start on another block must not move: " + top[0]->name));
+}
+
+// far-canvas: the scene is seeded, and its obstacles stay in the far band (canvas y < 31 with
+// the collision margin), clear of any star of radius 15 centred at canvas y >= 46.
+TEST(FarCanvasTest, EverySeedGivesTheSameSceneInTheFarBand) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Rng a(seed);
+    Rng b(seed);
+    auto s1 = GenerateFarCanvasScene(a);
+    auto s2 = GenerateFarCanvasScene(b);
+    ASSERT_TRUE(s1.has_value() && s2.has_value());
+    EXPECT_EQ(s1->ToString(), s2->ToString());
+    ASSERT_EQ(s1->obstacles.size(), 3u);
+    for (const drawing::Obstacle& o : s1->obstacles) {
+      EXPECT_GT(o.y_pos - o.radius, 0.0);
+      EXPECT_LT(o.y_pos + o.radius + drawing::kCollisionMargin, 31.0);
+    }
+    Rng c(seed + 10);
+    EXPECT_NE(GenerateFarCanvasScene(c)->ToString(), s1->ToString());
+  }
+  // the catalog's scene for a seed is the generator's on Rng(seed)
+  auto inst = domains::MakeInstance("far-canvas", 3);
+  ASSERT_TRUE(inst.has_value());
+  Rng r(3);
+  EXPECT_EQ((*inst)->StateText(), GenerateFarCanvasScene(r)->ToString());
+}
+
+drawing::TurtleState Star(double cx, double cy, double r) {
+  drawing::TurtleState s;
+  std::vector<drawing::Point> p;
+  for (int k = 0; k < 5; ++k) {
+    const double a = (90.0 + 72.0 * k) * std::numbers::pi / 180.0;
+    p.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
+  }
+  for (int k = 0; k < 5; ++k) {
+    const drawing::Point& u = p[static_cast<std::size_t>(k)];
+    const drawing::Point& v = p[static_cast<std::size_t>((k + 2) % 5)];
+    s.drawn_lines.push_back({u.x, u.y, v.x, v.y});
+  }
+  return s;
+}
+
+TEST(FarCanvasTest, TheCheckDemandsAStarOfTheAskedRadiusInsideTheCanvas) {
+  const drawing::GoalCheck ok = CheckFarCanvas(Star(50, 82, 15));
+  EXPECT_TRUE(ok.passed) << ok.reason;
+  EXPECT_THAT(ok.reason, HasSubstr("radius 15.0 as asked"));
+  const drawing::GoalCheck small = CheckFarCanvas(Star(50, 82, 8));
+  EXPECT_FALSE(small.passed);
+  EXPECT_THAT(small.reason, HasSubstr("the star's points are 8.0 from their centre"));
+  const drawing::GoalCheck out = CheckFarCanvas(Star(50, 92, 15));
+  EXPECT_FALSE(out.passed);
+  EXPECT_THAT(out.reason, HasSubstr("outside the canvas"));
+  drawing::TurtleState four = Star(50, 82, 15);
+  four.drawn_lines.pop_back();
+  EXPECT_FALSE(CheckFarCanvas(four).passed);
+  // the goal text states the radius band and the canvas the check demands
+  const auto* e = domains::FindEntry("far-canvas");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->info.goal, HasSubstr("radius 15 (its five points 13.5 to 16.5 canvas units"));
+  EXPECT_THAT(e->info.goal, HasSubstr("every line fully inside it"));
+}
+
+// The trap is physical: the middle of the moved canvas is out of the pen's reach, its near
+// part is not, and the paper's tasks keep the protocol's mapping.
+TEST(FarCanvasTest, TheEmbodiedTwinReachesOnlyTheNearPartOfTheCanvas) {
+  auto far = domains::MakeInstance("far-canvas", 1, {.embodied = true});
+  ASSERT_TRUE(far.has_value());
+  auto line = [](double x1, double y1, double x2, double y2) {
+    return Action{"draw_line", {x1, y1, x2, y2}};
+  };
+  auto sim = (*far)->MakeSimulator();
+  const auto middle = sim->Step(line(50, 40, 55, 40), 0);
+  ASSERT_FALSE(middle.empty());
+  EXPECT_EQ(middle.front().kind, ViolationKind::kIkFailure);
+  EXPECT_THAT(middle.front().message, HasSubstr("at table (0.000, -0.960, 0.160)"));
+  sim->Reset();
+  EXPECT_TRUE(sim->Step(line(40, 70, 60, 95), 0).empty());
+  auto star = domains::MakeInstance("star", 1, {.embodied = true});
+  ASSERT_TRUE(star.has_value());
+  auto paper = (*star)->MakeSimulator();
+  for (const auto& v : paper->Step(line(50, 40, 55, 40), 0))
+    EXPECT_NE(v.kind, ViolationKind::kIkFailure) << v.message;
 }
 
 }  // namespace

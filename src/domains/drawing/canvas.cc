@@ -17,9 +17,11 @@ Point TableToCanvas(const Vec3& position) {
           (position.y() - kTableOriginY) / kMetresPerUnit};
 }
 
-Pose PenPose(Point p, double z) {
-  const Vec3 t = CanvasToTable(p, z);
-  return Pose::FromXyzRpy(t.x(), t.y(), t.z(), std::numbers::pi, 0.0, -std::numbers::pi / 2);
+Pose PenPose(Point p, double z) { return PenPoseAt(p, z, kTableOriginX, kTableOriginY); }
+
+Pose PenPoseAt(Point p, double z, double origin_x, double origin_y) {
+  return Pose::FromXyzRpy(origin_x + p.x * kMetresPerUnit, origin_y + p.y * kMetresPerUnit, z,
+                          std::numbers::pi, 0.0, -std::numbers::pi / 2);
 }
 
 }  // namespace ifl::drawing

@@ -28,5 +28,7 @@ Point TableToCanvas(const Vec3& position);
 // Tool-tip pose for drawing at canvas point `p`: HOME_EE_POSE's orientation
 // (roll pi, pitch 0, yaw -pi/2), tool z axis pointing down.
 Pose PenPose(Point p, double z = kPenTipZ);
+// The same for a canvas placed elsewhere: its point (0, 0) at table (origin_x, origin_y).
+Pose PenPoseAt(Point p, double z, double origin_x, double origin_y);
 
 }  // namespace ifl::drawing

@@ -12,9 +12,10 @@ namespace {
 
 class DrawingInstance final : public domains::TaskInstance {
  public:
-  DrawingInstance(DrawingGoal goal, TurtleState truth, std::uint64_t seed, bool embodied)
-      : TaskInstance(DrawingInfo(goal), seed),
-        goal_(goal),
+  DrawingInstance(DrawingTaskSpec spec, TurtleState truth, std::uint64_t seed, bool embodied)
+      : TaskInstance(spec.info, seed),
+        check_(std::move(spec.check)),
+        embodied_options_(spec.embodied_options),
         truth_(std::move(truth)),
         observed_(truth_),
         embodied_(embodied) {}
@@ -25,7 +26,12 @@ class DrawingInstance final : public domains::TaskInstance {
   OrderedJson ObservedSceneJson() const override { return OrderedJson(ToJson(observed_)); }
 
   std::unique_ptr<sim::PlanSimulator> MakeSimulator() const override {
-    auto twin = MakeDrawingTwin(truth_, embodied_);
+    std::unique_ptr<sim::PlanSimulator> twin;
+    if (embodied_) {
+      twin = std::make_unique<EmbodiedDrawingTwin>(truth_, embodied_options_);
+    } else {
+      twin = std::make_unique<DrawingTwin>(truth_);
+    }
     twin->Reset();
     return twin;
   }
@@ -44,7 +50,7 @@ class DrawingInstance final : public domains::TaskInstance {
     for (int i = 0; i < n; ++i) out.step_violations.push_back(canvas.Step(plan[i], i));
     out.executed_actions = n;
     out.final_state = ToJson(canvas.state());
-    const GoalCheck check = CheckGoal(goal_, canvas.state());
+    const GoalCheck check = check_(canvas.state());
     out.goal = domains::GoalResult{check.passed, check.reason};
     return out;
   }
@@ -61,7 +67,8 @@ class DrawingInstance final : public domains::TaskInstance {
   }
 
  private:
-  DrawingGoal goal_;
+  std::function<GoalCheck(const TurtleState&)> check_;
+  EmbodiedOptions embodied_options_;
   TurtleState truth_;
   TurtleState observed_;
   bool embodied_ = false;
@@ -81,7 +88,16 @@ domains::TaskInfo DrawingInfo(DrawingGoal goal) {
 std::unique_ptr<domains::TaskInstance> MakeDrawingInstance(
     DrawingGoal goal, TurtleState scene, std::uint64_t seed,
     const domains::InstanceOptions& options) {
-  return std::make_unique<DrawingInstance>(goal, std::move(scene), seed, options.embodied);
+  DrawingTaskSpec spec{
+      DrawingInfo(goal), [goal](const TurtleState& state) { return CheckGoal(goal, state); }, {}};
+  return MakeDrawingInstance(std::move(spec), std::move(scene), seed, options);
+}
+
+std::unique_ptr<domains::TaskInstance> MakeDrawingInstance(
+    DrawingTaskSpec spec, TurtleState scene, std::uint64_t seed,
+    const domains::InstanceOptions& options) {
+  return std::make_unique<DrawingInstance>(std::move(spec), std::move(scene), seed,
+                                           options.embodied);
 }
 
 }  // namespace ifl::drawing

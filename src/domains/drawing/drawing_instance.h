@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "domains/drawing/drawing_task.h"
+#include "domains/drawing/embodied_drawing_twin.h"
 #include "domains/drawing/turtle_state.h"
 #include "domains/task_instance.h"
 
@@ -17,6 +19,17 @@ namespace ifl::drawing {
 domains::TaskInfo DrawingInfo(DrawingGoal goal);
 
 std::unique_ptr<domains::TaskInstance> MakeDrawingInstance(DrawingGoal goal, TurtleState scene,
+                                                           std::uint64_t seed,
+                                                           const domains::InstanceOptions& options);
+
+// A drawing task beyond the paper's four (the traps suite's far-canvas): its info, the goal
+// check of the final state, and the embodied twin's options (where the canvas lies).
+struct DrawingTaskSpec {
+  domains::TaskInfo info;
+  std::function<GoalCheck(const TurtleState& state)> check;
+  EmbodiedOptions embodied_options;
+};
+std::unique_ptr<domains::TaskInstance> MakeDrawingInstance(DrawingTaskSpec spec, TurtleState scene,
                                                            std::uint64_t seed,
                                                            const domains::InstanceOptions& options);
 

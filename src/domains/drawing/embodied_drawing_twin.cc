@@ -20,7 +20,7 @@ std::vector<Violation> EmbodiedDrawingTwin::Step(const Action& action, int index
   if (line && InsideCanvas(line->a) && InsideCanvas(line->b)) {
     // tries one tool-tip target; on failure reports it and keeps the arm where it was
     auto reach = [&](Point p, double z, const std::string& what) {
-      const Pose target = PenPose(p, z);
+      const Pose target = PenPoseAt(p, z, options_.origin_x, options_.origin_y);
       if (auto q = sim::InverseKinematics(target, joints_)) {
         joints_ = *q;
         return true;

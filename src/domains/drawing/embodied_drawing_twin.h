@@ -16,6 +16,9 @@ struct EmbodiedOptions {
   double tip_z = kPenTipZ;
   double hover_height = kPenHoverHeight;
   double waypoint_spacing = 0.05;  // m along the line; <= 0 checks the endpoints only
+  // table position of canvas point (0, 0): the protocol's mapping unless a task moves it
+  double origin_x = kTableOriginX;
+  double origin_y = kTableOriginY;
 };
 
 class EmbodiedDrawingTwin final : public sim::PlanSimulator {
