@@ -212,7 +212,7 @@ TEST(TrapDrawingTest, TheStarMovedTowardsTheRobotIsFoundAndMeetsTheGoal) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     SCOPED_TRACE(fmt::format("far-canvas seed {}", seed));
     auto problem = LoadEmbodied(seed, "far-canvas.fixture.py");
-    const CcspResult r = Solve(*problem, 300, seed);
+    const CcspResult r = TrapsCcspSolve(*problem, 300, seed);
     ASSERT_TRUE(r.feasible) << r.Feedback();
     EXPECT_EQ(r.statistics.program_errors, 0);
     auto outcome = problem->Execute(r.plan);
@@ -226,7 +226,7 @@ TEST(TrapDrawingTest, TheCentredStarIsOutOfThePensReach) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     SCOPED_TRACE(fmt::format("far-canvas seed {}", seed));
     auto problem = LoadEmbodied(seed, "far-canvas.naive.py");
-    const CcspResult r = Solve(*problem, 60, seed);
+    const CcspResult r = TrapsCcspSolve(*problem, 60, seed);
     EXPECT_EQ(r.statistics.program_errors, 0);
     ASSERT_FALSE(r.feasible) << "sample " << r.solution_index.value_or(-1);
     // each message names its point, so every sample is its own mode: count samples by kind
