@@ -30,7 +30,7 @@ std::unique_ptr<TaskProblem> Load(const std::string& task, std::uint64_t seed,
   return std::move(*p);
 }
 
-CcspResult Solve(TaskProblem& problem, std::int64_t budget, std::uint64_t seed) {
+CcspResult TrapsCcspSolve(TaskProblem& problem, std::int64_t budget, std::uint64_t seed) {
   CcspOptions options;
   options.budget = budget;
   options.episode_seed = seed;
@@ -52,7 +52,7 @@ TEST_P(TrapFixtureTest, TheRepairedPlanIsFoundAndMeetsTheGoal) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     SCOPED_TRACE(fmt::format("{} seed {}", task, seed));
     auto problem = Load(task, seed, task + ".fixture.py");
-    const CcspResult r = Solve(*problem, 300, seed);
+    const CcspResult r = TrapsCcspSolve(*problem, 300, seed);
     ASSERT_TRUE(r.feasible) << r.Feedback();
     EXPECT_EQ(r.statistics.program_errors, 0);
     auto outcome = problem->Execute(r.plan);
@@ -119,7 +119,7 @@ TEST_P(TrapNaiveTest, TheFirstPlanFallsIntoTheTrap) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     SCOPED_TRACE(fmt::format("{} {} seed {}", n.task, n.file, seed));
     auto problem = Load(n.task, seed, n.file);
-    const CcspResult r = Solve(*problem, 60, seed);
+    const CcspResult r = TrapsCcspSolve(*problem, 60, seed);
     EXPECT_EQ(r.statistics.program_errors, 0);
     if (!n.violation.empty()) {
       ASSERT_FALSE(r.feasible) << "sample " << r.solution_index.value_or(-1);
@@ -178,7 +178,7 @@ TEST(TrapYcbNaiveTest, TheCanPutOnTheRoundAppleSlidesOff) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     SCOPED_TRACE(fmt::format("raise-can seed {}", seed));
     auto problem = Load("raise-can", seed, "raise-can.naive.py");
-    const CcspResult r = Solve(*problem, 60, seed);
+    const CcspResult r = TrapsCcspSolve(*problem, 60, seed);
     EXPECT_EQ(r.statistics.program_errors, 0);
     if (!r.modes.empty()) {
       EXPECT_THAT(r.modes.front().Text(), HasSubstr(unstable));
@@ -195,6 +195,49 @@ TEST(TrapYcbNaiveTest, TheCanPutOnTheRoundAppleSlidesOff) {
     ASSERT_TRUE(outcome.has_value()) << outcome.error().ToString();
     EXPECT_FALSE(outcome->goal.met);
     EXPECT_THAT(outcome->goal.reason, HasSubstr("(potted_meat_can) rests on no other object"));
+  }
+}
+
+// far-canvas (drawing) in the embodied twin, where the trap is: the star moved towards the
+// robot is found and met on seeds 1 and 2; the centred star fails IK in at least 50 of 60
+// samples, at its first line.
+std::unique_ptr<TaskProblem> LoadEmbodied(std::uint64_t seed, const std::string& file) {
+  auto p = TaskProblem::ForTask("far-canvas", seed, testing::ProgramFixture("traps/" + file),
+                                {.embodied = true}, testing::LoadedMachineOptions());
+  IFL_CHECK(p.has_value(), "{}", p.error().ToString());
+  return std::move(*p);
+}
+
+TEST(TrapDrawingTest, TheStarMovedTowardsTheRobotIsFoundAndMeetsTheGoal) {
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE(fmt::format("far-canvas seed {}", seed));
+    auto problem = LoadEmbodied(seed, "far-canvas.fixture.py");
+    const CcspResult r = TrapsCcspSolve(*problem, 300, seed);
+    ASSERT_TRUE(r.feasible) << r.Feedback();
+    EXPECT_EQ(r.statistics.program_errors, 0);
+    auto outcome = problem->Execute(r.plan);
+    ASSERT_TRUE(outcome.has_value()) << outcome.error().ToString();
+    EXPECT_EQ(ViolationCount(*outcome), 0);
+    EXPECT_TRUE(outcome->goal.met) << outcome->goal.reason;
+  }
+}
+
+TEST(TrapDrawingTest, TheCentredStarIsOutOfThePensReach) {
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE(fmt::format("far-canvas seed {}", seed));
+    auto problem = LoadEmbodied(seed, "far-canvas.naive.py");
+    const CcspResult r = TrapsCcspSolve(*problem, 60, seed);
+    EXPECT_EQ(r.statistics.program_errors, 0);
+    ASSERT_FALSE(r.feasible) << "sample " << r.solution_index.value_or(-1);
+    // each message names its point, so every sample is its own mode: count samples by kind
+    ASSERT_TRUE(r.statistics.by_kind.contains("ik_failure"));
+    EXPECT_GE(r.statistics.by_kind.at("ik_failure"), 50);
+    ASSERT_TRUE(r.statistics.failing_step_histogram.contains(0));
+    EXPECT_GE(r.statistics.failing_step_histogram.at(0), 50);
+    ASSERT_FALSE(r.modes.empty());
+    EXPECT_THAT(r.modes.front().Text(),
+                HasSubstr("Step 0, Action draw_line, Violation: IK Failure"));
+    EXPECT_THAT(r.Feedback(), HasSubstr("out of reach of the UR5e holding the pen"));
   }
 }
 
