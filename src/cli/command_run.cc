@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <memory>
 
 #include "cli/commands.h"
 #include "cli/episode_runner.h"
@@ -119,15 +120,18 @@ int Resume() {
   auto instance =
       (*entry)->load((*side)["scene"], options_path + "#/scene", args.episode.ToInstanceOptions());
   if (!instance) return Fail(instance.error().ToString());
-  instance = args.source.ApplyGoal(std::move(*instance));
-  if (!instance) return Fail(instance.error().ToString());
   // A SIGKILL during the write of an answer leaves a partial last line: that answer is lost.
   llm::ProviderOptions provider_options;
   provider_options.cache = !args.no_cache;
   std::size_t cut = 0;
   auto resumed = llm::OpenResumed(transcript, *spec, provider_options, &cut);
   if (!resumed) return Fail(resumed.error().ToString());
-  llm::ResumeProvider& provider = **resumed;
+  const std::shared_ptr<llm::ResumeProvider> shared = std::move(*resumed);
+  llm::ResumeProvider& provider = *shared;
+  // The judge of an own goal is the planning model: its kept answers are replayed too.
+  args.source.default_judge_provider = shared;
+  instance = args.source.ApplyGoal(std::move(*instance));
+  if (!instance) return Fail(instance.error().ToString());
   const std::size_t paid = provider.kept();
   fmt::print("Resuming {} ({} answer{} kept{}) with {}\n", transcript, paid, paid == 1 ? "" : "s",
              cut > 0 ? ", a partial last line dropped" : "", args.episode.CommandLineText());
@@ -171,6 +175,14 @@ int RunOneEpisode() {
     provider_spec = fmt::format("record:{}={}", transcript, *spec);
     if (auto ok = WriteOptionsFile(args, **instance, *spec, transcript); !ok) {
       return Fail(ok.error().ToString());
+    }
+    // The kept transcript's path depends on the episode's name (an own goal's hash), so the
+    // instance was resolved before it was known: resolve it again with the judge recording
+    // into it, so that `demo` and `run --resume` replay the judged episode too.
+    if (args.record.empty() && args.source.HasOwnGoal()) {
+      args.source.default_judge = provider_spec;
+      instance = args.source.ResolveInstance(args.episode.ToInstanceOptions());
+      if (!instance) return Fail(instance.error().ToString());
     }
   }
   return RunEpisodeCommand(args.episode, **instance, args.source.seed, provider_spec,

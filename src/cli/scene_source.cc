@@ -57,7 +57,9 @@ Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ApplyGoal(
   }
   if (!methods::ChangesGoal(options)) return instance;
   options.judge_spec = judge.empty() ? default_judge : judge;
-  if (options.judge_spec != "none") {
+  if (judge.empty() && default_judge_provider) {
+    options.judge = default_judge_provider;
+  } else if (options.judge_spec != "none") {
     IFL_ASSIGN_OR_RETURN(options.judge, llm::MakeProvider(options.judge_spec));
   }
   options.judge_seed = seed;
@@ -107,7 +109,9 @@ Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ResolveInstance(
     IFL_ASSIGN_OR_RETURN(methods::TaskFile file, methods::LoadTaskFile(task_file));
     const std::string spec = judge.empty() ? default_judge : judge;
     std::shared_ptr<llm::Provider> judge_provider;
-    if (spec != "none") {
+    if (judge.empty() && default_judge_provider) {
+      judge_provider = default_judge_provider;
+    } else if (spec != "none") {
       IFL_ASSIGN_OR_RETURN(judge_provider, llm::MakeProvider(spec));
     }
     return methods::MakeTaskFileInstance(file, seed, options, std::move(judge_provider), spec);

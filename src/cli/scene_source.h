@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "domains/task.h"
 #include "domains/task_instance.h"
+#include "llm/provider.h"
 #include "sim/scene.h"
 
 namespace ifl::cli {
@@ -27,6 +28,9 @@ struct SceneSource {
   std::vector<std::string> predicates;
   std::string judge;
   std::string default_judge = "none";
+  // When set, the judge when --judge is not given, instead of a provider made from
+  // `default_judge` (run --resume: the provider that replays the kept transcript).
+  std::shared_ptr<llm::Provider> default_judge_provider;
   std::string task_file;  // --task-file FILE: an own task in TOML (methods/task_file.h)
 
   // Adds --task, --seed and --scene to `command`.
@@ -46,6 +50,8 @@ struct SceneSource {
   // `instance` with the own goal of --goal/--predicate/--judge (unchanged without them).
   Result<std::unique_ptr<domains::TaskInstance>> ApplyGoal(
       std::unique_ptr<domains::TaskInstance> instance) const;
+  // Whether --goal, --predicate or --task-file gives an own goal (one a judge may decide).
+  bool HasOwnGoal() const { return !goal.empty() || !predicates.empty() || !task_file.empty(); }
   // Scene validation (domains/scene_validation.h) of a --scene file given with an own goal.
   Status ValidateLoadedScene(const domains::TaskInstance& instance) const;
 };

@@ -179,6 +179,54 @@ TEST(CliGoals, ARecordedOwnGoalEpisodeReplaysWithItsJudge) {
   EXPECT_THAT(demo.out, HasSubstr("== Result: SUCCESS"));
 }
 
+// The transcript `run` keeps by default (no --llm-record) holds the judge's answers too:
+// `demo` replays the judged episode, and `run --resume` of it asks the live model nothing
+// (its fixture has no reply at all), the judge's verdict included.
+TEST(CliGoals, TheKeptTranscriptHoldsTheJudgeAnswers) {
+  const fs::path out = CliGoalsDir() / "kept-judge";
+  fs::remove_all(out);
+  const fs::path state = CliGoalsDir() / "state-kept-judge";
+  fs::remove_all(state);
+  const std::string goal = "--goal \"Put the pink block in the green bowl\"";
+  RunResult r = Cli("run --task unstack --seed 1 " + goal +
+                    " --max-rounds 0 --budget 20 --no-cache --out " + out.string() +
+                    " --llm \"command:python3 tests/data/fixtures/serve_fixture.py "
+                    "tests/data/fixtures/goal_pink.fixture.jsonl " +
+                    state.string() + "\"");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  fs::path transcript;
+  for (const auto& e : fs::directory_iterator(out)) {
+    if (e.path().string().ends_with(".transcript.jsonl")) transcript = e.path();
+  }
+  ASSERT_FALSE(transcript.empty()) << "no transcript kept in " << out;
+  int lines = 0, judged = 0;
+  {
+    std::ifstream in(transcript);
+    for (std::string line; std::getline(in, line);) {
+      lines += line.empty() ? 0 : 1;
+      judged += line.find("\"role\":\"judge\"") != std::string::npos;
+    }
+  }
+  EXPECT_EQ(judged, 2);  // the malformed first verdict and the re-asked one
+  EXPECT_EQ(lines, 4);   // planner, codegen and the two judge answers
+  RunResult demo = Cli("demo --task unstack --seed 1 --no-record --transcript " +
+                       transcript.string());
+  ASSERT_EQ(demo.code, 0) << demo.out << demo.err;
+  EXPECT_THAT(demo.out, HasSubstr("(judged by judge)"));
+  EXPECT_THAT(demo.out, HasSubstr("== Result: SUCCESS"));
+  const fs::path empty = CliGoalsDir() / "no-replies.fixture.jsonl";
+  std::ofstream(empty) << "";
+  fs::remove_all(CliGoalsDir() / "state-no-replies");
+  RunResult resumed = Cli("run --resume " + transcript.string() +
+                          " --no-cache --no-record --llm \"command:python3 "
+                          "tests/data/fixtures/serve_fixture.py " +
+                          empty.string() + " " + (CliGoalsDir() / "state-no-replies").string() +
+                          "\"");
+  ASSERT_EQ(resumed.code, 0) << resumed.out << resumed.err;
+  EXPECT_THAT(resumed.out, HasSubstr("(judged by judge)"));
+  EXPECT_THAT(resumed.out, HasSubstr("Resumed: 4 answers from the transcript, no live call"));
+}
+
 TEST(CliGoals, SolveSamplesAnOwnProgramOnATaskFile) {
   RunResult r =
       Cli("solve --task-file examples/tasks/sort-into-bowls.toml --seed 2 --quiet --program "
