@@ -209,19 +209,19 @@ TEST(CliGoals, TheKeptTranscriptHoldsTheJudgeAnswers) {
   }
   EXPECT_EQ(judged, 2);  // the malformed first verdict and the re-asked one
   EXPECT_EQ(lines, 4);   // planner, codegen and the two judge answers
-  RunResult demo = Cli("demo --task unstack --seed 1 --no-record --transcript " +
-                       transcript.string());
+  RunResult demo =
+      Cli("demo --task unstack --seed 1 --no-record --transcript " + transcript.string());
   ASSERT_EQ(demo.code, 0) << demo.out << demo.err;
   EXPECT_THAT(demo.out, HasSubstr("(judged by judge)"));
   EXPECT_THAT(demo.out, HasSubstr("== Result: SUCCESS"));
   const fs::path empty = CliGoalsDir() / "no-replies.fixture.jsonl";
   std::ofstream(empty) << "";
   fs::remove_all(CliGoalsDir() / "state-no-replies");
-  RunResult resumed = Cli("run --resume " + transcript.string() +
-                          " --no-cache --no-record --llm \"command:python3 "
-                          "tests/data/fixtures/serve_fixture.py " +
-                          empty.string() + " " + (CliGoalsDir() / "state-no-replies").string() +
-                          "\"");
+  RunResult resumed =
+      Cli("run --resume " + transcript.string() +
+          " --no-cache --no-record --llm \"command:python3 "
+          "tests/data/fixtures/serve_fixture.py " +
+          empty.string() + " " + (CliGoalsDir() / "state-no-replies").string() + "\"");
   ASSERT_EQ(resumed.code, 0) << resumed.out << resumed.err;
   EXPECT_THAT(resumed.out, HasSubstr("(judged by judge)"));
   EXPECT_THAT(resumed.out, HasSubstr("Resumed: 4 answers from the transcript, no live call"));
