@@ -126,8 +126,20 @@ int RunImport() {
     if (!summary) return Fail(summary.error().ToString());
     episodes.emplace_back(std::move(*summary), std::move(*record));
   }
+  // The records' configurations (the model, budget, rounds, ... they state) must agree with
+  // each other before the store is opened (created), and with the store's.
+  std::vector<Json> configurations;
+  for (const auto& episode : episodes) {
+    configurations.push_back(eval::RecordConfiguration(episode.second));
+  }
+  if (auto ok = eval::CheckRecordsConfiguration(configurations, args.records); !ok) {
+    return Fail("bench import: " + ok.error().ToString());
+  }
   auto store = eval::ResultsStore::Open(args.store);
   if (!store) return Fail(store.error().ToString());
+  if (auto ok = eval::AdoptImportConfiguration(*store, configurations, args.records); !ok) {
+    return Fail("bench import: " + ok.error().ToString());
+  }
   int inserted = 0, identical = 0, conflicts = 0;
   for (std::size_t i = 0; i < episodes.size(); ++i) {
     const auto& [summary, record] = episodes[i];
@@ -364,6 +376,7 @@ int RunBench() {
     }
     Json record = std::move(outcome.record);
     record["bench"] = bench_options;
+    record["bench"]["version"] = kInstructflowVersion;  // as in the store's configuration
     if (const auto* resumed = dynamic_cast<const llm::ResumeProvider*>(base.get())) {
       record["bench"]["resumed_answers"] = resumed->replayed();
     }

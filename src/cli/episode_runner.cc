@@ -112,6 +112,19 @@ int RunEpisodeCommand(const EpisodeArgs& args, const domains::TaskInstance& inst
   }
   auto outcome = (*method)->RunEpisode(spec, services);
   if (!outcome) return Fail(outcome.error().ToString());
+  // The options that change results, as `bench` states them (its store configuration), so
+  // `bench import` can check the record against a store's.
+  std::string model_spec = provider_spec;
+  if (model_spec.starts_with("record:") && model_spec.find('=') != std::string::npos) {
+    model_spec = model_spec.substr(model_spec.find('=') + 1);  // record:FILE=SPEC
+  }
+  outcome->record["run"] = {{"llm", model_spec},
+                            {"max_rounds", args.max_rounds},
+                            {"budget", args.budget},
+                            {"reasoning", args.reasoning},
+                            {"embodied", !args.planar},
+                            {"ycb_dir", args.ycb_dir},
+                            {"version", kInstructflowVersion}};
   if (!args.no_record) {
     auto path = methods::WriteEpisodeRecord(outcome->record, args.out_dir);
     if (!path) return Fail(path.error().ToString());

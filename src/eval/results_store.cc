@@ -658,4 +658,92 @@ Status AdoptConfiguration(ResultsStore& store, const Json& configuration, StoreC
   return {};
 }
 
+Json RecordConfiguration(const Json& record) {
+  for (const char* key : {"bench", "run"}) {
+    if (!record.is_object() || !record.contains(key) || !record[key].is_object()) continue;
+    Json configuration = record[key];
+    configuration.erase("sampler");
+    configuration.erase("resumed_answers");
+    return configuration;
+  }
+  return Json::object();
+}
+
+namespace {
+
+// The options `a` and `b` both state, with their values in `a`.
+Json CommonOptions(const Json& a, const Json& b) {
+  Json out = Json::object();
+  for (const auto& [key, value] : a.items()) {
+    if (b.contains(key)) out[key] = value;
+  }
+  return out;
+}
+
+// The union of the records' configurations, each option from the first record stating it.
+Json UnionOf(const std::vector<Json>& configurations) {
+  Json out = Json::object();
+  for (const Json& c : configurations) {
+    for (const auto& [key, value] : c.items()) {
+      if (!out.contains(key)) out[key] = value;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Status CheckRecordsConfiguration(const std::vector<Json>& configurations,
+                                 const std::vector<std::string>& files) {
+  IFL_CHECK(configurations.size() == files.size(), "one configuration per record file");
+  // Each record against the union of those before it: the first to state an option sets it.
+  Json seen = Json::object();
+  std::map<std::string, std::size_t> stated_by;  // option -> the record that stated it first
+  for (std::size_t i = 0; i < configurations.size(); ++i) {
+    const Json& mine = configurations[i];
+    for (const auto& [key, value] : mine.items()) {
+      if (!seen.contains(key)) {
+        seen[key] = value;
+        stated_by[key] = i;
+      } else if (seen[key] != value) {
+        const std::size_t first = stated_by[key];
+        const std::string diff = ConfigurationDifferences(
+            CommonOptions(configurations[first], mine), CommonOptions(mine, configurations[first]),
+            true, "the first has", "the second");
+        return MakeError(ErrorCode::kInvalidArgument,
+                         fmt::format("{} and {} are episodes of different configurations ({}); "
+                                     "import them into different stores",
+                                     files[first], files[i], diff));
+      }
+    }
+  }
+  return {};
+}
+
+Status AdoptImportConfiguration(ResultsStore& store, const std::vector<Json>& configurations,
+                                const std::vector<std::string>& files) {
+  IFL_TRY(CheckRecordsConfiguration(configurations, files));
+  IFL_ASSIGN_OR_RETURN(std::optional<Json> stored, store.Configuration());
+  IFL_ASSIGN_OR_RETURN(const long long episodes, store.Count());
+  const Json mine = UnionOf(configurations);
+  if (episodes == 0) {
+    if (mine.empty()) return {};
+    return store.SetConfiguration(mine);
+  }
+  if (!stored) return {};  // a store written before configurations: nothing to check against
+  for (std::size_t i = 0; i < configurations.size(); ++i) {
+    const std::string diff = ConfigurationDifferences(CommonOptions(*stored, configurations[i]),
+                                                      CommonOptions(configurations[i], *stored),
+                                                      true, "the store has", "the record");
+    if (!diff.empty()) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("{} is an episode of another configuration than the store "
+                                   "holds ({}); import it into another store",
+                                   files[i], diff),
+                       store.path().string());
+    }
+  }
+  return {};
+}
+
 }  // namespace ifl::eval

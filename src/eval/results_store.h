@@ -119,6 +119,22 @@ std::string ConfigurationDifferences(const Json& stored, const Json& mine, bool 
                                      std::string_view stored_label = "the store has",
                                      std::string_view mine_label = "this run");
 
+// The configuration an episode record states: its "bench" object (a `bench` run's record) or
+// its "run" object (`instructflow run`'s), the keys of the store configuration above, without the
+// sampler (part of the key) and the resumed-answers count; an empty object for a record that
+// states none (one written before records carried it).
+Json RecordConfiguration(const Json& record);
+
+// Checks the records of one `bench import` (`configurations[i]`, RecordConfiguration of the
+// record file `files[i]`) against each other and against `store`: on every option both sides
+// state, the values must be equal. A store without episodes takes the union of the records'
+// configurations (when they state any). Errors are one line naming the differing options with
+// both values; nothing is written then.
+Status CheckRecordsConfiguration(const std::vector<Json>& configurations,
+                                 const std::vector<std::string>& files);
+Status AdoptImportConfiguration(ResultsStore& store, const std::vector<Json>& configurations,
+                                const std::vector<std::string>& files);
+
 struct MergeReport {
   long long inserted = 0;   // rows new to the output
   long long identical = 0;  // rows already present with the same record

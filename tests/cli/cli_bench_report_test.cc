@@ -170,6 +170,47 @@ TEST_F(CliBenchTest, ImportKeepsTheSameRecordWhateverTheOrder) {
   EXPECT_EQ(kept(Store("m.sqlite")), smaller);
 }
 
+// A record states its configuration (the "run" object `run` writes, the "bench" one of a grid
+// run): `bench import` refuses records of another configuration than the store's, and records
+// of different configurations in one import, with one line and exit 2, writing nothing.
+TEST_F(CliBenchTest, ImportRefusesRecordsOfAnotherConfiguration) {
+  auto with_model = [&](const std::string& fixture, const std::string& model) {
+    Json record = *ReadJsonFile(kFixtures + fixture);
+    record["run"] = {
+        {"llm", model},     {"max_rounds", 5}, {"budget", 0},       {"reasoning", "computed"},
+        {"embodied", true}, {"ycb_dir", ""},   {"version", "0.1.0"}};
+    const std::string path = (Dir() / (model.substr(7) + "-" + fixture)).string();
+    std::ofstream(path) << record.dump();
+    return path;
+  };
+  const std::string a1 = with_model("pyramid-proc3s-1.json", "openai:model-a");
+  const std::string a2 = with_model("pyramid-instructflow-1.json", "openai:model-a");
+  const std::string b = with_model("pyramid-proc3s-2.json", "openai:model-b");
+  ASSERT_EQ(CliBenchReportRunCli("bench import " + Store("s.sqlite") + " " + a1).code, 0);
+  testing_support::ExpectOneLineError(
+      CliBenchReportRunCli("bench import " + Store("s.sqlite") + " " + b),
+      b + " is an episode of another configuration than the store holds (llm: the store has "
+          "\"openai:model-a\", the record \"openai:model-b\")");
+  {
+    auto store = eval::ResultsStore::Open(Store("s.sqlite"));
+    ASSERT_TRUE(store.has_value());
+    EXPECT_EQ(*store->Count(), 1);  // nothing of the refused import was stored
+    auto configuration = store->Configuration();
+    ASSERT_TRUE(configuration.has_value() && configuration->has_value());
+    EXPECT_EQ((**configuration)["llm"], "openai:model-a");  // the first import's
+  }
+  RunResult same = CliBenchReportRunCli("bench import " + Store("s.sqlite") + " " + a2);
+  EXPECT_EQ(same.code, 0) << same.err;
+  EXPECT_THAT(same.out, HasSubstr("1 new"));
+  // Two configurations in one import: refused before the store is created.
+  testing_support::ExpectOneLineError(
+      CliBenchReportRunCli("bench import " + Store("t.sqlite") + " " + a1 + " " + b),
+      a1 + " and " + b +
+          " are episodes of different configurations (llm: the first has "
+          "\"openai:model-a\", the second \"openai:model-b\")");
+  EXPECT_FALSE(fs::exists(Store("t.sqlite")));
+}
+
 TEST_F(CliBenchTest, BadInputIsAOneLineErrorAndStoresNothing) {
   const std::string bad = (Dir() / "bad.json").string();
   std::ofstream(bad) << R"({"task": "star", "method": "cap", "seed": 1})";
