@@ -4,7 +4,9 @@
 #include <fmt/ranges.h>
 #include <glob.h>
 
+#include "ccsp/guided_strategy.h"
 #include "domains/task_catalog.h"
+#include "methods/method_registry.h"
 
 namespace ifl::cli {
 
@@ -99,6 +101,16 @@ Result<eval::Grid> MakeBenchGrid(const BenchGridSpec& spec) {
   IFL_ASSIGN_OR_RETURN(auto sigmas, eval::ParsePoseNoise(spec.pose_noise));
   IFL_ASSIGN_OR_RETURN(auto kinds, eval::ParseFeedbackNoiseList(spec.feedback_noise));
   grid.conditions = eval::NoiseConditions(sigmas, kinds);
+  auto sampler = ccsp::ParseSampler(spec.sampler);
+  if (!sampler) {
+    return MakeError(ErrorCode::kInvalidArgument, "--sampler: " + sampler.error().message);
+  }
+  for (std::string& m : grid.methods) {
+    if (m.find(methods::kSamplerSuffix) == std::string::npos &&
+        (m == "instructflow" || m == "instructflow-guided")) {
+      m = methods::MethodKey(m, *sampler);
+    }
+  }
   return grid;
 }
 

@@ -1,6 +1,7 @@
 // The benchmark grid named by `bench`'s options (--tasks, --methods, --seeds, --pose-noise,
-// --feedback-noise): shared by the grid run (`bench`), which runs it, and `bench submit` /
-// `bench status`, which split it into Slurm array tasks and count what each shard has stored.
+// --feedback-noise, and --sampler, which is part of the InstructFlow methods' store key): shared by
+// the grid run (`bench`), which runs it, and `bench submit` / `bench status`, which split it into
+// Slurm array tasks and count what each shard has stored.
 #pragma once
 
 #include <map>
@@ -20,6 +21,7 @@ struct BenchGridSpec {
   std::string seeds = "1-10";
   std::string pose_noise = "0";
   std::string feedback_noise = "none";
+  std::string sampler = "rejection";  // --sampler of the InstructFlow methods
 };
 
 // --tasks: "all", a suite of the catalogue (paper, hard, blocks, drawing, ycb) or a comma list
@@ -31,7 +33,9 @@ Result<std::vector<std::string>> SelectBenchTasks(std::string_view spec);
 std::map<std::string, methods::TaskFile>& BenchTaskFiles();
 
 // The grid, or the first option's one-line error (tasks, methods, seeds, pose noise,
-// feedback noise, in this order).
+// feedback noise, sampler, in this order). With a non-default sampler, instructflow and
+// instructflow-guided are named by their store key ("instructflow~sampler=guided",
+// methods::MethodKey).
 Result<eval::Grid> MakeBenchGrid(const BenchGridSpec& spec);
 
 }  // namespace ifl::cli

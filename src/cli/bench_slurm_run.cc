@@ -89,7 +89,8 @@ Json SlurmBenchRun::ToJson() const {
             {"methods", grid.methods},
             {"seeds", grid.seeds},
             {"pose_noise", grid.pose_noise},
-            {"feedback_noise", grid.feedback_noise}}},
+            {"feedback_noise", grid.feedback_noise},
+            {"sampler", grid.sampler}}},
           {"tables", tables},
           {"submissions", submitted}};
 }
@@ -124,6 +125,9 @@ Result<SlurmBenchRun> LoadSlurmBenchRun(const fs::path& dir) {
   IFL_ASSIGN_OR_RETURN(run.grid.pose_noise, Field<std::string>(grid, "pose_noise", grid_where));
   IFL_ASSIGN_OR_RETURN(run.grid.feedback_noise,
                        Field<std::string>(grid, "feedback_noise", grid_where));
+  if (grid.contains("sampler")) {  // absent in submissions of earlier versions: rejection
+    IFL_ASSIGN_OR_RETURN(run.grid.sampler, Field<std::string>(grid, "sampler", grid_where));
+  }
   IFL_ASSIGN_OR_RETURN(const Json submitted, Field<Json>(json, "submissions", where));
   if (!submitted.is_array()) return MakeError(ErrorCode::kParse, "submissions: not a list", where);
   for (const auto& s : submitted) {

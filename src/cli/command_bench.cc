@@ -227,17 +227,9 @@ int RunBench() {
                              .methods = args.methods,
                              .seeds = args.seeds,
                              .pose_noise = args.pose_noise,
-                             .feedback_noise = args.feedback_noise});
+                             .feedback_noise = args.feedback_noise,
+                             .sampler = args.sampler});
   if (!grid) return Fail(grid.error().ToString());
-  auto sampler = ccsp::ParseSampler(args.sampler);
-  if (!sampler) return Fail(fmt::format("bench: --sampler: {}", sampler.error().message));
-  for (std::string& m : grid->methods) {
-    // The sampler is part of the store key: "instructflow~sampler=guided".
-    if (m.find(methods::kSamplerSuffix) == std::string::npos &&
-        (m == "instructflow" || m == "instructflow-guided")) {
-      m = methods::MethodKey(m, *sampler);
-    }
-  }
   eval::Shard shard;
   if (!args.shard.empty()) {
     auto parsed = eval::ParseShard(args.shard);

@@ -111,7 +111,8 @@ Result<SlurmBenchRun> RunFromOptions(const CLI::App& bench, const SlurmArgs& arg
               .methods = Value(bench, "methods"),
               .seeds = Value(bench, "seeds"),
               .pose_noise = Value(bench, "pose-noise"),
-              .feedback_noise = Value(bench, "feedback-noise")};
+              .feedback_noise = Value(bench, "feedback-noise"),
+              .sampler = Value(bench, "sampler")};
   if (run.grid.methods.empty()) return bad("--methods is required (e.g. instructflow)");
   IFL_ASSIGN_OR_RETURN(const auto grid, MakeBenchGrid(run.grid));
   for (const auto& name : grid.methods) {

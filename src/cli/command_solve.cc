@@ -20,18 +20,16 @@
 #include <filesystem>
 #include <mutex>
 
-#include "ccsp/guided_strategy.h"
 #include "ccsp/task_problem.h"
 #include "cli/commands.h"
 #include "cli/scene_source.h"
 #include "cli/twin_option.h"
 #include "core/bounded_read.h"
-#include "constraints/evaluator.h"
 #include "core/json.h"
 #include "core/terminal_text.h"
 #include "domains/task_catalog.h"
+#include "methods/solve_options.h"
 #include "program/code_extraction.h"
-#include "methods/constraint_evidence.h"
 #include "sim/ycb_shapes.h"
 
 namespace ifl::cli {
@@ -120,24 +118,17 @@ int RunSolve() {
     fmt::print(stderr, "instructflow: note: {}: {}\n", args.program, p.note());
   }
 
-  ccsp::CcspOptions options;
-  auto sampler = ccsp::ParseSampler(args.sampler);
-  if (!sampler) return Fail(fmt::format("--sampler: {}", sampler.error().message));
-  options.strategy = *sampler;
-  for (std::size_t i = 0; i < args.constraints.size(); ++i) {
-    auto f = constraints::ParseFormula(args.constraints[i], fmt::format("--constraint[{}]", i));
-    if (!f) return Fail(f.error().ToString());
-    options.guidance.constraints.push_back(std::move(*f));
-  }
-  if (!args.constraints.empty() && options.strategy == ccsp::StrategyKind::kRejection) {
-    return Fail("--constraint needs --sampler guided or cem");
-  }
-  options.guidance.initial = methods::InitialView(p.instance());
-  options.budget = args.budget > 0 ? args.budget : p.DefaultBudget();
-  options.threads = args.threads;
-  options.episode_seed = args.source.seed;
-  options.top_k = args.top_k;
-  options.ground_batch = args.batch;
+  auto solve_options = methods::MakeSolveOptions(p, {.budget = args.budget,
+                                                     .threads = args.threads,
+                                                     .seed = args.source.seed,
+                                                     .top_k = args.top_k,
+                                                     .batch = args.batch,
+                                                     .sampler = args.sampler,
+                                                     .constraints = args.constraints,
+                                                     .sampler_option = "--sampler",
+                                                     .constraint_option = "--constraint"});
+  if (!solve_options) return Fail(solve_options.error().ToString());
+  ccsp::CcspOptions& options = *solve_options;
   ProgressBar bar(!args.quiet);
   std::mutex mu;
   options.on_progress = [&](const ccsp::CcspProgress& progress) {

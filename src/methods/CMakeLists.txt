@@ -5,6 +5,7 @@ ifl_add_module(NAME methods
   SRCS
     plan_check.cc
     constraint_evidence.cc
+    solve_options.cc
     episode_record.cc
     episode_recorder.cc
     task_inputs.cc

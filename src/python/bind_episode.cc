@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include "agents/planner.h"
+#include "ccsp/guided_strategy.h"
 #include "llm/accounting.h"
 #include "llm/provider_factory.h"
 #include "methods/episode_record.h"
@@ -31,6 +32,7 @@ struct EpisodeArgs {
   double temperature = 0.0;
   bool cache = true;
   std::string out_dir;  // empty: no record file
+  std::string sampler = "rejection";  // the InstructFlow methods' CCSP sampler
 };
 
 methods::MethodOptions ToMethodOptions(const EpisodeArgs& args) {
@@ -49,6 +51,9 @@ methods::MethodOptions ToMethodOptions(const EpisodeArgs& args) {
   o.instructflow.budget = args.budget;
   o.instructflow.threads = args.threads;
   o.instructflow.temperature = args.temperature;
+  auto sampler = ccsp::ParseSampler(args.sampler);
+  if (!sampler) RaiseInvalid("sampler: " + sampler.error().message);
+  o.instructflow.sampler = *sampler;
   return o;
 }
 
@@ -116,7 +121,7 @@ void BindEpisode(py::module_& m) {
       [](const SceneHandle& scene, py::object model, const std::string& model_name,
          std::uint64_t seed, const std::string& method, int max_rounds,
          const std::string& reasoning, std::int64_t budget, int threads, double temperature,
-         bool cache, const std::string& out_dir) {
+         bool cache, const std::string& out_dir, const std::string& sampler) {
         return RunEpisode(scene, std::move(model), model_name,
                           EpisodeArgs{.seed = seed,
                                       .method = method,
@@ -126,11 +131,12 @@ void BindEpisode(py::module_& m) {
                                       .threads = threads,
                                       .temperature = temperature,
                                       .cache = cache,
-                                      .out_dir = out_dir});
+                                      .out_dir = out_dir,
+                                      .sampler = sampler});
       },
       py::arg("scene"), py::arg("model"), py::arg("model_name"), py::arg("seed"), py::arg("method"),
       py::arg("max_rounds"), py::arg("reasoning"), py::arg("budget"), py::arg("threads"),
-      py::arg("temperature"), py::arg("cache"), py::arg("out_dir"),
+      py::arg("temperature"), py::arg("cache"), py::arg("out_dir"), py::arg("sampler"),
       "Runs one episode (see instructflow.run_episode).");
   m.def(
       "methods", [] { return methods::MethodNames(); }, "The planning methods' names.");

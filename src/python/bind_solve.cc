@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "ccsp/task_problem.h"
+#include "methods/solve_options.h"
 #include "python/bindings.h"
 #include "python/errors.h"
 #include "python/json_convert.h"
@@ -25,6 +26,8 @@ struct SolveArgs {
   int batch = 0;  // 0: adaptive
   double noise = 0.0;
   bool execute = true;
+  std::string sampler = "rejection";
+  std::vector<std::string> constraints;  // formulas guiding the guided/cem sampler
 };
 
 py::object Solve(const SceneHandle& scene, const std::string& program, const SolveArgs& args,
@@ -41,6 +44,7 @@ py::object Solve(const SceneHandle& scene, const std::string& program, const Sol
   std::optional<py::error_already_set> progress_error;
   std::mutex progress_mutex;
   Result<std::unique_ptr<ccsp::TaskProblem>> problem;
+  Result<ccsp::CcspOptions> options;
   Result<ccsp::CcspResult> result;
   std::string load_error;
   {
@@ -48,14 +52,20 @@ py::object Solve(const SceneHandle& scene, const std::string& program, const Sol
     problem = ccsp::TaskProblem::Create(*scene.instance, program, PythonRuntimeOptions());
     if (problem) {
       ccsp::TaskProblem& p = **problem;
-      ccsp::CcspOptions options;
-      options.budget = args.budget > 0 ? args.budget : p.DefaultBudget();
-      options.threads = args.threads;
-      options.episode_seed = args.seed;
-      options.top_k = args.top_k;
-      options.ground_batch = args.batch;
+      options = methods::MakeSolveOptions(p, {.budget = args.budget,
+                                              .threads = args.threads,
+                                              .seed = args.seed,
+                                              .top_k = args.top_k,
+                                              .batch = args.batch,
+                                              .sampler = args.sampler,
+                                              .constraints = args.constraints,
+                                              .sampler_option = "sampler",
+                                              .constraint_option = "constraints"});
+    }
+    if (problem && options) {
+      ccsp::TaskProblem& p = **problem;
       if (!progress.is_none()) {
-        options.on_progress = [&](const ccsp::CcspProgress& pr) {
+        options->on_progress = [&](const ccsp::CcspProgress& pr) {
           std::lock_guard lock(progress_mutex);
           if (progress_error) return;
           py::gil_scoped_acquire gil;
@@ -71,7 +81,7 @@ py::object Solve(const SceneHandle& scene, const std::string& program, const Sol
           }
         };
       }
-      result = ccsp::SolveCcsp(p.Problem(), options);
+      result = ccsp::SolveCcsp(p.Problem(), *options);
       load_error = p.load_error();
     }
   }
@@ -82,6 +92,13 @@ py::object Solve(const SceneHandle& scene, const std::string& program, const Sol
       if (c == '\n') c = ' ';
     }
     Raise(e);  // located as program[...]:LINE
+  }
+  if (!options) {
+    {
+      py::gil_scoped_release nogil;
+      problem->reset();  // stops the sandbox workers without holding the GIL
+    }
+    RaiseInvalid(options.error().ToString());
   }
   if (!result) {
     Error e = result.error();
@@ -139,7 +156,8 @@ void BindSolve(py::module_& m) {
       "solve",
       [](const SceneHandle& scene, const std::string& program, std::uint64_t seed,
          std::int64_t budget, int threads, int top_k, int batch, double noise, bool execute,
-         py::object progress) {
+         py::object progress, const std::string& sampler,
+         const std::vector<std::string>& constraints) {
         return Solve(scene, program,
                      SolveArgs{.seed = seed,
                                .budget = budget,
@@ -147,11 +165,14 @@ void BindSolve(py::module_& m) {
                                .top_k = top_k,
                                .batch = batch,
                                .noise = noise,
-                               .execute = execute},
+                               .execute = execute,
+                               .sampler = sampler,
+                               .constraints = constraints},
                      std::move(progress));
       },
       py::arg("scene"), py::arg("program"), py::arg("seed"), py::arg("budget"), py::arg("threads"),
       py::arg("top_k"), py::arg("batch"), py::arg("noise"), py::arg("execute"), py::arg("progress"),
+      py::arg("sampler"), py::arg("constraints"),
       "Runs CCSP for a plan program (see instructflow.solve).");
 }
 

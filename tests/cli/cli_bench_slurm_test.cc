@@ -83,6 +83,9 @@ TEST_F(CliBenchSlurmTest, BadSubmissionsAreOneLineErrorsAndSubmitNothing) {
   ExpectOneLineError(
       CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --sbatch-arg=--array=1"),
       "--array");
+  ExpectOneLineError(
+      CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --sampler annealing"),
+      "--sampler: unknown sampler");
   EXPECT_FALSE(fs::exists(run));
   ExpectOneLineError(CliBenchSlurmRunCli("bench status " + run), "submit.json");
 
@@ -189,6 +192,35 @@ TEST_F(CliBenchSlurmTest, TwoShardArrayMergesToTheLocalTablesAndResubmitsOnlyThe
     EXPECT_THAT(testing_support::Slurp(entry.path()), Not(HasSubstr(kSecret))) << entry.path();
   }
   ::unsetenv("OPENAI_API_KEY");
+  cluster.Stop();
+}
+
+// A result-changing option reaches the shards: with --sampler guided the merged store holds the
+// guided method's key ("instructflow~sampler=guided"), as a local bench with it would.
+TEST_F(CliBenchSlurmTest, TheSamplerReachesTheShardsAndTheirStoreKeys) {
+  if (const std::string reason = SlurmCluster::Unavailable(); !reason.empty()) {
+    GTEST_SKIP() << reason;
+  }
+  SlurmCluster cluster;
+  ASSERT_EQ(cluster.Start(Path("cluster")), "");
+  const fs::path run = Path("run");
+  RunResult submit = CliBenchSlurmRunCli(
+      "bench submit --slurm --shards 1 --time 5 --dir " + run.string() +
+      " --tasks line --methods instructflow --sampler guided --budget 2 --max-rounds 0 "
+      "--no-cache --seeds 1 --llm \"command:python3 tests/data/fixtures/serve_bench_fixture.py "
+      "tests/data/fixtures/bench_line.fixture.jsonl\"");
+  ASSERT_EQ(submit.code, 0) << submit.out << submit.err;
+  EXPECT_THAT(testing_support::Slurp(run / "shards.sbatch"), HasSubstr("'--sampler=guided'"));
+  ASSERT_TRUE(QueueDrains(90)) << SlurmCluster::Output("squeue");
+  RunResult done = CliBenchSlurmRunCli("bench status " + run.string());
+  std::string logs;
+  for (const auto& entry : fs::directory_iterator(run / "logs")) {
+    logs += testing_support::Slurp(entry.path());
+  }
+  EXPECT_EQ(done.code, 0) << done.out << done.err << logs;
+  const std::set<eval::EpisodeKey> keys = Done(run / "results.sqlite");
+  ASSERT_EQ(keys.size(), 1u);
+  EXPECT_EQ(keys.begin()->method, "instructflow~sampler=guided");
   cluster.Stop();
 }
 

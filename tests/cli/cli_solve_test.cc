@@ -91,6 +91,38 @@ TEST(CliSolveTest, BadInputIsAOneLineError) {
                      "/nonexistent/prog.py");
 }
 
+// --sampler guided with an interval --constraint: the plan found keeps to the interval (the
+// program samples x_offset over the whole bowl); refused: an unknown sampler, a constraint
+// without a guided sampler, a constraint that does not parse (located).
+TEST(CliSolveTest, TheGuidedSamplerKeepsToAnIntervalConstraint) {
+  const RunResult r = CliSolveRunCli(
+      "solve --task unstack --seed 0 --budget 200 --quiet --json --sampler guided "
+      "--constraint 'x_offset ∈ [0.004, 0.006]' --program " +
+      Program("unstack_clear_then_place.py"));
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const Json j = Json::parse(r.out);
+  const Json& ccsp = j.at("ccsp");
+  ASSERT_TRUE(ccsp.at("feasible").get<bool>()) << r.out;
+  bool seen = false;
+  for (std::size_t i = 0; i < ccsp.at("parameters").size(); ++i) {
+    if (ccsp.at("parameters")[i].at("name") != "x_offset") continue;
+    const double x = ccsp.at("values")[i].get<double>();
+    EXPECT_GE(x, 0.004);
+    EXPECT_LE(x, 0.006);
+    seen = true;
+  }
+  EXPECT_TRUE(seen) << r.out;
+
+  const std::string program = " --program " + Program("unstack_clear_then_place.py");
+  ExpectOneLineError(CliSolveRunCli("solve --task unstack --sampler annealing" + program),
+                     "--sampler: unknown sampler");
+  ExpectOneLineError(CliSolveRunCli("solve --task unstack --constraint 'x_offset > 0'" + program),
+                     "--constraint: only with --sampler guided or cem");
+  ExpectOneLineError(
+      CliSolveRunCli("solve --task unstack --sampler cem --constraint 'x_offset ∈ [0.1'" + program),
+      "--constraint[0]:1:");
+}
+
 // The drawing domain: the default budget is the paper's 10000, the plan is a star of draw_line
 // actions, and its execution on the canvas passes the star check.
 TEST(CliSolveTest, DrawingStarIsFoundExecutedAndChecked) {

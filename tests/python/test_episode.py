@@ -42,6 +42,16 @@ def test_success_in_round_zero(uncovered):
     assert r.model == "python:my-local-model"
 
 
+def test_the_sampler_reaches_the_instructflow_loop(covered):
+    r, model = run(covered, "collision_repair.fixture.jsonl", sampler="guided")
+    assert r.success and r.feedback_rounds == 1, r.reason
+    assert r.method == "instructflow~sampler=guided"  # as the key of a bench store
+    assert r.record["method"] == r.method
+    assert r.record["options"]["sampler"] == "guided"
+    with pytest.raises(ifl.InputError, match="sampler: unknown sampler"):
+        ifl.run_episode(covered, model=model, sampler="annealing")
+
+
 def test_a_callable_that_raises_is_a_provider_error(covered):
     def broken(messages, options):
         raise ValueError("the local model crashed")

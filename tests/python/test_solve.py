@@ -90,3 +90,30 @@ def test_the_gil_is_released_while_sampling(covered):
     t.join()
     # With the GIL held for the whole solve, this thread would not have run at all.
     assert ticks > 20
+
+
+def _value(result, name):
+    return result.values[[p["name"] for p in result.parameters].index(name)]
+
+
+def test_the_guided_sampler_samples_inside_an_interval_constraint(uncovered):
+    # The program samples x_offset in [-0.01, 0.01]; the interval narrows the domain.
+    for seed in (3, 7):
+        r = ifl.solve(uncovered, PROGRAM, seed=seed, budget=40, sampler="guided",
+                      constraints=["x_offset ∈ [0.004, 0.006]"])
+        assert r.feasible and r.success
+        assert 0.004 <= _value(r, "x_offset") <= 0.006
+        assert -0.01 <= _value(r, "y_offset") <= 0.01
+    cem = ifl.solve(uncovered, PROGRAM, seed=3, budget=40, sampler="cem",
+                    constraints="x_offset < -0.005")  # one formula as a plain string
+    assert cem.feasible and _value(cem, "x_offset") < -0.005
+
+
+def test_bad_sampler_requests_are_input_errors(uncovered):
+    with pytest.raises(ifl.InputError, match="sampler: unknown sampler"):
+        ifl.solve(uncovered, PROGRAM, budget=5, sampler="annealing")
+    with pytest.raises(ifl.InputError, match="constraints: only with sampler guided or cem"):
+        ifl.solve(uncovered, PROGRAM, budget=5, constraints=["x_offset > 0"])
+    with pytest.raises(ifl.InputError, match=r"constraints\[1\]:1:"):
+        ifl.solve(uncovered, PROGRAM, budget=5, sampler="guided",
+                  constraints=["x_offset > 0", "x_offset ∈ [0.1"])

@@ -345,7 +345,8 @@ def solve(task_or_scene: TaskOrScene, program: Union[str, os.PathLike], *,
           seed: Optional[int] = None, budget: Optional[int] = None, threads: int = 1,
           top_k: int = 2, batch: int = 0, noise: float = 0.0, execute: bool = True,
           planar: bool = False,
-          progress: Optional[Callable[[Dict[str, Any]], None]] = None) -> SolveResult:
+          progress: Optional[Callable[[Dict[str, Any]], None]] = None,
+          sampler: str = "rejection", constraints: Sequence[str] = ()) -> SolveResult:
     """Runs CCSP for a plan program on a scene, then executes the plan found
     (``instructflow solve``).
 
@@ -358,12 +359,20 @@ def solve(task_or_scene: TaskOrScene, program: Union[str, os.PathLike], *,
     results do not depend on it.
     progress: called with {"completed", "budget", "feasible_found", "finished"} while sampling
     (from worker threads, one call at a time); an exception it raises is re-raised once
-    sampling has ended. planar: drawing, the planar twin (for a task name). A program that does not load raises InputError with the runtime's
-    located diagnostic."""
+    sampling has ended. planar: drawing, the planar twin (for a task name).
+    sampler: "rejection" (the paper's uniform sampling), "guided" or "cem" (docs/ccsp.md);
+    constraints: formulas of docs/constraints.md guiding the guided/cem sampler, e.g.
+    "x_offset ∈ [0.004, 0.006]" (an interval narrows the domain, a state or plan constraint
+    rejects samples before physics); they need sampler "guided" or "cem". A program that does
+    not load raises InputError with the runtime's located diagnostic; so do an unknown sampler
+    and a constraint that does not parse (located as constraints[i]:1:col)."""
     seed_value = _seed_for(task_or_scene, seed, 0)
     s = _scene_of(task_or_scene, seed_value, planar)
+    if isinstance(constraints, str):
+        constraints = [constraints]
     d = _core.solve(s, _program_text(program), seed_value, int(budget or 0), int(threads),
-                    int(top_k), int(batch), float(noise), bool(execute), progress)
+                    int(top_k), int(batch), float(noise), bool(execute), progress, str(sampler),
+                    [str(c) for c in constraints])
     c = d["ccsp"]
     return SolveResult(
         task=d["task"], seed=int(d["seed"]), feasible=bool(c["feasible"]),
@@ -383,7 +392,8 @@ def run_episode(task_or_scene: TaskOrScene, *, model: Union[ModelCallable, str],
                 reasoning: str = "computed", budget: Optional[int] = None, threads: int = 1,
                 temperature: float = 0.0, planar: bool = False, cache: bool = True,
                 model_name: Optional[str] = None,
-                out_dir: Optional[Union[str, os.PathLike]] = None) -> EpisodeResult:
+                out_dir: Optional[Union[str, os.PathLike]] = None,
+                sampler: str = "rejection") -> EpisodeResult:
     """Runs one planning episode (``instructflow run``).
 
     model: a Python callable ``model(messages, options) -> str`` — e.g. a local
@@ -399,7 +409,10 @@ def run_episode(task_or_scene: TaskOrScene, *, model: Union[ModelCallable, str],
     instead of the paper's embodied one (for a task name; a Scene keeps its own choice).
     cache: use the response cache for provider specs (temperature 0). model_name: the name
     the record shows for a callable (default: its __qualname__). out_dir: also write the
-    episode record file there ("<method>-<task>-seed<seed>.json").
+    episode record file there ("<method>-<task>-seed<seed>.json"). sampler: the CCSP sampler
+    of the InstructFlow methods, "rejection", "guided" (the induced constraints narrow the
+    domain and reject samples before physics) or "cem" (``--sampler`` of the CLI); the
+    record's method is then e.g. "instructflow~sampler=guided", as in a bench store.
 
     Program code the model writes runs only in sandboxed instructflow-worker processes.
     Several episodes may run at once in several Python threads."""
@@ -407,7 +420,8 @@ def run_episode(task_or_scene: TaskOrScene, *, model: Union[ModelCallable, str],
     s = _scene_of(task_or_scene, seed_value, planar)
     d = _core.run_episode(s, model, model_name or "", seed_value, method, int(max_rounds),
                           reasoning, int(budget or 0), int(threads), float(temperature),
-                          bool(cache), os.fspath(out_dir) if out_dir is not None else "")
+                          bool(cache), os.fspath(out_dir) if out_dir is not None else "",
+                          str(sampler))
     return EpisodeResult(**d)
 
 
