@@ -1,13 +1,19 @@
 // Costs of the sandboxed program runtime: grounding a 6-action plan (paper Figure 5) in
 // batches and one call at a time, and starting a worker until it is ready, both by fork +
 // exec (interpreter + numpy + lockdown) and forked from the zygote (lockdown only). Reports
-// the workers' resident and private memory and the zygote's.
+// the workers' resident and private memory and the zygote's. BM_WorkerStartOversubscribed
+// starts zygote workers while 2 × nproc CPU hog threads run (issue 16: p99 ≤ 1 s).
 #include <benchmark/benchmark.h>
+#include <fmt/core.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "core/rng.h"
 #include "domains/blocks/program_api.h"
@@ -170,6 +176,64 @@ void BM_WorkerStart(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WorkerStart)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(10);
+
+// Zygote worker starts (spawn until ready) while `factor` × nproc threads spin on the CPU
+// (started before and stopped after the timed loop, by the benchmark): the p50, p99 and
+// maximum start latency over the iterations, and how many hogs ran.
+void BM_WorkerStartOversubscribed(benchmark::State& state) {
+  auto exe = FindWorkerExecutable();
+  if (!exe) {
+    state.SkipWithError(exe.error().message.c_str());
+    return;
+  }
+  const SandboxLimits limits;
+  auto zygote = std::make_shared<WorkerZygote>(*exe, limits.start_timeout);
+  if (Status s = zygote->Start(); !s) {
+    state.SkipWithError(s.error().message.c_str());
+    return;
+  }
+  const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
+  const auto hogs = static_cast<unsigned>(state.range(0)) * cpus;
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> threads;
+  for (unsigned i = 0; i < hogs; ++i) {
+    threads.emplace_back([&stop] {
+      volatile std::uint64_t x = 0;
+      while (!stop.load(std::memory_order_relaxed)) x = x + 1;
+    });
+  }
+  std::vector<double> ms;
+  for (auto _ : state) {
+    WorkerProcess worker(*exe, limits, zygote);
+    if (!worker.Spawn() || !worker.WaitReady() || !worker.from_zygote()) {
+      state.SkipWithError("worker did not start from the zygote");
+      break;
+    }
+    ms.push_back(static_cast<double>(worker.start_time().count()) / 1000.0);
+    state.PauseTiming();
+    worker.Kill();
+    state.ResumeTiming();
+  }
+  stop = true;
+  for (auto& t : threads) t.join();
+  if (ms.empty()) return;
+  std::sort(ms.begin(), ms.end());
+  auto quantile = [&](double q) {
+    const auto i = static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1) + 0.5);
+    return ms[std::min(i, ms.size() - 1)];
+  };
+  state.SetLabel(fmt::format("{} hog threads on {} cpus", hogs, cpus));
+  state.counters["hogs"] = static_cast<double>(hogs);
+  state.counters["p50_ms"] = quantile(0.50);
+  state.counters["p99_ms"] = quantile(0.99);
+  state.counters["max_ms"] = ms.back();
+}
+BENCHMARK(BM_WorkerStartOversubscribed)
+    ->Arg(0)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace ifl::program
