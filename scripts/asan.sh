@@ -8,6 +8,7 @@
 #   scripts/asan.sh                 # configure, build, run all (jobs: nproc)
 #   JOBS=1 scripts/asan.sh -R CliGoals   # extra arguments go to ctest
 #
+# Third-party leaks are suppressed in scripts/lsan.supp (each with its reason).
 # halt_on_error: the first error aborts the process (UBSan too: -fno-sanitize-recover). The
 # sandbox worker (instructflow-worker) is built without sanitizers: it limits its own address
 # space, which ASan's shadow memory cannot live with (src/program/CMakeLists.txt). The Python
@@ -28,7 +29,7 @@ rm -rf "$reports"
 mkdir -p "$reports"
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=0:strict_string_checks=1:log_path=$reports/asan${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
-export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 set +e
 ctest --preset asan -j "$jobs" "$@" 2>&1 | tee "$log"
 status=${PIPESTATUS[0]}
@@ -36,7 +37,10 @@ set -e
 tested=$(date +%s)
 
 shopt -s nullglob
-found=("$reports"/*)
+found=()
+for f in "$reports"/*; do
+  if grep -qE "ERROR: |runtime error:" "$f"; then found+=("$f"); fi
+done
 echo
 echo "== ASan/UBSan suite summary"
 echo "build: $((built - start)) s wall (jobs $jobs), tests: $((tested - built)) s wall"

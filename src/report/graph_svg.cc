@@ -25,6 +25,15 @@ std::mutex& GraphvizMutex() {
   return m;
 }
 
+// One Graphviz context for the process, never freed: the text layout plugin caches font data
+// across contexts, so a layout in a second context read the font name the first context's
+// gvFreeContext had freed (ASan: heap-use-after-free in textspan_size, from the episode
+// report of `run`). Call with GraphvizMutex held.
+GVC_t* GraphvizContext() {
+  static GVC_t* const gvc = gvContext();
+  return gvc;
+}
+
 }  // namespace
 
 std::string MarkNodes(std::string_view dot, const std::vector<std::string>& added,
@@ -53,7 +62,7 @@ Result<std::string> DotToSvg(std::string_view dot) {
                      fmt::format("Graphviz could not read the DOT text{}{}", last ? ": " : "",
                                  last ? std::string(last) : std::string()));
   }
-  GVC_t* gvc = gvContext();
+  GVC_t* gvc = GraphvizContext();
   std::string svg;
   Status status;
   if (gvLayout(gvc, graph, "dot") != 0) {
@@ -70,7 +79,6 @@ Result<std::string> DotToSvg(std::string_view dot) {
     gvFreeLayout(gvc, graph);
   }
   agclose(graph);
-  gvFreeContext(gvc);
   if (!status) return std::unexpected(status.error());
   const std::size_t start = svg.find("<svg");
   if (start == std::string::npos) {

@@ -110,6 +110,19 @@ TEST(GraphSvgTest, LaysOutDotAndRefusesBrokenText) {
   EXPECT_TRUE(DotToSvg("digraph { a -> b; }"));
 }
 
+// Layouts one after another in one process (as the report of every round of an episode) give
+// the same SVG for the same graph: one Graphviz context serves them all (with a fresh context
+// per layout, the second read font data the first one's had freed: ASan, heap-use-after-free).
+TEST(GraphSvgTest, LayoutsOneAfterAnotherAgree) {
+  auto first = DotToSvg(kDot0);
+  auto marked = DotToSvg(MarkNodes(kDot0, {"n2"}, {"n1"}));
+  auto again = DotToSvg(kDot0);
+  ASSERT_TRUE(first && marked && again);
+  EXPECT_EQ(*first, *again);
+  EXPECT_NE(*first, *marked);
+  EXPECT_THAT(*again, HasSubstr("Place it on the blue block"));
+}
+
 TEST(SvgChartsTest, BarsScaleToTheLargestAndRangesSpanBothSides) {
   const std::string bars = BarChart({{"a", 10}, {"b", 5}});
   std::smatch m;

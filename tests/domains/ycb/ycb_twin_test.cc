@@ -251,7 +251,8 @@ TEST(YcbTwinTest, SampledGraspsHoldWhatTheyGrasp) {
       EXPECT_TRUE(v.empty()) << o.name << ": " << YcbTwinMessages(v);
       ASSERT_EQ(twin.State().held, o.name);
       // The held object rose with the hand: 0.15 above where it was.
-      const auto* s = twin.State().Find(o.name);
+      const sim::WorldState held = twin.State();  // (State() returns a copy: keep it alive)
+      const auto* s = held.Find(o.name);
       EXPECT_NEAR(s->pose.position.z(), o.pose.position.z() + 0.15, 1e-6);
       ++holds;
       // The protocol's sampler (x, y ~ U(-0.04, 0.04) around the centroid) for comparison.
