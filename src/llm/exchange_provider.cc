@@ -56,6 +56,15 @@ Result<std::unique_ptr<ExchangeProvider>> ExchangeProvider::Open(const std::file
       new ExchangeProvider(dir, std::move(options), highest + 1));
 }
 
+std::string ExchangeImageFileName(int number, std::size_t message, std::size_t image,
+                                  std::string_view mime_type) {
+  std::string_view ext = "bin";
+  if (mime_type == "image/png") ext = "png";
+  if (mime_type == "image/jpeg") ext = "jpg";
+  return fmt::format("{}.message-{}.image-{}.{}", ExchangeProvider::Stem(number), message, image,
+                     ext);
+}
+
 std::string RenderPromptMarkdown(int number, const std::vector<Message>& messages,
                                  const ChatOptions& options, std::string_view response_file) {
   std::string out = fmt::format("# Request {}\n\n", ExchangeProvider::Stem(number));
@@ -81,8 +90,9 @@ std::string RenderPromptMarkdown(int number, const std::vector<Message>& message
     for (std::size_t k = 0; k < m.images.size(); ++k) {
       out += fmt::format(
           "\n(image {}: {}, {} base64 characters, in the request JSON at "
-          "messages[{}].images[{}])\n",
-          k, m.images[k].mime_type, m.images[k].base64.size(), i, k);
+          "messages[{}].images[{}]; decoded: `{}`)\n",
+          k, m.images[k].mime_type, m.images[k].base64.size(), i, k,
+          ExchangeImageFileName(number, i, k, m.images[k].mime_type));
     }
   }
   return out;
@@ -119,6 +129,21 @@ Result<ChatResponse> ExchangeProvider::Chat(const std::vector<Message>& messages
   request["response_file"] = response_path.filename().string();
   if (!options.role.empty()) request["role"] = options.role;
   if (!options.episode.empty()) request["episode"] = options.episode;
+  // The pictures as files a person or an agent can open, before the request that names them.
+  for (std::size_t i = 0; i < messages.size(); ++i) {
+    for (std::size_t k = 0; k < messages[i].images.size(); ++k) {
+      const Image& image = messages[i].images[k];
+      const std::string file = ExchangeImageFileName(number, i, k, image.mime_type);
+      auto bytes = DecodeBase64(image.base64);
+      if (!bytes) {
+        return MakeError(ErrorCode::kInvalidArgument,
+                         fmt::format("image {} of message {}: {}", k, i, bytes.error().message),
+                         (dir_ / file).string());
+      }
+      IFL_TRY(WriteFileAtomic(dir_ / file, *bytes));
+      request["messages"][i]["images"][k]["file"] = file;
+    }
+  }
   // The prompt first, the request last: request.json appearing means both are complete.
   IFL_TRY(WriteFileAtomic(
       dir_ / (stem + ".prompt.md"),

@@ -53,6 +53,11 @@ class ExchangeProvider final : public Provider {
   int next_;
 };
 
+// The file an attached image of a request is decoded into, beside the request:
+// "NNNN.message-<i>.image-<k>.png" (message i of the request, its k-th image).
+std::string ExchangeImageFileName(int number, std::size_t message, std::size_t image,
+                                  std::string_view mime_type);
+
 // The readable prompt file written for a request.
 std::string RenderPromptMarkdown(int number, const std::vector<Message>& messages,
                                  const ChatOptions& options, std::string_view response_file);

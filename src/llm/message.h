@@ -48,5 +48,8 @@ Result<std::vector<Message>> MessagesFromJson(const Json& json, std::string_view
 
 // Base64 (RFC 4648, with padding) of raw bytes, for attaching a PNG read from disk.
 std::string EncodeBase64(std::string_view bytes);
+// The bytes of RFC 4648 base64 text (padding optional, no whitespace); an invalid character
+// or length is an error.
+Result<std::string> DecodeBase64(std::string_view text);
 
 }  // namespace ifl::llm

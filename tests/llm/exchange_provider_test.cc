@@ -86,6 +86,48 @@ TEST(ExchangeProvider, RoundTripWithAHelperThreadAnswering) {
   EXPECT_THAT((*announced)[1], HasSubstr("0002.response.md"));
 }
 
+TEST(ExchangeProvider, ImagesAreWrittenAsFilesBesideTheRequest) {
+  const auto dir = FreshDir("exchange-images");
+  auto provider = ExchangeProvider::Open(dir, Fast());
+  ASSERT_TRUE(provider.has_value()) << provider.error().ToString();
+  // Two distinct byte strings standing in for PNG files (the exchange does not decode them).
+  const std::string before = std::string("\x89PNG\r\n\x1a\n", 8) + "before-bytes";
+  const std::string after = std::string("\x89PNG\r\n\x1a\n", 8) + "after!";
+  Json seen_request;
+  std::string seen_prompt, seen_before, seen_after;
+  std::thread agent([&] {
+    ASSERT_TRUE(WaitFor(dir / "0001.request.json"));
+    seen_request = *ReadJsonFile(dir / "0001.request.json");
+    seen_prompt = *ReadFile(dir / "0001.prompt.md");
+    seen_before = *ReadFile(dir / "0001.message-1.image-0.png");
+    seen_after = *ReadFile(dir / "0001.message-1.image-1.png");
+    std::ofstream(dir / "0001.response.md") << "seen\n";
+  });
+  auto a = (*provider)->Chat(
+      {Message::System("Judge."),
+       Message::User("Before and after:",
+                     {{"image/png", EncodeBase64(before)}, {"image/png", EncodeBase64(after)}})},
+      {});
+  agent.join();
+  ASSERT_TRUE(a.has_value()) << a.error().ToString();
+  EXPECT_EQ(seen_before, before);
+  EXPECT_EQ(seen_after, after);
+  EXPECT_EQ(seen_request["messages"][1]["images"][0]["file"], "0001.message-1.image-0.png");
+  EXPECT_EQ(seen_request["messages"][1]["images"][1]["data"], EncodeBase64(after));
+  EXPECT_THAT(seen_prompt, HasSubstr("decoded: `0001.message-1.image-1.png`"));
+}
+
+TEST(Base64, DecodeInvertsEncodeAndRejectsGarbage) {
+  for (const std::string& bytes : {std::string(), std::string("a"), std::string("ab"),
+                                   std::string("abc"), std::string("\x00\xff\x10\x80", 4)}) {
+    auto back = DecodeBase64(EncodeBase64(bytes));
+    ASSERT_TRUE(back.has_value()) << back.error().ToString();
+    EXPECT_EQ(*back, bytes);
+  }
+  EXPECT_FALSE(DecodeBase64("ab$d").has_value());
+  EXPECT_FALSE(DecodeBase64("abcde").has_value());
+}
+
 TEST(ExchangeProvider, ErrorFileFailsTheCallAndTimeoutIsReported) {
   const auto dir = FreshDir("exchange");
   auto options = Fast();
