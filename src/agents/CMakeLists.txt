@@ -25,6 +25,7 @@ set(IFL_PROMPT_FILES
   roles/code_repair_constraint.md
   roles/planner_revise_feedback.md
   roles/goal_judge.md
+  roles/goal_judge_vlm.md
 )
 set(IFL_PROMPT_SRCS "")
 set(IFL_PROMPT_TABLE "")

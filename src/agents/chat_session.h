@@ -29,11 +29,11 @@ class ChatSession {
   // message in the history. On an error the history keeps the user turn only.
   template <typename T>
   Result<T> Ask(AgentContext& context, std::string_view purpose, std::string user,
-                const ReplyParser<T>& parse) {
+                const ReplyParser<T>& parse, std::vector<llm::Image> images = {}) {
     std::vector<ModelExchange> local;
     AgentContext inner = context;
     inner.log = &local;
-    messages_.push_back(llm::Message::User(std::move(user)));
+    messages_.push_back(llm::Message::User(std::move(user), std::move(images)));
     Result<T> out = AskParsed(inner, role_, purpose, messages_, parse);
     calls_ += int(local.size());
     if (out && !local.empty()) {

@@ -75,4 +75,17 @@ Result<JudgeVerdict> JudgeGoal(AgentContext& context, const JudgeRequest& reques
                                  ReplyParser<JudgeVerdict>(ParseJudgeVerdict));
 }
 
+Result<JudgeVerdict> JudgeGoalFromPictures(AgentContext& context, const std::string& goal,
+                                           const std::string& initial_state,
+                                           const JudgePictures& pictures) {
+  IFL_ASSIGN_OR_RETURN(
+      std::string prompt,
+      RenderPrompt("roles/goal_judge_vlm", {{"goal", goal}, {"initial_state", initial_state}}));
+  std::vector<llm::Message> messages{llm::Message::User(
+      std::move(prompt),
+      {pictures.before_front, pictures.before_top, pictures.after_front, pictures.after_top})};
+  return AskParsed<JudgeVerdict>(context, "judge", "vlm verdict", std::move(messages),
+                                 ReplyParser<JudgeVerdict>(ParseJudgeVerdict));
+}
+
 }  // namespace ifl::agents

@@ -10,6 +10,7 @@
 
 #include "agents/model_exchange.h"
 #include "core/error.h"
+#include "llm/message.h"
 
 namespace ifl::agents {
 
@@ -31,5 +32,18 @@ struct JudgeRequest {
 
 // Asks the judge (role "judge"); every call is appended to context.log.
 Result<JudgeVerdict> JudgeGoal(AgentContext& context, const JudgeRequest& request);
+
+// The pictures a VLM judge looks at, in the order the prompt names them.
+struct JudgePictures {
+  llm::Image before_front, before_top, after_front, after_top;
+};
+
+// The VLM goal check (the paper's §B.1.2): the judge (role "judge", purpose "vlm verdict")
+// receives the goal, the initial state text (to name the objects) and the four pictures
+// (prompts/roles/goal_judge_vlm.md), not the final state text: the verdict comes from the
+// pictures. The same strict verdict and one re-ask as JudgeGoal.
+Result<JudgeVerdict> JudgeGoalFromPictures(AgentContext& context, const std::string& goal,
+                                           const std::string& initial_state,
+                                           const JudgePictures& pictures);
 
 }  // namespace ifl::agents

@@ -4,15 +4,29 @@
 
 #include "agents/prompt_library.h"
 #include "core/check.h"
+#include "core/sha256.h"
 
 namespace ifl::agents {
+
+Json MessagesWithoutImageBytes(const std::vector<llm::Message>& messages) {
+  Json j = llm::ToJson(messages);
+  for (std::size_t i = 0; i < messages.size(); ++i) {
+    for (std::size_t k = 0; k < messages[i].images.size(); ++k) {
+      const llm::Image& image = messages[i].images[k];
+      j[i]["images"][k] = {{"mime_type", image.mime_type},
+                           {"base64_chars", image.base64.size()},
+                           {"sha256", Sha256Hex(image.base64)}};
+    }
+  }
+  return j;
+}
 
 Json ToJson(const ModelExchange& e) {
   Json j = {{"role", e.role},
             {"purpose", e.purpose},
             {"round", e.round},
             {"attempt", e.attempt},
-            {"messages", llm::ToJson(e.messages)},
+            {"messages", MessagesWithoutImageBytes(e.messages)},
             {"reply", e.reply},
             {"error", e.error.empty() ? Json(nullptr) : Json(e.error)},
             {"latency_ms", e.latency_ms},

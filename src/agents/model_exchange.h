@@ -29,7 +29,10 @@ struct ModelExchange {
   double latency_ms = 0.0;
   bool cached = false;
 };
+// A record's copy of the exchange: attached images keep their type, size and the SHA-256 of
+// their base64 text, not the bytes (the transcript of the run keeps those).
 Json ToJson(const ModelExchange& exchange);
+Json MessagesWithoutImageBytes(const std::vector<llm::Message>& messages);
 
 // Where an agent's calls go and where they are logged.
 struct AgentContext {

@@ -65,7 +65,12 @@ Result<PlannerResult> ConstructGraph(AgentContext& context, const TaskInputs& in
   ReplyParser<PlannerResult> parse = [](std::string_view reply) {
     return ParsePlanningReply(reply, /*planning_only=*/true);
   };
-  return AskParsed(context, "planner", "construct", TaskChat(inputs, std::move(user)), parse);
+  std::vector<llm::Message> messages = TaskChat(inputs, std::move(user));
+  if (!inputs.scene_pictures.empty()) {
+    messages.back().text += kScenePicturesNote;
+    messages.back().images = inputs.scene_pictures;
+  }
+  return AskParsed(context, "planner", "construct", std::move(messages), parse);
 }
 
 namespace {

@@ -26,7 +26,16 @@ struct TaskInputs {
   std::string state_text;             // the belief text the model reads
   const sim::Scene* scene = nullptr;  // for exact reasoning and diagnostics
   std::string preamble;               // the shared system message (prompt_library.h SharedPreamble)
+  // --vision (the paper's Table 5): pictures of the initial scene (front, top) attached to the
+  // first prompt of the planner (InstructFlow) or of the program writer (PRoC3S); empty
+  // otherwise, and then the prompts are exactly those without vision.
+  std::vector<llm::Image> scene_pictures;
 };
+
+// The sentence appended to a first prompt that carries the scene pictures.
+inline constexpr std::string_view kScenePicturesNote =
+    "\n\nAttached are two pictures of the initial scene: from the front (the robot's side of the "
+    "table at the back) and from straight above (x to the right, the robot's side at the top).";
 
 // The messages of a one-question exchange: the shared preamble as the system message, then
 // `user`.

@@ -12,8 +12,10 @@ Result<GeneratedProgram> ProgramWriter::Write(AgentContext& context) {
   IFL_ASSIGN_OR_RETURN(std::string user, RenderPrompt("roles/proc3s_program",
                                                       {{"task_goal", inputs_.goal},
                                                        {"initial_state", inputs_.state_text}}));
-  IFL_ASSIGN_OR_RETURN(GeneratedProgram out,
-                       chat_.Ask(context, "write", std::move(user), ProgramReplyParser()));
+  if (!inputs_.scene_pictures.empty()) user += kScenePicturesNote;
+  IFL_ASSIGN_OR_RETURN(
+      GeneratedProgram out,
+      chat_.Ask(context, "write", std::move(user), ProgramReplyParser(), inputs_.scene_pictures));
   last_code_ = out.code;
   return out;
 }

@@ -48,6 +48,7 @@
 #include "llm/limited_provider.h"
 #include "llm/provider_factory.h"
 #include "llm/resume_provider.h"
+#include "methods/goal_instance.h"
 #include "methods/method_registry.h"
 #include "methods/task_file.h"
 #include "program/python_program.h"
@@ -91,8 +92,10 @@ struct BenchArgs {
   std::int64_t budget = 0;
   int max_rounds = 5;
   std::string reasoning = "computed";
+  std::string goal_check = "programmatic";
   bool no_cache = false;
   bool planar = false;  // drawing: the planar twin instead of the embodied one
+  bool vision = false;  // --vision: methods keyed "M~vision" (Table 5)
   std::string ycb_dir;
   int max_errors = 0;
   bool no_progress = false;
@@ -237,6 +240,7 @@ int RunBench() {
         (m == "instructflow" || m == "instructflow-guided")) {
       m = methods::MethodKey(m, *sampler);
     }
+    if (args.vision && !m.ends_with(methods::kVisionSuffix)) m += methods::kVisionSuffix;
   }
   eval::Shard shard;
   if (!args.shard.empty()) {
@@ -258,6 +262,22 @@ int RunBench() {
       return Fail(method.error().ToString());
     }
   }
+  auto goal_check = methods::ParseGoalCheck(args.goal_check);
+  if (!goal_check) return Fail(fmt::format("bench: --goal-check: {}", goal_check.error().message));
+  const bool vlm_check = *goal_check != methods::GoalCheck::kProgrammatic;
+  for (const std::string& task : grid->tasks) {
+    auto entry = domains::LookupEntry(task);
+    if (!entry || (*entry)->info.domain != "drawing") continue;
+    if (vlm_check) {
+      return Fail(
+          fmt::format("bench: --goal-check {}: the VLM looks at renders of a tabletop "
+                      "scene; task {} has none",
+                      args.goal_check, task));
+    }
+    if (args.vision) {
+      return Fail(fmt::format("bench: --vision: task {} has no tabletop scene to draw", task));
+    }
+  }
   const domains::InstanceOptions instance_options =
       WithTwin({.ycb_mesh_dir = args.ycb_dir}, args.planar);
   // What the record keeps of this run's configuration (not part of the key).
@@ -267,7 +287,8 @@ int RunBench() {
                               {"reasoning", args.reasoning},
                               {"sampler", args.sampler},
                               {"embodied", !args.planar},
-                              {"ycb_dir", args.ycb_dir}};
+                              {"ycb_dir", args.ycb_dir},
+                              {"goal_check", args.goal_check}};
 
   auto config_mode = eval::ParseStoreConfigMode(args.store_config);
   if (!config_mode) return Fail("bench: " + config_mode.error().ToString());
@@ -312,12 +333,6 @@ int RunBench() {
     } else {
       IFL_ASSIGN_OR_RETURN(truth, domains::MakeInstance(key.task, seed, instance_options));
     }
-    std::unique_ptr<domains::TaskInstance> noisy;
-    if (key.noise.pose_sigma > 0.0) {
-      Rng rng = Rng::Derive({seed, kPoseNoiseStream});
-      noisy = truth->WithObservationNoise(key.noise.pose_sigma, rng);
-    }
-    const domains::TaskInstance& instance = noisy ? *noisy : *truth;
     IFL_ASSIGN_OR_RETURN(auto method, methods::MakeMethod(key.method, method_options));
     // The episode's answers go to a transcript beside the store as they arrive; an episode that
     // was interrupted (killed, or its provider failed) resumes from it: the answers already
@@ -339,6 +354,22 @@ int RunBench() {
     IFL_CHECK(env.llm_limit != nullptr, "the runner passes every episode its LLM limit");
     llm::LimitedProvider provider(std::move(base), *env.llm_limit);
     auto runtime = runtimes.Acquire();
+    if (vlm_check) {
+      // The VLM is the planning model, through the episode's provider: its answers share the
+      // LLM limit and the episode's transcript (so a resumed episode replays them too).
+      methods::GoalOptions check;
+      check.goal_check = *goal_check;
+      check.judge = std::shared_ptr<llm::Provider>(std::shared_ptr<void>(), &provider);
+      check.judge_spec = llm_spec;
+      check.judge_seed = seed;
+      truth = methods::WithGoal(std::move(truth), std::move(check));
+    }
+    std::unique_ptr<domains::TaskInstance> noisy;
+    if (key.noise.pose_sigma > 0.0) {
+      Rng rng = Rng::Derive({seed, kPoseNoiseStream});
+      noisy = truth->WithObservationNoise(key.noise.pose_sigma, rng);
+    }
+    const domains::TaskInstance& instance = noisy ? *noisy : *truth;
 
     methods::MethodServices services;
     services.provider = &provider;
@@ -469,7 +500,17 @@ Command BenchCommand() {
         bench->add_option("--max-rounds", args.max_rounds, "feedback rounds")
             ->capture_default_str();
         bench->add_option("--reasoning", args.reasoning, "computed or llm")->capture_default_str();
+        bench
+            ->add_option("--goal-check", args.goal_check,
+                         "programmatic, vlm (the model judges renders before/after) or both "
+                         "(programmatic decides, the VLM's verdict is recorded; report tables "
+                         "prints their agreement); part of the store configuration")
+            ->capture_default_str();
         bench->add_flag("--no-cache", args.no_cache, "do not use the response cache");
+        bench->add_flag("--vision", args.vision,
+                        "attach pictures of the initial scene to the first prompt of "
+                        "InstructFlow's planner and of PRoC3S (Table 5); the methods' keys get "
+                        "\"~vision\"");
         AddPlanarFlag(*bench, args.planar);
         bench->add_option("--ycb-dir", args.ycb_dir,
                           "YCB objects from the real meshes under this folder");

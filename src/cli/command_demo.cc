@@ -170,6 +170,7 @@ int RunDemo() {
     try {
       args.source.goal = j->value("goal", std::string());
       args.source.predicates = j->value("predicates", std::vector<std::string>());
+      args.source.goal_check = j->value("goal_check", std::string("programmatic"));
       if (j->contains("seed")) args.source.seed = (*j)["seed"].get<std::uint64_t>();
     } catch (const Json::exception& e) {
       return Fail(fmt::format("{}: {}", path + ".options.json", e.what()));

@@ -64,6 +64,7 @@ Status WriteOptionsFile(const RunArgs& args, const domains::TaskInstance& instan
   side["task"] = args.source.task;
   if (!args.source.goal.empty()) side["goal"] = args.source.goal;
   if (!args.source.predicates.empty()) side["predicates"] = args.source.predicates;
+  if (args.source.goal_check != "programmatic") side["goal_check"] = args.source.goal_check;
   side["seed"] = args.source.seed;
   side["llm"] = spec;
   // The scene itself, so a replay does not depend on the scene generator staying the same.
@@ -78,9 +79,9 @@ Status WriteOptionsFile(const RunArgs& args, const domains::TaskInstance& instan
 // transcript's answers, then the live model (the same spec unless --llm names another).
 int Resume() {
   RunArgs& args = ParsedRunArgs();
-  for (const char* flag :
-       {"--task", "--seed", "--scene", "--goal", "--predicate", "--task-file", "--method",
-        "--max-rounds", "--reasoning", "--budget", "--planar", "--llm-record"}) {
+  for (const char* flag : {"--task", "--seed", "--scene", "--goal", "--predicate", "--task-file",
+                           "--method", "--max-rounds", "--reasoning", "--budget", "--planar",
+                           "--llm-record", "--goal-check", "--vision"}) {
     if (args.command->count(flag) > 0) {
       return Fail(
           fmt::format("run --resume takes {} from the interrupted run's options file; "
@@ -104,6 +105,7 @@ int Resume() {
   args.source.task = side->value("task", "");
   args.source.seed = side->value("seed", std::uint64_t{0});
   args.source.goal = side->value("goal", "");
+  args.source.goal_check = side->value("goal_check", "programmatic");
   if (side->contains("predicates")) {
     for (const Json& p : (*side)["predicates"]) {
       if (!p.is_string()) return Fail(options_path + ": predicates must be strings");

@@ -33,6 +33,9 @@ void EpisodeArgs::AddOptions(CLI::App& c) {
   c.add_option("--out", out_dir, "directory of the episode record")->capture_default_str();
   c.add_flag("--no-record", no_record, "do not write the episode record");
   AddPlanarFlag(c, planar);
+  c.add_flag("--vision", vision,
+             "attach pictures of the initial scene (front, top) to the first prompt of the "
+             "planner (InstructFlow) or of PRoC3S (the paper's Table 5)");
   c.add_option("--ycb-dir", ycb_dir,
                "YCB: build objects from the real meshes under this dataset folder");
 }
@@ -51,20 +54,19 @@ Result<methods::MethodOptions> EpisodeArgs::ToMethodOptions() const {
   o.instructflow.budget = budget;
   o.instructflow.threads = std::max(1, threads);
   IFL_ASSIGN_OR_RETURN(o.instructflow.sampler, ccsp::ParseSampler(sampler));
+  o.instructflow.vision = vision;
   return o;
 }
 
 Json EpisodeArgs::ToJson() const {
-  return {{"method", method},
-          {"max_rounds", max_rounds},
-          {"reasoning", reasoning},
-          {"budget", budget},
-          {"planar", planar}};
+  return {{"method", method}, {"max_rounds", max_rounds}, {"reasoning", reasoning},
+          {"budget", budget}, {"planar", planar},         {"vision", vision}};
 }
 
 std::string EpisodeArgs::CommandLineText() const {
-  return fmt::format("--method {} --max-rounds {} --reasoning {} --budget {}{}", method, max_rounds,
-                     reasoning, budget, planar ? " --planar" : "");
+  return fmt::format("--method {} --max-rounds {} --reasoning {} --budget {}{}{}", method,
+                     max_rounds, reasoning, budget, planar ? " --planar" : "",
+                     vision ? " --vision" : "");
 }
 
 Status EpisodeArgs::FromJson(const Json& j, std::string_view where) {
@@ -74,6 +76,7 @@ Status EpisodeArgs::FromJson(const Json& j, std::string_view where) {
     reasoning = j.value("reasoning", reasoning);
     budget = j.value("budget", budget);
     planar = j.value("planar", planar);
+    vision = j.value("vision", vision);
   } catch (const Json::exception& e) {
     return MakeError(ErrorCode::kParse, e.what(), std::string(where));
   }

@@ -23,6 +23,7 @@ struct EpisodeArgs {
   bool planar = false;  // drawing: the planar twin instead of the paper's embodied one
   std::string ycb_dir;  // YCB: real meshes from this dataset folder
   std::string sampler = "rejection";  // --sampler: rejection, guided or cem (InstructFlow)
+  bool vision = false;  // --vision: the first prompt carries pictures of the initial scene
 
   // Adds --method, --max-rounds, --reasoning, --budget, --threads, --out, --no-record,
   // --planar, --ycb-dir.
@@ -41,11 +42,9 @@ struct RecordedOption {
   const char* key;
   const char* flag;
 };
-inline constexpr RecordedOption kRecordedOptions[] = {{"method", "--method"},
-                                                      {"max_rounds", "--max-rounds"},
-                                                      {"reasoning", "--reasoning"},
-                                                      {"budget", "--budget"},
-                                                      {"planar", "--planar"}};
+inline constexpr RecordedOption kRecordedOptions[] = {
+    {"method", "--method"}, {"max_rounds", "--max-rounds"}, {"reasoning", "--reasoning"},
+    {"budget", "--budget"}, {"planar", "--planar"},         {"vision", "--vision"}};
 
 // Runs one episode with `provider_spec` and prints the trace; returns the exit code
 // (0 success, 1 goal not reached, 2 error).

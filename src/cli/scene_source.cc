@@ -42,7 +42,14 @@ void SceneSource::AddGoalOptions(CLI::App& command) {
                      "an own task in TOML: goal, scene, budget, predicates (docs/own-tasks.md)");
   command.add_option(
       "--judge", judge,
-      "judge model of a goal the predicates cannot decide: a provider spec, or none");
+      "judge model of a goal the predicates cannot decide, and the VLM of --goal-check: a "
+      "provider spec, or none");
+  command
+      .add_option("--goal-check", goal_check,
+                  "who decides the goal: programmatic (the task's check, the predicates or the "
+                  "text judge), vlm (the judge model on renders before/after) or both (the "
+                  "programmatic verdict decides, the VLM's is recorded beside it)")
+      ->capture_default_str();
 }
 
 Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ApplyGoal(
@@ -55,8 +62,23 @@ Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ApplyGoal(
         constraints::ParseFormula(predicates[i], fmt::format("--predicate[{}]", i)));
     options.predicates.push_back(std::move(f));
   }
+  IFL_ASSIGN_OR_RETURN(options.goal_check, methods::ParseGoalCheck(goal_check));
   if (!methods::ChangesGoal(options)) return instance;
   options.judge_spec = judge.empty() ? default_judge : judge;
+  if (options.goal_check != methods::GoalCheck::kProgrammatic) {
+    if (instance->ObservedTabletopScene() == nullptr) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("--goal-check {}: the VLM looks at renders of a tabletop "
+                                   "scene; task {} has none",
+                                   goal_check, instance->info().name));
+    }
+    if (options.judge_spec == "none") {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       fmt::format("--goal-check {} needs a judge model (the VLM): give --judge "
+                                   "SPEC, not none",
+                                   goal_check));
+    }
+  }
   if (options.judge_spec != "none") {
     IFL_ASSIGN_OR_RETURN(options.judge, llm::MakeProvider(options.judge_spec));
   }

@@ -28,10 +28,12 @@ struct SceneSource {
   std::string judge;
   std::string default_judge = "none";
   std::string task_file;  // --task-file FILE: an own task in TOML (methods/task_file.h)
+  // --goal-check programmatic|vlm|both (methods::GoalCheck); the VLM is the judge model.
+  std::string goal_check = "programmatic";
 
   // Adds --task, --seed and --scene to `command`.
   void AddOptions(CLI::App& command);
-  // Adds --goal, --predicate, --judge and --task-file.
+  // Adds --goal, --predicate, --judge, --task-file and --goal-check.
   void AddGoalOptions(CLI::App& command);
   // The named task (an unknown name is an error listing the valid ones); nullptr when
   // `require_task` is false and no --task was given.

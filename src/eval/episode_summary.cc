@@ -110,6 +110,29 @@ Status ReadEpisodeSchema(const Json& record, std::string_view where, EpisodeSumm
 
 }  // namespace
 
+void CountGoalVerdicts(const Json& record, EpisodeSummary& s) {
+  s.vlm_compared = s.vlm_agreed = s.vlm_false_positives = s.vlm_false_negatives = 0;
+  auto rounds = record.find("rounds");
+  if (rounds == record.end() || !rounds->is_array()) return;
+  for (const Json& round : *rounds) {
+    const Json* v = nullptr;
+    try {
+      v = &round.at("check").at("goal").at("details").at("verdicts");
+    } catch (const Json::exception&) {
+      continue;
+    }
+    if (!v->is_object() || !v->contains("agree") || !(*v)["agree"].is_boolean()) continue;
+    ++s.vlm_compared;
+    if ((*v)["agree"].get<bool>()) {
+      ++s.vlm_agreed;
+    } else if (v->contains("vlm") && (*v)["vlm"].is_object() && (*v)["vlm"].value("met", false)) {
+      ++s.vlm_false_positives;
+    } else {
+      ++s.vlm_false_negatives;
+    }
+  }
+}
+
 Result<EpisodeSummary> SummaryFromRecord(const Json& record, std::string_view where) {
   if (!record.is_object()) {
     return FieldError(where, "/",
@@ -139,6 +162,7 @@ Result<EpisodeSummary> SummaryFromRecord(const Json& record, std::string_view wh
       schema != record.end() && schema->is_string() &&
       schema->get<std::string>().starts_with("instructflow.episode/")) {
     IFL_TRY(ReadEpisodeSchema(record, where, s));
+    CountGoalVerdicts(record, s);
     return s;
   }
 

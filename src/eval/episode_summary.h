@@ -27,12 +27,22 @@ struct EpisodeSummary {
   std::optional<long long> completion_tokens;
   std::optional<long long> ccsp_samples;
   std::optional<double> ccsp_seconds;
+  // The goal checks of `--goal-check vlm|both` (rounds[].check.goal.details.verdicts): the
+  // executions judged by both the programmatic check and the VLM, and how many of those the
+  // two verdicts agreed on; the VLM's false positives (met, programmatic not) and negatives.
+  int vlm_compared = 0;
+  int vlm_agreed = 0;
+  int vlm_false_positives = 0;
+  int vlm_false_negatives = 0;
 
   // Wall time minus model time, when both are known (clamped at 0).
   std::optional<double> OtherSeconds() const;
   // prompt + completion tokens, when at least one is known.
   std::optional<long long> TotalTokens() const;
 };
+
+// The vlm_* counts of `record` (rounds[].check.goal.details.verdicts); zero without any.
+void CountGoalVerdicts(const Json& record, EpisodeSummary& summary);
 
 // Reads the summary of `record`. `where` names the record in messages ("ep.json"); errors
 // carry a JSON path such as "ep.json: /metrics/wall_seconds".

@@ -171,6 +171,10 @@ Result<StoredEpisode> ReadRow(const Statement& st) {
   s.ccsp_seconds = st.OptDouble(13);
   e.record = st.Text(14);
   e.finished_at = st.Text(15);
+  // The goal-check agreement is not a column: read from the records that have both verdicts.
+  if (e.record.find("\"verdicts\"") != std::string::npos) {
+    if (auto record = ParseJson(e.record, "stored record"); record) CountGoalVerdicts(*record, s);
+  }
   return e;
 }
 

@@ -14,11 +14,12 @@ ifl_add_module(NAME methods
     instructflow_method.cc
     baseline_episode.cc
     proc3s_method.cc
+    scene_pictures.cc
     llm3_method.cc
     cap_method.cc
     no_planner_method.cc
     no_constraints_method.cc
     method_registry.cc
-  MODULES core graph constraints llm program ccsp domains sim agents
+  MODULES core graph constraints llm program ccsp domains sim render agents
   LIBS tomlplusplus::tomlplusplus)
 target_compile_definitions(ifl_methods PRIVATE IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

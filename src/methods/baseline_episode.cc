@@ -32,13 +32,15 @@ Result<std::unique_ptr<BaselineEpisode>> BaselineEpisode::Start(const EpisodeSpe
             "RunEpisode needs a task instance, a provider and a runtime");
   if (services.observer != nullptr) services.observer->OnEpisodeStart(spec, method);
   const domains::ProgramApi api = spec.instance->MakeProgramApi();
-  IFL_ASSIGN_OR_RETURN(agents::TaskInputs inputs, MakeTaskInputs(*spec.instance, api));
+  IFL_ASSIGN_OR_RETURN(agents::TaskInputs inputs,
+                       MakeTaskInputs(*spec.instance, api, options.vision));
   const std::int64_t budget =
       options.budget > 0 ? options.budget : spec.instance->info().budget.paper_samples;
   Json recorded = {{"max_feedback_rounds", options.max_feedback_rounds},
                    {"ccsp_budget", budget},
                    {"ccsp_threads", options.threads},
                    {"temperature", options.temperature}};
+  if (options.vision) recorded["vision"] = true;
   for (auto it = options_json.begin(); it != options_json.end(); ++it) recorded[it.key()] = *it;
   std::unique_ptr<BaselineEpisode> episode(
       new BaselineEpisode(spec, services, method, options, std::move(recorded)));

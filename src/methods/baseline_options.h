@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
 #include "agents/planner.h"
 
@@ -20,6 +21,11 @@ struct BaselineOptions {
   // cap-gaussian: the largest noise as a fraction of the domain's length scale (the table
   // width, the canvas size; ccsp/gaussian_strategy.h). Sample 0 replays the plan unchanged.
   double gaussian_max_relative_noise = 0.25;
+  // PRoC3S --vision (Table 5): its first prompt carries pictures of the initial scene.
+  bool vision = false;
 };
+
+// The suffix of a method's name run with --vision: "instructflow~vision", "proc3s~vision".
+inline constexpr std::string_view kVisionSuffix = "~vision";
 
 }  // namespace ifl::methods

@@ -8,6 +8,9 @@
 #include "domains/blocks/belief_text.h"
 #include "domains/object_box.h"
 #include "domains/scene_json.h"
+#include "llm/message.h"
+#include "methods/scene_pictures.h"
+#include "render/scene_renderer.h"
 
 namespace ifl::methods {
 
@@ -77,7 +80,11 @@ class GoalInstance final : public domains::TaskInstance {
   Result<domains::Outcome> Execute(const Plan& plan,
                                    const domains::ExecutionRequest& request) const override {
     IFL_ASSIGN_OR_RETURN(domains::Outcome out, inner_->Execute(plan, request));
-    if (options_.goal.empty() && options_.predicates.empty()) return out;  // the catalog check
+    const bool vlm = options_.goal_check != GoalCheck::kProgrammatic;
+    if (options_.goal.empty() && options_.predicates.empty()) {  // the catalog check
+      if (vlm) out.goal = CombineGoalVerdicts(options_.goal_check, out.goal, VlmVerdict(out));
+      return out;
+    }
     const bool tabletop = truth_.has_value() && out.world_state.has_value();
     std::string initial_text, final_text;
     constraints::WorldView initial, final_view;
@@ -93,7 +100,17 @@ class GoalInstance final : public domains::TaskInstance {
       initial = DrawingView(scene);
       final_view = DrawingView(out.final_state);
     }
+    if (options_.goal_check == GoalCheck::kVlm) {
+      // The VLM decides; the programmatic verdict is kept when it costs no model call.
+      GoalOptions no_judge = options_;
+      no_judge.judge = nullptr;
+      domains::GoalResult decided =
+          JudgeGoal(no_judge, info().goal, &initial, &final_view, initial_text, final_text);
+      out.goal = CombineGoalVerdicts(options_.goal_check, std::move(decided), VlmVerdict(out));
+      return out;
+    }
     out.goal = JudgeGoal(options_, info().goal, &initial, &final_view, initial_text, final_text);
+    if (vlm) out.goal = CombineGoalVerdicts(options_.goal_check, out.goal, VlmVerdict(out));
     return out;
   }
 
@@ -104,6 +121,17 @@ class GoalInstance final : public domains::TaskInstance {
   }
 
  private:
+  domains::GoalResult VlmVerdict(const domains::Outcome& out) const {
+    if (!truth_ || !out.world_state) {
+      domains::GoalResult none;
+      none.judged_by = "vlm";
+      none.judge_error = true;
+      none.reason = "judge_error: the VLM goal check has no pictures of this domain";
+      return none;
+    }
+    return JudgeGoalByVlm(options_, info().goal, *truth_, *out.world_state);
+  }
+
   std::shared_ptr<const domains::TaskInstance> inner_;
   GoalOptions options_;
   std::optional<sim::Scene> truth_;
@@ -111,9 +139,29 @@ class GoalInstance final : public domains::TaskInstance {
 
 }  // namespace
 
+std::string_view GoalCheckName(GoalCheck check) {
+  switch (check) {
+    case GoalCheck::kProgrammatic:
+      return "programmatic";
+    case GoalCheck::kVlm:
+      return "vlm";
+    case GoalCheck::kBoth:
+      return "both";
+  }
+  return "programmatic";
+}
+
+Result<GoalCheck> ParseGoalCheck(std::string_view text) {
+  for (GoalCheck c : {GoalCheck::kProgrammatic, GoalCheck::kVlm, GoalCheck::kBoth}) {
+    if (text == GoalCheckName(c)) return c;
+  }
+  return MakeError(ErrorCode::kInvalidArgument,
+                   fmt::format("unknown goal check '{}' (programmatic, vlm or both)", text));
+}
+
 bool ChangesGoal(const GoalOptions& options) {
   return !options.goal.empty() || !options.predicates.empty() || !options.name.empty() ||
-         options.budget.has_value();
+         options.budget.has_value() || options.goal_check != GoalCheck::kProgrammatic;
 }
 
 std::unique_ptr<domains::TaskInstance> WithGoal(std::unique_ptr<domains::TaskInstance> inner,
@@ -243,6 +291,76 @@ domains::GoalResult JudgeGoal(const GoalOptions& options, const std::string& goa
   if (!unchecked.empty()) details["judge"]["why"] = unchecked;
   result.details = std::move(details);
   return result;
+}
+
+namespace {
+
+Result<agents::JudgePictures> RenderJudgePictures(const sim::Scene& scene,
+                                                  const sim::WorldState& final_state) {
+  const sim::WorldState states[] = {render::InitialState(scene), final_state};
+  IFL_ASSIGN_OR_RETURN(std::vector<llm::Image> p, ScenePictures(scene, states));
+  return agents::JudgePictures{p[0], p[1], p[2], p[3]};
+}
+
+Json VerdictSummary(const domains::GoalResult& g) {
+  Json j = {{"met", g.met}, {"reason", g.reason}, {"judged_by", g.judged_by}};
+  if (g.judge_error) j["judge_error"] = true;
+  return j;
+}
+
+}  // namespace
+
+domains::GoalResult JudgeGoalByVlm(const GoalOptions& options, const std::string& goal,
+                                   const sim::Scene& scene, const sim::WorldState& final_state) {
+  domains::GoalResult result;
+  result.judged_by = "vlm";
+  Json details = {{"spec", options.judge_spec}};
+  auto fail = [&](std::string why) {
+    result.met = false;
+    result.judge_error = true;
+    result.reason = "judge_error: " + why;
+    result.details = std::move(details);
+    return result;
+  };
+  if (!options.judge) return fail("the VLM goal check needs a judge model (--judge none given)");
+  auto pictures = RenderJudgePictures(scene, final_state);
+  if (!pictures) return fail("no pictures: " + pictures.error().ToString());
+  std::vector<agents::ModelExchange> log;
+  agents::AgentContext context;
+  context.provider = options.judge.get();
+  context.options.temperature = 0.0;
+  context.options.seed = static_cast<std::int64_t>(options.judge_seed);
+  context.log = &log;
+  auto verdict = agents::JudgeGoalFromPictures(context, goal, blocks::BeliefText(scene), *pictures);
+  Json exchanges = Json::array();
+  for (const agents::ModelExchange& e : log) exchanges.push_back(agents::ToJson(e));
+  details["exchanges"] = std::move(exchanges);
+  if (!verdict) return fail(verdict.error().ToString());
+  result.met = verdict->met;
+  result.reason = verdict->reason;
+  details["verdict"] = {
+      {"met", verdict->met}, {"reason", verdict->reason}, {"objects", verdict->objects}};
+  result.details = std::move(details);
+  return result;
+}
+
+domains::GoalResult CombineGoalVerdicts(GoalCheck check, domains::GoalResult decided,
+                                        domains::GoalResult vlm) {
+  Json verdicts = Json::object();
+  const bool programmatic = decided.judged_by != "none";
+  if (programmatic) verdicts["programmatic"] = VerdictSummary(decided);
+  verdicts["vlm"] = VerdictSummary(vlm);
+  if (programmatic && !vlm.judge_error) verdicts["agree"] = decided.met == vlm.met;
+  domains::GoalResult out = check == GoalCheck::kVlm ? vlm : decided;
+  Json details = out.details.is_object() ? out.details : Json::object();
+  if (check == GoalCheck::kVlm) {
+    if (decided.details.is_object()) details["programmatic"] = decided.details;
+  } else {
+    details["vlm"] = vlm.details;
+  }
+  details["verdicts"] = std::move(verdicts);
+  out.details = std::move(details);
+  return out;
 }
 
 }  // namespace ifl::methods

@@ -22,6 +22,14 @@
 
 namespace ifl::methods {
 
+// Who decides a goal (--goal-check): the programmatic check (the catalog task's check, the
+// goal predicates or the text judge, in the order above), the VLM judge on renders of the
+// scene before and after (agents::JudgeGoalFromPictures), or both: the programmatic verdict
+// decides and the VLM's is kept beside it (details.verdicts) for the agreement report.
+enum class GoalCheck { kProgrammatic, kVlm, kBoth };
+std::string_view GoalCheckName(GoalCheck check);
+Result<GoalCheck> ParseGoalCheck(std::string_view text);
+
 struct GoalOptions {
   std::string goal;  // empty: keep the catalog goal (and its check)
   // The instance's name in records and the results-store key; empty: "<task>~goal-<hash>" for
@@ -32,11 +40,12 @@ struct GoalOptions {
   std::string judge_spec;                // recorded with the verdict
   std::uint64_t judge_seed = 0;
   std::optional<domains::Budget> budget;  // a task file's budget instead of the task's
+  GoalCheck goal_check = GoalCheck::kProgrammatic;  // kVlm, kBoth: `judge` is the VLM
   std::shared_ptr<const void>
       keep_alive;  // what the inner instance points into (a task file's Task)
 };
 
-// True when `options` changes anything (a goal, predicates or a name).
+// True when `options` changes anything (a goal, predicates, a name, a budget or the goal check).
 bool ChangesGoal(const GoalOptions& options);
 
 std::unique_ptr<domains::TaskInstance> WithGoal(std::unique_ptr<domains::TaskInstance> inner,
@@ -59,5 +68,18 @@ domains::GoalResult JudgeGoal(const GoalOptions& options, const std::string& goa
                               const constraints::WorldView* initial,
                               const constraints::WorldView* final_view,
                               const std::string& initial_text, const std::string& final_text);
+
+// The VLM goal check of a tabletop execution: renders `scene` before (its own poses) and after
+// (`final_state`), front and top, 512×384, and asks `options.judge` (JudgeGoalFromPictures).
+// judged_by "vlm"; a render failure or an unusable verdict is a judge error (met false).
+domains::GoalResult JudgeGoalByVlm(const GoalOptions& options, const std::string& goal,
+                                   const sim::Scene& scene, const sim::WorldState& final_state);
+
+// `decided` (the programmatic verdict) combined with `vlm` as options.goal_check says:
+// kVlm: the VLM's verdict, kBoth: `decided`; either way details.verdicts holds
+// {"programmatic": {met, reason, judged_by} (when one was reached), "vlm": {met, reason,
+// judge_error}, "agree": bool (when both exist)} and details.vlm the VLM's own details.
+domains::GoalResult CombineGoalVerdicts(GoalCheck check, domains::GoalResult decided,
+                                        domains::GoalResult vlm);
 
 }  // namespace ifl::methods

@@ -14,6 +14,7 @@
 #include "core/check.h"
 #include "graph/graph_diff.h"
 #include "methods/baseline_episode.h"
+#include "methods/baseline_options.h"
 #include "methods/constraint_evidence.h"
 #include "methods/episode_observer.h"
 #include "methods/episode_record.h"
@@ -36,6 +37,7 @@ InstructFlowMethod::InstructFlowMethod(InstructFlowOptions options) : options_(o
   if (options_.sampler != default_sampler) {
     name_ += fmt::format("~sampler={}", ccsp::SamplerName(options_.sampler));
   }
+  if (options_.vision) name_ += kVisionSuffix;
 }
 
 Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
@@ -47,16 +49,18 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
   if (observer != nullptr) observer->OnEpisodeStart(spec, Name());
 
   const domains::ProgramApi api = instance.MakeProgramApi();
-  IFL_ASSIGN_OR_RETURN(const agents::TaskInputs inputs, MakeTaskInputs(instance, api));
+  IFL_ASSIGN_OR_RETURN(const agents::TaskInputs inputs,
+                       MakeTaskInputs(instance, api, options_.vision));
   const std::int64_t budget =
       options_.budget > 0 ? options_.budget : instance.info().budget.paper_samples;
-  EpisodeRecorder recorder(spec, Name(), *services.provider,
-                           {{"max_feedback_rounds", options_.max_feedback_rounds},
-                            {"reasoning", agents::ToString(options_.reasoning)},
-                            {"ccsp_budget", budget},
-                            {"ccsp_threads", options_.threads},
-                            {"sampler", ccsp::SamplerName(options_.sampler)},
-                            {"temperature", options_.temperature}});
+  Json recorded_options = {{"max_feedback_rounds", options_.max_feedback_rounds},
+                           {"reasoning", agents::ToString(options_.reasoning)},
+                           {"ccsp_budget", budget},
+                           {"ccsp_threads", options_.threads},
+                           {"sampler", ccsp::SamplerName(options_.sampler)},
+                           {"temperature", options_.temperature}};
+  if (options_.vision) recorded_options["vision"] = true;
+  EpisodeRecorder recorder(spec, Name(), *services.provider, std::move(recorded_options));
   agents::AgentContext context = recorder.MakeContext(services.provider, options_.temperature);
 
   auto finish = [&](bool success, std::string status, int rounds, std::string reason) {

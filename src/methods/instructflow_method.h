@@ -26,13 +26,16 @@ struct InstructFlowOptions {
   // instructflow-guided: also give the planner the evidence check (the paper's InstructFlow
   // prompts stay as they were, so that its recorded transcripts replay).
   bool guided = false;
+  // --vision (Table 5): the planner's first prompt carries pictures of the initial scene.
+  bool vision = false;
 };
 
 class InstructFlowMethod final : public Method {
  public:
   explicit InstructFlowMethod(InstructFlowOptions options = {});
   // "instructflow" or "instructflow-guided", with "~sampler=S" when the sampler is not the
-  // method's default (rejection; guided for instructflow-guided): the store key's method.
+  // method's default (rejection; guided for instructflow-guided), then "~vision" with
+  // --vision: the store key's method.
   std::string_view Name() const override { return name_; }
   Result<EpisodeOutcome> RunEpisode(const EpisodeSpec& spec, MethodServices& services) override;
 

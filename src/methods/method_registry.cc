@@ -23,6 +23,7 @@ BaselineOptions ToBaselineOptions(const MethodOptions& options) {
   b.temperature = common.temperature;
   b.reasoning = common.reasoning;
   b.gaussian_max_relative_noise = options.gaussian_max_relative_noise;
+  b.vision = common.vision;
   return b;
 }
 
@@ -42,10 +43,22 @@ Result<std::unique_ptr<Method>> MakeMethod(std::string_view full_name,
   // "NAME~sampler=S": the bench's method key when --sampler is not rejection.
   std::string_view name = full_name;
   MethodOptions options = method_options;
-  if (const auto cut = full_name.find(kSamplerSuffix); cut != std::string_view::npos) {
-    name = full_name.substr(0, cut);
-    IFL_ASSIGN_OR_RETURN(options.instructflow.sampler,
-                         ccsp::ParseSampler(full_name.substr(cut + kSamplerSuffix.size())));
+  // "NAME~vision" (last): the method with --vision.
+  if (name.ends_with(kVisionSuffix)) {
+    name.remove_suffix(kVisionSuffix.size());
+    options.instructflow.vision = true;
+  }
+  if (options.instructflow.vision && name.find(kSamplerSuffix) == std::string_view::npos &&
+      name != "instructflow" && name != "instructflow-guided" && name != "proc3s") {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     fmt::format("method \"{}\": --vision is for instructflow, "
+                                 "instructflow-guided and proc3s (the paper's Table 5 comparison)",
+                                 name));
+  }
+  if (const auto cut = name.find(kSamplerSuffix); cut != std::string_view::npos) {
+    const std::string_view sampler = name.substr(cut + kSamplerSuffix.size());
+    name = name.substr(0, cut);
+    IFL_ASSIGN_OR_RETURN(options.instructflow.sampler, ccsp::ParseSampler(sampler));
     if (name != "instructflow" && name != "instructflow-guided") {
       return MakeError(
           ErrorCode::kInvalidArgument,

@@ -12,7 +12,7 @@ namespace ifl::methods {
 class Proc3sMethod final : public Method {
  public:
   explicit Proc3sMethod(BaselineOptions options = {}) : options_(options) {}
-  std::string_view Name() const override { return "proc3s"; }
+  std::string_view Name() const override { return options_.vision ? "proc3s~vision" : "proc3s"; }
   Result<EpisodeOutcome> RunEpisode(const EpisodeSpec& spec, MethodServices& services) override;
 
  private:

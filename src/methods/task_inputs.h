@@ -10,8 +10,11 @@
 
 namespace ifl::methods {
 
-// `api` is instance.MakeProgramApi(). Errors: the domain has no skill prompt.
+// `api` is instance.MakeProgramApi(). Errors: the domain has no skill prompt. With `vision`
+// (--vision), scene_pictures holds the front and top pictures of the observed scene (what the
+// agents see, pose noise included); an instance without a tabletop scene (drawing) is an
+// error then.
 Result<agents::TaskInputs> MakeTaskInputs(const domains::TaskInstance& instance,
-                                          const domains::ProgramApi& api);
+                                          const domains::ProgramApi& api, bool vision = false);
 
 }  // namespace ifl::methods

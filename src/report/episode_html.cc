@@ -376,6 +376,23 @@ std::string ExecutionPart(const Json& check, const std::vector<ReportImage>* aft
     if (const Json* e = Get(*goal, "judge_error")) {
       out += fmt::format("<p class=\"note\">judge error: {}</p>\n", Esc(Text(e)));
     }
+    // --goal-check vlm|both: the programmatic and the VLM verdict side by side.
+    const Json* details = Get(*goal, "details");
+    if (const Json* verdicts = details != nullptr ? Get(*details, "verdicts") : nullptr) {
+      out += "<table class=\"verdicts\"><tr><th>check</th><th>verdict</th><th>reason</th></tr>\n";
+      for (const char* who : {"programmatic", "vlm"}) {
+        const Json* v = Get(*verdicts, who);
+        if (v == nullptr) continue;
+        out += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                           std::string_view(who) == "vlm" ? "VLM (renders)" : "programmatic",
+                           Flag(Get(*v, "met")) ? "met" : "not met", Esc(Text(Get(*v, "reason"))));
+      }
+      out += "</table>\n";
+      if (const Json* agree = Get(*verdicts, "agree")) {
+        out += fmt::format("<p class=\"note\">The VLM {} the programmatic check.</p>\n",
+                           Flag(agree) ? "agrees with" : "disagrees with");
+      }
+    }
   }
   if (after != nullptr && !after->empty()) {
     out += "<p>After execution:</p>\n" + Pictures(*after);

@@ -50,7 +50,15 @@ std::string TaskLabel(const std::string& task) {
   return label;
 }
 
+bool IsVision(const std::string& method) { return method.ends_with("~vision"); }
+
+std::string WithoutVision(const std::string& method) {
+  return IsVision(method) ? method.substr(0, method.size() - std::string_view("~vision").size())
+                          : method;
+}
+
 std::string MethodLabel(const std::string& method) {
+  if (IsVision(method)) return MethodLabel(WithoutVision(method)) + " (w/ vision)";
   for (const auto& [name, label] : KnownMethods()) {
     if (name == method) return label;
   }
@@ -69,11 +77,14 @@ std::vector<std::string> OrderTasks(std::vector<std::string> tasks) {
 
 std::vector<std::string> OrderMethods(std::vector<std::string> methods) {
   const auto& known = KnownMethods();
+  // A method's vision variant right after it.
   return SortByRank(std::move(methods), [&](const std::string& m) {
+    const std::string base = WithoutVision(m);
+    const std::size_t vision = IsVision(m) ? 1 : 0;
     for (std::size_t i = 0; i < known.size(); ++i) {
-      if (known[i].first == m) return i;
+      if (known[i].first == base) return 2 * i + vision;
     }
-    return known.size();
+    return 2 * known.size() + vision;
   });
 }
 

@@ -16,5 +16,9 @@ std::vector<std::string> OrderMethods(std::vector<std::string> methods);
 
 // Ablations of InstructFlow: method names starting with "instructflow-no-" (Table 2).
 bool IsAblation(const std::string& method);
+// A method run with --vision (its key ends in "~vision", methods::kVisionSuffix), and the key
+// without that suffix.
+bool IsVision(const std::string& method);
+std::string WithoutVision(const std::string& method);
 
 }  // namespace ifl::report

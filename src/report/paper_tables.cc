@@ -190,7 +190,54 @@ PaperTable RobustnessTable(std::string id, std::string title, std::string header
 PaperTable Table1Success(std::span<const EpisodeSummary> episodes) {
   return Build(
       "table1", "Table 1: Task success rate (%) by task and method", CellKind::kSuccessRate, 0, "%",
-      episodes, [](const std::string& m) { return !IsAblation(m); }, SuccessCell);
+      episodes, [](const std::string& m) { return !IsAblation(m) && !IsVision(m); }, SuccessCell);
+}
+
+PaperTable Table5Vision(std::span<const EpisodeSummary> episodes) {
+  std::set<std::string> with_vision;
+  for (const auto& e : episodes) {
+    if (IsVision(e.key.method) && e.key.noise.IsClean()) with_vision.insert(e.key.method);
+  }
+  // The columns: the tasks run with vision.
+  std::vector<EpisodeSummary> compared;
+  std::set<std::string> tasks;
+  for (const auto& e : episodes) {
+    if (with_vision.contains(e.key.method)) tasks.insert(e.key.task);
+  }
+  for (const auto& e : episodes) {
+    const bool pair =
+        with_vision.contains(e.key.method) || with_vision.contains(e.key.method + "~vision");
+    if (pair && tasks.contains(e.key.task)) compared.push_back(e);
+  }
+  PaperTable table = Build("table5",
+                           "Table 5: Task success rate (%) with the initial-scene picture "
+                           "(--vision) and without",
+                           CellKind::kSuccessRate, 0, "%", compared, AnyMethod, SuccessCell);
+  table.empty_note = "no episodes with vision (bench --vision)";
+  return table;
+}
+
+PaperTable VlmAgreement(std::span<const EpisodeSummary> all_episodes) {
+  const auto episodes = UnderCondition(all_episodes, eval::NoiseCondition{});
+  std::vector<EpisodeSummary> judged;
+  for (const auto& e : episodes) {
+    if (e.vlm_compared > 0) judged.push_back(e);
+  }
+  PaperTable table = EmptyTable("vlm",
+                                "VLM goal check: agreement with the programmatic check (% of "
+                                "the executions both judged; --goal-check vlm|both)",
+                                CellKind::kSuccessRate, 0, "%", TasksOf(judged));
+  table.empty_note = "no episodes judged by both checks (bench --goal-check both)";
+  std::map<eval::CellKey, CellMetrics> cells;
+  for (const auto& e : judged) {
+    CellMetrics& c = cells[{e.key.task, e.key.method}];
+    c.episodes += e.vlm_compared;  // a cell counts executions, not episodes
+    c.successes += e.vlm_agreed;
+  }
+  for (const auto& method : MethodsOf(judged, AnyMethod)) {
+    table.rows.push_back(MakeRow(method, table.tasks, cells, SuccessCell));
+  }
+  return table;
 }
 
 PaperTable Table2Ablations(std::span<const EpisodeSummary> episodes) {
@@ -248,7 +295,15 @@ Result<std::vector<PaperTable>> BuildTables(std::span<const EpisodeSummary> epis
   std::vector<std::string> expanded;
   for (const auto& id : ids) {
     if (id == "paper" || id == "all") {
-      for (const char* t : {"1", "2", "3", "4", "6", "7"}) expanded.emplace_back(t);
+      bool vision = false, vlm = false;
+      for (const auto& e : episodes) {
+        vision = vision || IsVision(e.key.method);
+        vlm = vlm || e.vlm_compared > 0;
+      }
+      for (const char* t : {"1", "2", "3", "4"}) expanded.emplace_back(t);
+      if (vision || id == "all") expanded.emplace_back("5");
+      for (const char* t : {"6", "7"}) expanded.emplace_back(t);
+      if (vlm || id == "all") expanded.emplace_back("vlm");
     }
     if (id == "costs" || id == "all") {
       for (const auto& spec : kCosts) expanded.emplace_back(spec.id);
@@ -265,6 +320,10 @@ Result<std::vector<PaperTable>> BuildTables(std::span<const EpisodeSummary> epis
       tables.push_back(Table3PoseNoise(episodes));
     } else if (id == "4") {
       tables.push_back(Table4FeedbackNoise(episodes));
+    } else if (id == "5") {
+      tables.push_back(Table5Vision(episodes));
+    } else if (id == "vlm") {
+      tables.push_back(VlmAgreement(episodes));
     } else if (id == "6") {
       tables.push_back(Table6FeedbackRounds(episodes));
     } else if (id == "7") {
@@ -272,7 +331,7 @@ Result<std::vector<PaperTable>> BuildTables(std::span<const EpisodeSummary> epis
     } else {
       auto cost = CostTable(episodes, id);
       if (!cost) {
-        std::string valid = "1, 2, 3, 4, 6, 7";
+        std::string valid = "1, 2, 3, 4, 5, 6, 7, vlm";
         for (const auto& spec : kCosts) valid += fmt::format(", {}", spec.id);
         return MakeError(
             ErrorCode::kNotFound,

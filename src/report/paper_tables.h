@@ -15,7 +15,7 @@
 
 namespace ifl::report {
 
-// Success rate per task × method for every method that is not an ablation.
+// Success rate per task × method for every method that is not an ablation nor run with vision.
 PaperTable Table1Success(std::span<const eval::EpisodeSummary> episodes);
 // Success rate of "instructflow" and every "instructflow-no-*" ablation.
 PaperTable Table2Ablations(std::span<const eval::EpisodeSummary> episodes);
@@ -26,6 +26,12 @@ PaperTable Table3PoseNoise(std::span<const eval::EpisodeSummary> episodes);
 // The same for feedback noise (sigma 0): "Ideal feedback", "Incorrect feedback",
 // "Incomplete feedback" rows per method.
 PaperTable Table4FeedbackNoise(std::span<const eval::EpisodeSummary> episodes);
+// Table 5: success with and without the initial-scene picture (--vision): every method run
+// with vision ("M~vision") and its plain counterpart, one row each.
+PaperTable Table5Vision(std::span<const eval::EpisodeSummary> episodes);
+// The VLM goal check's agreement with the programmatic check (--goal-check vlm|both): per
+// task × method, the executions both judged and how many they agreed on.
+PaperTable VlmAgreement(std::span<const eval::EpisodeSummary> episodes);
 // Feedback rounds per episode (mean ± std) per task × method, every method.
 PaperTable Table6FeedbackRounds(std::span<const eval::EpisodeSummary> episodes);
 // Wall-clock seconds per episode (mean ± std) per task × method, every method.
@@ -35,9 +41,9 @@ PaperTable Table7Latency(std::span<const eval::EpisodeSummary> episodes);
 // "tokens" (prompt + completion), "ccsp-samples", "ccsp-time".
 Result<PaperTable> CostTable(std::span<const eval::EpisodeSummary> episodes, std::string_view id);
 
-// The tables named by `ids`: "1", "2", "3", "4", "6", "7", a cost table id, "paper" (1, 2, 3,
-// 4, 6, 7),
-// "costs" (every cost table) or "all". An unknown id is an error listing the valid ones.
+// The tables named by `ids`: "1", "2", "3", "4", "5", "6", "7", "vlm", a cost table id, "paper"
+// (1, 2, 3, 4, 6, 7, and 5 and vlm when the episodes have any), "costs" (every cost table) or
+// "all". An unknown id is an error listing the valid ones.
 Result<std::vector<PaperTable>> BuildTables(std::span<const eval::EpisodeSummary> episodes,
                                             const std::vector<std::string>& ids);
 

@@ -230,5 +230,48 @@ TEST(CliGoals, AnOwnTaskFileThroughBenchIntoTheTables) {
   EXPECT_THAT(r.out, HasSubstr("| InstructFlow | 100% (2/2) | 100% |"));
 }
 
+// bench --vision --goal-check both: the methods' keys get "~vision", the VLM's verdict is kept
+// beside the programmatic one, and `report tables` prints Table 5 and the agreement table.
+// Replies: tests/data/fixtures/vision_unstack.fixture.jsonl (hand-written, not model output:
+// a program that moves the pink block into the green bowl, which misses the unstack goal, and
+// a VLM verdict that calls it met).
+TEST(CliGoals, BenchWithVisionAndBothGoalChecksIntoTables5AndVlm) {
+  const fs::path store = CliGoalsDir() / "vision.sqlite";
+  fs::remove(store);
+  const fs::path log = CliGoalsDir() / "vision.log";
+  fs::remove(log);
+  const std::string llm =
+      "command:python3 tests/data/fixtures/serve_bench_fixture.py "
+      "tests/data/fixtures/vision_unstack.fixture.jsonl " +
+      log.string();
+  const std::string grid =
+      "bench --tasks unstack --methods instructflow,proc3s --budget 20 --max-rounds 0 "
+      "--no-cache --no-progress --store " +
+      store.string() + " --llm \"" + llm + "\"";
+  RunResult r = Cli(grid + " --seeds 1 --vision --goal-check both");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, ::testing::StartsWith("bench: 2 stored (0 successful)"));
+  std::ifstream in(log);
+  int judged = 0;
+  for (std::string line; std::getline(in, line);) judged += line.ends_with("\tjudge");
+  EXPECT_EQ(judged, 2);  // one VLM verdict per executed plan
+  // The programmatic store configuration differs: refused with one line.
+  r = Cli(grid + " --seeds 2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("goal_check"));
+  r = Cli("report tables --store " + store.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Table 5"));
+  EXPECT_THAT(r.out, HasSubstr("| InstructFlow (w/ vision) | 0% (0/1) | 0% |"));
+  EXPECT_THAT(r.out, HasSubstr("| PRoC3S (w/ vision) | 0% (0/1) | 0% |"));
+  const std::size_t vlm = r.out.find("VLM goal check: agreement");
+  ASSERT_NE(vlm, std::string::npos) << r.out;
+  EXPECT_THAT(r.out.substr(vlm), HasSubstr("| PRoC3S (w/ vision) | 0% (0/1) | 0% |")) << r.out;
+  r = Cli("bench --tasks star --methods instructflow --seeds 1 --vision --store " + store.string() +
+          " --llm \"" + llm + "\"");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--vision: task star has no tabletop scene"));
+}
+
 }  // namespace
 }  // namespace ifl

@@ -2,7 +2,8 @@
 # the goal judge (docs/own-tasks.md).
 ifl_add_test(NAME methods_test
   SRCS loop_test.cc conformance_test.cc goal_test.cc evidence_test.cc plan_check_test.cc
-  DEPS ifl::methods ifl_test_support
+       vision_test.cc
+  DEPS ifl::methods ifl_test_support llm_test_support
   NEEDS instructflow-worker)
 
 add_test(NAME cli.run_record_demo_roundtrip

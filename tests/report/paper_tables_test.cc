@@ -206,14 +206,76 @@ TEST_F(FixtureStore, TableSelection) {
   EXPECT_EQ((*paper)[5].id, "table7");
   auto all = BuildTables(episodes_, {"all"});
   ASSERT_TRUE(all);
-  EXPECT_EQ(all->size(), 12u);
-  auto bad = BuildTables(episodes_, {"5"});
+  EXPECT_EQ(all->size(), 14u);  // the paper's, 5, vlm and the six cost tables
+  auto bad = BuildTables(episodes_, {"8"});
   ASSERT_FALSE(bad);
-  EXPECT_NE(bad.error().message.find("1, 2, 3, 4, 6, 7"), std::string::npos);
+  EXPECT_NE(bad.error().message.find("1, 2, 3, 4, 5, 6, 7, vlm"), std::string::npos);
   // A store without noisy episodes: Tables 3 and 4 say how to fill them.
   EXPECT_TRUE((*paper)[2].rows.empty());
   EXPECT_NE(ToMarkdown((*paper)[2]).find("(no episodes under pose noise (bench --pose-noise"),
             std::string::npos);
+}
+
+// tests/data/fixtures/episodes-vision (hand-made records): seeds 1-2 of pyramid and unstack,
+// with and without --vision. Successes (seed 1, seed 2):
+//   instructflow         pyramid 1 0  unstack 0 0   (and line 1: no vision run there)
+//   instructflow~vision  pyramid 1 1  unstack 1 0
+//   proc3s               pyramid 0 0
+//   proc3s~vision        pyramid 1 0
+//   cap                  pyramid 1    (no vision run: not in Table 5)
+// Both goal checks (--goal-check both) on instructflow: pyramid seed 1 two executions
+// (disagree, agree), seed 2 one (agree); unstack seed 1 one (disagree).
+class VisionFixtureStore : public FixtureStoreBase {
+ protected:
+  void SetUp() override { Load("tests/data/fixtures/episodes-vision", 14); }
+};
+
+TEST_F(VisionFixtureStore, Table5ComparesEachMethodWithAndWithoutVision) {
+  const PaperTable t = Table5Vision(episodes_);
+  EXPECT_EQ(t.tasks, (std::vector<std::string>{"pyramid", "unstack"}));
+  ASSERT_EQ(t.rows.size(), 4u);
+  EXPECT_EQ(t.rows[0].method, "proc3s");
+  EXPECT_EQ(t.rows[1].label, "PRoC3S (w/ vision)");
+  EXPECT_EQ(t.rows[2].method, "instructflow");
+  EXPECT_EQ(t.rows[3].method, "instructflow~vision");
+  EXPECT_DOUBLE_EQ(t.rows[2].cells[0].value, 0.5);
+  EXPECT_DOUBLE_EQ(t.rows[2].cells[1].value, 0.0);
+  EXPECT_DOUBLE_EQ(t.rows[3].cells[0].value, 1.0);
+  EXPECT_DOUBLE_EQ(t.rows[3].cells[1].value, 0.5);
+  EXPECT_DOUBLE_EQ(t.rows[1].cells[0].value, 0.5);
+  EXPECT_FALSE(t.rows[0].cells[1].present);  // proc3s never ran unstack
+  EXPECT_NE(ToMarkdown(t).find("| InstructFlow (w/ vision) | 100% (2/2) | 50% (1/2) |"),
+            std::string::npos)
+      << ToMarkdown(t);
+  // Table 1 is the comparison without vision.
+  for (const TableRow& row : Table1Success(episodes_).rows) {
+    EXPECT_FALSE(IsVision(row.method)) << row.method;
+  }
+  // "paper" adds Table 5 and the agreement table when the store has such episodes.
+  auto paper = BuildTables(episodes_, {"paper"});
+  ASSERT_TRUE(paper);
+  ASSERT_EQ(paper->size(), 8u);
+  EXPECT_EQ((*paper)[4].id, "table5");
+  EXPECT_EQ((*paper)[7].id, "vlm");
+}
+
+TEST_F(VisionFixtureStore, VlmAgreementCountsTheExecutionsBothChecksJudged) {
+  const PaperTable t = VlmAgreement(episodes_);
+  EXPECT_EQ(t.tasks, (std::vector<std::string>{"pyramid", "unstack"}));
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0].method, "instructflow");
+  EXPECT_EQ(t.rows[0].cells[0].n, 3);
+  EXPECT_EQ(t.rows[0].cells[0].successes, 2);
+  EXPECT_EQ(t.rows[0].cells[1].n, 1);
+  EXPECT_EQ(t.rows[0].cells[1].successes, 0);
+  EXPECT_NE(ToMarkdown(t).find("67% (2/3)"), std::string::npos) << ToMarkdown(t);
+  int positives = 0, negatives = 0;
+  for (const auto& e : episodes_) {
+    positives += e.vlm_false_positives;
+    negatives += e.vlm_false_negatives;
+  }
+  EXPECT_EQ(positives, 1);  // pyramid seed 1 round 0: the VLM said met, the check did not
+  EXPECT_EQ(negatives, 1);  // unstack seed 1
 }
 
 TEST(Labels, PaperOrderFirstThenAlphabetical) {
@@ -226,6 +288,9 @@ TEST(Labels, PaperOrderFirstThenAlphabetical) {
   EXPECT_EQ(MethodLabel("llm3"), "LLM³");
   EXPECT_TRUE(IsAblation("instructflow-no-constraint"));
   EXPECT_FALSE(IsAblation("instructflow"));
+  EXPECT_EQ(
+      OrderMethods({"instructflow~vision", "proc3s", "instructflow", "proc3s~vision"}),
+      (std::vector<std::string>{"proc3s", "proc3s~vision", "instructflow", "instructflow~vision"}));
 }
 
 TEST(Tables, EmptyStoreGivesEmptyTables) {
