@@ -19,6 +19,8 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 # pkg-config file); the episode report's graphs (src/report): Graphviz's libgvc.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+# The drawing canvas as SVG and PNG (src/render/canvas.h): cairo (Debian libcairo2-dev).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)
 add_library(ifl_lodepng INTERFACE)

@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libcli11-dev
-  libmujoco-dev libqhull-dev libosmesa6-dev liblodepng-dev libgraphviz-dev chromium
+  libmujoco-dev libqhull-dev libosmesa6-dev liblodepng-dev libgraphviz-dev libcairo2-dev chromium
   python3 python3-dev python3-numpy pybind11-dev libseccomp-dev
   python3-pytest python3-setuptools python3-wheel python3-pip
   libcurl4-openssl-dev libssl-dev libsqlite3-dev libcpp-httplib-dev libtomlplusplus-dev

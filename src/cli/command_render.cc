@@ -7,12 +7,17 @@
 //   instructflow render --task pyramid --seed 1 --plan tests/data/plans/pyramid_seed1.json --out p/
 //   instructflow render --state runs/instructflow-unstack-seed0.json --out p/  # the record's scene
 //   instructflow render --scene scene.json --view top --out p/
+// A drawing task draws its canvas instead (cairo), as SVG and PNG: canvas-scene.{svg,png}, with
+// --plan the strokes the plan draws in the task's twin (canvas-plan.*), with --state RECORD the
+// record's last executed canvas (canvas-final.*); --width sets the square's size.
+//   instructflow render --task star --seed 1 --plan tests/data/plans/star_seed1.json --out p/
 // Same input, same pixels. Exit code 0, or 2 on bad input.
 #include <fmt/core.h>
 
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "cli/episode_report.h"
 #include "cli/scene_source.h"
 #include "core/json.h"
 #include "domains/scene_json.h"
@@ -84,6 +89,78 @@ Result<sim::Scene> TabletopScene(const domains::TaskInstance& instance) {
   return domains::SceneFromJson(Json::parse(instance.SceneJson().dump()), "the task's scene");
 }
 
+// The last executed canvas of a drawing record.
+Result<Json> RecordFinalCanvas(const Json& record, const std::string& path) {
+  if (record.contains("rounds") && record["rounds"].is_array()) {
+    const Json& rounds = record["rounds"];
+    for (std::size_t i = rounds.size(); i-- > 0;) {
+      const Json& r = rounds[i];
+      if (r.contains("check") && r["check"].is_object() && r["check"].contains("execution") &&
+          r["check"]["execution"].is_object() && r["check"]["execution"].contains("final_state")) {
+        return r["check"]["execution"]["final_state"];
+      }
+    }
+  }
+  return MakeError(ErrorCode::kInvalidArgument,
+                   "the record has no executed final state (no round executed a plan)", path);
+}
+
+// A drawing task's canvas as SVG and PNG (render/canvas.h).
+int RenderCanvas(const RenderArgs& args, const domains::TaskInstance* instance,
+                 const std::optional<Json>& record) {
+  std::error_code ec;
+  fs::create_directories(args.out_dir, ec);
+  if (ec) return Fail(fmt::format("{}: cannot create the folder: {}", args.out_dir, ec.message()));
+  const render::CanvasOptions options{.size = args.width};
+  int written = 0;
+  auto write = [&](const Json& turtle_state, const std::string& where,
+                   const std::string& stem) -> Status {
+    IFL_ASSIGN_OR_RETURN(render::Canvas canvas, CanvasFromJson(turtle_state, where));
+    IFL_ASSIGN_OR_RETURN(std::string svg, render::CanvasSvg(canvas, options));
+    IFL_ASSIGN_OR_RETURN(render::Image image, render::CanvasImage(canvas, options));
+    const fs::path svg_path = fs::path(args.out_dir) / (stem + ".svg");
+    const fs::path png_path = fs::path(args.out_dir) / (stem + ".png");
+    IFL_TRY(WriteFileAtomic(svg_path, svg));
+    IFL_TRY(render::WritePng(image, png_path));
+    fmt::print("{}\n{}\n", svg_path.string(), png_path.string());
+    written += 2;
+    return {};
+  };
+  const Json scene =
+      instance != nullptr ? Json::parse(instance->SceneJson().dump()) : (*record)["scene"];
+  if (auto ok = write(scene, "the scene", "canvas-scene"); !ok) return Fail(ok.error().ToString());
+  if (!args.plan_file.empty()) {
+    if (instance == nullptr) return Fail("--plan needs --task NAME: its twin draws the plan");
+    auto j = ReadJsonFile(args.plan_file);
+    if (!j) return Fail(j.error().ToString());
+    auto plan = PlanFromJson(*j, args.plan_file);
+    if (!plan) return Fail(plan.error().ToString());
+    if (auto ok = instance->ValidatePlan(*plan, args.plan_file); !ok) {
+      return Fail(ok.error().ToString());
+    }
+    auto out = instance->Execute(*plan, {.place_noise_stddev = 0.0, .seed = instance->seed()});
+    if (!out) return Fail(out.error().ToString());
+    for (std::size_t i = 0; i < out->step_violations.size(); ++i) {
+      for (const Violation& v : out->step_violations[i]) {
+        fmt::print("Step {}, Action {}, Violation: {}\n", i, (*plan)[i].name, v.message);
+      }
+    }
+    if (auto ok = write(out->final_state, args.plan_file, "canvas-plan"); !ok) {
+      return Fail(ok.error().ToString());
+    }
+  }
+  if (record) {
+    auto canvas = RecordFinalCanvas(*record, args.record_file);
+    if (!canvas) return Fail(canvas.error().ToString());
+    if (auto ok = write(*canvas, args.record_file, "canvas-final"); !ok) {
+      return Fail(ok.error().ToString());
+    }
+  }
+  fmt::print("Drew {} file{} ({}x{} canvas) into {}\n", written, written == 1 ? "" : "s",
+             args.width, args.width, args.out_dir);
+  return 0;
+}
+
 int RunRender() {
   const RenderArgs& args = ParsedRenderArgs();
   std::vector<render::View> views;
@@ -100,15 +177,22 @@ int RunRender() {
     auto j = ReadJsonFile(args.record_file);
     if (!j) return Fail(j.error().ToString());
     record = std::move(*j);
-    auto state = RecordFinalState(*record, args.record_file);
-    if (!state) return Fail(state.error().ToString());
-    final_state = std::move(*state);
   }
   std::unique_ptr<domains::TaskInstance> instance;
   if (!args.source.task.empty() || !args.source.task_file.empty()) {
     auto made = args.source.ResolveInstance();
     if (!made) return Fail(made.error().ToString());
     instance = std::move(*made);
+  }
+  const bool drawing = instance ? instance->info().domain == "drawing"
+                                : record && record->is_object() &&
+                                      record->value("domain", "") == "drawing" &&
+                                      record->contains("scene");
+  if (drawing) return RenderCanvas(args, instance.get(), record);
+  if (record) {
+    auto state = RecordFinalState(*record, args.record_file);
+    if (!state) return Fail(state.error().ToString());
+    final_state = std::move(*state);
   }
   Result<sim::Scene> scene = MakeError(ErrorCode::kInvalidArgument, "");
   if (instance) {

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "domains/drawing/canvas.h"
+#include "domains/drawing/obstacle.h"
+#include "domains/drawing/turtle_state.h"
 #include "domains/scene_json.h"
 #include "llm/message.h"
 #include "render/scene_renderer.h"
@@ -22,16 +25,50 @@ Result<report::ReportImage> Picture(render::SceneRenderer& renderer, const sim::
                              llm::EncodeBase64(png)};
 }
 
+Result<report::ReportImage> CanvasPicture(const Json& turtle_state, const std::string& where,
+                                          const std::string& caption) {
+  IFL_ASSIGN_OR_RETURN(render::Canvas canvas, CanvasFromJson(turtle_state, where));
+  IFL_ASSIGN_OR_RETURN(render::Image image, render::CanvasImage(canvas, {.size = 360}));
+  IFL_ASSIGN_OR_RETURN(std::string png, render::EncodePng(image));
+  return report::ReportImage{caption, llm::EncodeBase64(png)};
+}
+
+// Drawing: the canvas of the scene and the drawn canvas of every executed round (cairo).
+report::EpisodeImages CanvasPictures(const Json& record, const std::string& where) {
+  report::EpisodeImages images;
+  auto scene = CanvasPicture(record["scene"], where + "#/scene", "The canvas before round 0");
+  if (!scene) {
+    images.note = "No pictures: " + scene.error().ToString();
+    return images;
+  }
+  images.scene.push_back(std::move(*scene));
+  const Json& rounds =
+      record.contains("rounds") && record["rounds"].is_array() ? record["rounds"] : Json::array();
+  for (std::size_t i = 0; i < rounds.size(); ++i) {
+    const Json& r = rounds[i];
+    if (!r.is_object() || !r.contains("check") || !r["check"].is_object()) continue;
+    const Json& check = r["check"];
+    if (!check.contains("execution") || !check["execution"].is_object() ||
+        !check["execution"].contains("final_state")) {
+      continue;
+    }
+    const int k = r.value("round", int(i));
+    auto p = CanvasPicture(check["execution"]["final_state"],
+                           fmt::format("{}#/rounds/{}/check/execution/final_state", where, i),
+                           fmt::format("The canvas after executing round {}", k));
+    if (p) images.after[k].push_back(std::move(*p));
+  }
+  return images;
+}
+
 // Pictures of the scene and of every executed round, or a note saying why there are none.
 report::EpisodeImages Pictures(const Json& record, const std::string& where) {
   report::EpisodeImages images;
-  if (!record.contains("scene") || !record["scene"].is_object() ||
-      record.value("domain", "") == "drawing") {
-    images.note =
-        "No pictures: this is not a tabletop scene (drawing tasks are checked on a "
-        "canvas, which is not rendered).";
+  if (!record.contains("scene") || !record["scene"].is_object()) {
+    images.note = "No pictures: the record keeps no scene.";
     return images;
   }
+  if (record.value("domain", "") == "drawing") return CanvasPictures(record, where);
   auto scene = domains::SceneFromJson(record["scene"], where + "#/scene");
   if (!scene) {
     images.note = "No pictures: " + scene.error().ToString();
@@ -75,6 +112,25 @@ report::EpisodeImages Pictures(const Json& record, const std::string& where) {
 }
 
 }  // namespace
+
+Result<render::Canvas> CanvasFromJson(const Json& turtle_state, std::string_view where) {
+  IFL_ASSIGN_OR_RETURN(drawing::TurtleState state,
+                       drawing::TurtleStateFromJson(turtle_state, where));
+  render::Canvas canvas;
+  canvas.min = drawing::kCanvasMin;
+  canvas.max = drawing::kCanvasMax;
+  for (const drawing::Obstacle& o : state.obstacles) {
+    render::CanvasObstacle c{o.name, o.x_pos, o.y_pos, o.radius, {0.5, 0.5, 0.5}};
+    if (const drawing::ObstacleColor* color = drawing::FindObstacleColor(o.color)) {
+      c.rgb = {color->rgba[0], color->rgba[1], color->rgba[2]};
+    }
+    canvas.obstacles.push_back(std::move(c));
+  }
+  for (const drawing::DrawnLine& l : state.drawn_lines) {
+    canvas.lines.push_back({l.p1_x, l.p1_y, l.p2_x, l.p2_y});
+  }
+  return canvas;
+}
 
 std::filesystem::path ReportPathFor(const std::filesystem::path& record_path) {
   std::filesystem::path p = record_path;

@@ -7,8 +7,13 @@
 
 #include "core/error.h"
 #include "core/json.h"
+#include "render/canvas.h"
 
 namespace ifl::cli {
+
+// The drawing canvas of a TurtleState JSON (a drawing scene, an executed final state) with
+// its obstacles' colours, for render/canvas.h.
+Result<render::Canvas> CanvasFromJson(const Json& turtle_state, std::string_view where);
 
 // `record_path` with the extension .html: runs/x.json -> runs/x.html.
 std::filesystem::path ReportPathFor(const std::filesystem::path& record_path);

@@ -62,6 +62,24 @@ TEST(CliRenderTest, DrawsTheSceneAndOneFramePerPlanAction) {
                                     actions.back()["name"].get<std::string>())));
 }
 
+TEST(CliRenderTest, DrawsADrawingTasksCanvasAsSvgAndPng) {
+  const fs::path out = Scratch() / "canvas";
+  fs::remove_all(out);
+  const RunResult r = CliRenderRunCli(
+      "render --task star --seed 1 --plan tests/data/plans/star_seed1.json --width 240 --out " +
+      out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* stem : {"canvas-scene", "canvas-plan"}) {
+    EXPECT_THAT(Slurp(out / (std::string(stem) + ".svg")), HasSubstr("<svg")) << stem;
+    const render::Image image = ReadPng(out / (std::string(stem) + ".png"));
+    EXPECT_EQ(image.width, 240);
+    EXPECT_EQ(image.height, 240);
+  }
+  EXPECT_THAT(r.out, HasSubstr("Drew 4 files (240x240 canvas)"));
+  // The plan draws strokes: its canvas is not the empty scene's.
+  EXPECT_NE(Slurp(out / "canvas-scene.png"), Slurp(out / "canvas-plan.png"));
+}
+
 TEST(CliRenderTest, TheSameInputGivesTheSameFiles) {
   const fs::path a = Scratch() / "same_a", b = Scratch() / "same_b";
   for (const fs::path& dir : {a, b}) {
@@ -108,8 +126,8 @@ TEST(CliRenderTest, DrawsTheFinalStateOfARecordFromItsScene) {
 
 TEST(CliRenderTest, BadInputIsAOneLineError) {
   const std::string out = " --out " + (Scratch() / "bad").string();
-  ExpectOneLineError(CliRenderRunCli("render --task star --seed 1" + out),
-                     "render draws tabletop scenes");
+  ExpectOneLineError(CliRenderRunCli("render --task star --seed 1 --width 4" + out),
+                     "canvas picture size 4");
   ExpectOneLineError(CliRenderRunCli("render --task pyramid --seed 1 --view side" + out),
                      "unknown view 'side'");
   ExpectOneLineError(CliRenderRunCli("render" + out), "give --task NAME");

@@ -53,8 +53,8 @@ for t in data/transcripts/*.jsonl data/transcripts/methods/*.jsonl; do
   if grep -q '"method": "instructflow' "$t.options.json" && ! grep -q '<div class="graph">' "$report"; then
     echo "FAIL $name: the report $report has no instruction graph SVG"; fail=1; continue
   fi
-  if [[ "$task" != star ]] && ! grep -q 'src="data:image/png;base64,' "$report"; then
-    echo "FAIL $name: the report $report has no pictures of the scene"; fail=1; continue
+  if ! grep -q 'src="data:image/png;base64,' "$report"; then
+    echo "FAIL $name: the report $report has no pictures of the scene (or canvas)"; fail=1; continue
   fi
   echo "ok   $name: $result; report: $sections round sections"
   checked=$((checked + 1))

@@ -2,8 +2,10 @@
 // nothing is, moved objects, and identical pixels for identical input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "render/canvas.h"
 #include "render/image.h"
 #include "render/scene_renderer.h"
 
@@ -170,6 +172,59 @@ TEST(RenderTest, PngRoundTripsAndBadBytesAreAnError) {
   auto bad = DecodePng("not a png", "x.png");
   ASSERT_FALSE(bad);
   EXPECT_EQ(bad.error().where, "x.png");
+}
+
+// The drawing canvas (cairo): an obstacle's colour at its centre, a stroke's colour at its
+// middle, white canvas elsewhere; SVG and PNG the same for the same canvas.
+Canvas TwoObstaclesAndAStroke() {
+  Canvas c;
+  c.obstacles.push_back({"obstacle_0", 25.0, 70.0, 8.0, {1.0, 0.0, 0.0}});
+  c.obstacles.push_back({"obstacle_1", 70.0, 30.0, 5.0, {0.0, 0.0, 1.0}});
+  c.lines.push_back({10.0, 10.0, 90.0, 10.0});
+  return c;
+}
+
+Rgb CanvasAt(const Image& image, const Canvas& canvas, double x, double y, int size) {
+  const auto [col, row] = CanvasPixel(canvas, x, y, {.size = size});
+  return image.At(int(std::lround(col)), int(std::lround(row)));
+}
+
+TEST(CanvasTest, ObstaclesAndStrokesAreWhereTheCanvasPutsThem) {
+  const Canvas canvas = TwoObstaclesAndAStroke();
+  auto image = CanvasImage(canvas, {.size = 200});
+  ASSERT_TRUE(image.has_value()) << image.error().ToString();
+  EXPECT_EQ(image->width, 200);
+  EXPECT_EQ(image->height, 200);
+  EXPECT_EQ(CanvasAt(*image, canvas, 25.0, 70.0, 200), (Rgb{255, 0, 0}));
+  EXPECT_EQ(CanvasAt(*image, canvas, 70.0, 30.0, 200), (Rgb{0, 0, 255}));
+  // The stroke along y = 10: the darkest pixel of the column at x = 53 within a pixel of it.
+  const auto [col, row] = CanvasPixel(canvas, 53.0, 10.0, {.size = 200});
+  int darkest = 3 * 255;
+  for (int r = int(row) - 1; r <= int(row) + 2; ++r) {
+    const Rgb p = image->At(int(col), r);
+    darkest = std::min(darkest, int(p.r) + p.g + p.b);
+  }
+  // (a 1.5-pixel stroke between pixel rows: partly covered pixels, still far from the white 765)
+  EXPECT_LT(darkest, 400) << "the stroke is dark";
+  EXPECT_EQ(CanvasAt(*image, canvas, 55.0, 55.0, 200), (Rgb{255, 255, 255}));  // empty canvas
+  // y runs up: the obstacle at y = 70 is in the upper half of the picture.
+  EXPECT_LT(CanvasPixel(canvas, 25.0, 70.0, {.size = 200})[1], 100.0);
+}
+
+TEST(CanvasTest, TheSameCanvasGivesTheSameBytes) {
+  const Canvas canvas = TwoObstaclesAndAStroke();
+  auto a = CanvasImage(canvas), b = CanvasImage(canvas);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(*a, *b);
+  auto svg = CanvasSvg(canvas), again = CanvasSvg(canvas);
+  ASSERT_TRUE(svg && again);
+  EXPECT_EQ(*svg, *again);
+  EXPECT_NE(svg->find("<svg"), std::string::npos);
+  EXPECT_NE(svg->find("480"), std::string::npos);  // the default size
+  Canvas empty = canvas;
+  empty.lines.clear();
+  EXPECT_NE(*CanvasImage(empty), *a);
+  EXPECT_FALSE(CanvasImage(canvas, {.size = 4}).has_value());
 }
 
 }  // namespace
