@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct GuidanceOptions {
   std::vector<constraints::Formula> constraints;  // induced constraints (or fixtures)
   constraints::WorldView initial;  // the observed initial state, for the pre-physics check
   std::map<std::string, std::string> roles;  // ?role -> object; unbound roles are quantified
+  // The robot's reach for Reachable (ccsp/ur5e_reach.h on tabletop tasks; null: not checkable).
+  std::shared_ptr<const constraints::RobotQueries> robot;
   // Passing samples' values the narrowed domain must keep (widened to include them).
   std::vector<program::ParameterVector> keep;
   std::vector<std::string> keep_names;  // keep's parameter names; keep is ignored unless they

@@ -191,6 +191,7 @@ GuidedStrategy::GuidedStrategy(const program::ParameterDomain& domain,
     : guided_(NarrowDomain(domain, guidance)),
       initial_(guidance.initial),
       roles_(guidance.roles),
+      robot_(guidance.robot),
       max_redraws_(guidance.max_redraws),
       fitted_(std::move(fitted)),
       index_offset_(index_offset) {
@@ -233,6 +234,7 @@ bool GuidedStrategy::Rejects(const program::ParameterVector& values, const Plan&
   ctx.state = &reading.predicted;
   ctx.initial = &initial_;
   ctx.plan = &reading.plan;
+  ctx.robot = robot_.get();
   ctx.parameters = NumericValues(guided_.domain, values);
   ctx.roles = roles_;
   ctx.quantify_unbound_roles = true;

@@ -85,6 +85,7 @@ class GuidedStrategy final : public SamplingStrategy {
   GuidedDomain guided_;
   constraints::WorldView initial_;
   std::map<std::string, std::string> roles_;
+  std::shared_ptr<const constraints::RobotQueries> robot_;
   int max_redraws_ = 0;
   std::optional<Fitted> fitted_;
   std::int64_t index_offset_ = 0;

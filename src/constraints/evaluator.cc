@@ -139,6 +139,14 @@ double BoxClearance(const ObjectView& a, const ObjectView& b) {
   return gap.maxCoeff();
 }
 
+// Inside(a, c) of docs/constraints.md: a's centre within c's inscribed radius (xy), a's bottom
+// between c's bottom (less the contact tolerance) and c's top.
+bool InsideBox(const ObjectView& a, const ObjectView& container, double contact) {
+  const double d = (a.center - container.center).head<2>().norm();
+  const double radius = std::min(container.half_extents.x(), container.half_extents.y());
+  return d <= radius && a.Bottom() >= container.Bottom() - contact && a.Bottom() <= container.Top();
+}
+
 Eval<double> Value(const Term& t, Ctx& c);
 Term Substitute(const Term& t, const std::map<std::string, std::string>& bound);
 
@@ -408,7 +416,7 @@ Eval<Relation> RelationOf(std::string_view head, const Term& call, Ctx& c) {
     const double d = (a->center - b->center).head<2>().norm();
     const double radius = std::min(b->half_extents.x(), b->half_extents.y());
     const double lo = b->Bottom() - c.ec.tolerances.contact;
-    const bool holds = d <= radius && a->Bottom() >= lo && a->Bottom() <= b->Top();
+    const bool holds = InsideBox(*a, *b, c.ec.tolerances.contact);
     return Relation{holds, fmt::format("{} centre {:.4f} m (xy) from {} centre (≤ {:.4f}), bottom "
                                        "{:.4f} in [{:.4f}, {:.4f}]",
                                        a->name, d, b->name, radius, a->Bottom(), lo, b->Top())};
@@ -541,6 +549,62 @@ Eval<Relation> RelationOf(std::string_view head, const Term& call, Ctx& c) {
         s.lines.size() >= 3 && open_ends == 0,
         fmt::format("{} line{}, {} open end{} (joined within {})", s.lines.size(),
                     s.lines.size() == 1 ? "" : "s", open_ends, open_ends == 1 ? "" : "s", kJoin)};
+  }
+  if (h == "reachable") {
+    IFL_TRY(Arity(call, 1, 2));
+    if (call.args.size() == 2 &&
+        !(call.args[1].kind == TermKind::kSymbol && (FoldedName(call.args[1].name) == "gripper" ||
+                                                     FoldedName(call.args[1].name) == "robot"))) {
+      return Unchecked(
+          fmt::format("Reachable's second argument is the gripper, not '{}'", Print(call.args[1])));
+    }
+    if (c.ec.robot == nullptr) {
+      return Unchecked("Reachable needs the robot's kinematics, which this check does not have");
+    }
+    IFL_ASSIGN_OR_RETURN(const ObjectView* a, ObjectOf(call.args[0], c, s));
+    std::string detail;
+    const bool reachable = c.ec.robot->Reachable(a->center, detail);
+    return Relation{reachable,
+                    fmt::format("the pick of {} at ({:.4f}, {:.4f}, {:.4f}): {}", a->name,
+                                a->center.x(), a->center.y(), a->center.z(), detail)};
+  }
+  if (h == "collisionfree") {
+    IFL_TRY(Arity(call, 1, 2));
+    IFL_ASSIGN_OR_RETURN(const ObjectView* a, ObjectOf(call.args[0], c, s));
+    std::vector<const ObjectView*> others;
+    if (call.args.size() == 2) {
+      IFL_ASSIGN_OR_RETURN(const ObjectView* b, ObjectOf(call.args[1], c, s));
+      if (b == a) return Unchecked(fmt::format("CollisionFree of {} with itself", a->name));
+      others.push_back(b);
+    } else {
+      for (const ObjectView& o : s.objects) {
+        if (&o != a) others.push_back(&o);
+      }
+    }
+    // Two boxes collide when they interpenetrate by more than the contact tolerance (resting
+    // on each other is contact, not collision); an object inside a container does not collide
+    // with the container.
+    const double tol = c.ec.tolerances.contact;
+    std::string hits;
+    double deepest = std::numeric_limits<double>::infinity();
+    for (const ObjectView* o : others) {
+      const double gap = BoxClearance(*a, *o);
+      const bool contained = (o->category == "bowl" && InsideBox(*a, *o, tol)) ||
+                             (a->category == "bowl" && InsideBox(*o, *a, tol));
+      if (gap < -tol && !contained) {
+        hits += fmt::format("{}{} ({:.4f} m deep)", hits.empty() ? "" : ", ", o->name, -gap);
+      }
+      if (!contained) deepest = std::min(deepest, gap);
+    }
+    if (!hits.empty()) {
+      return Relation{
+          false, fmt::format("{} interpenetrates {} (contact tolerance {})", a->name, hits, tol)};
+    }
+    return Relation{true, others.empty() || !std::isfinite(deepest)
+                              ? fmt::format("{} has nothing to collide with", a->name)
+                              : fmt::format("{}: smallest clearance {:.4f} m (collision below "
+                                            "-{})",
+                                            a->name, deepest, tol)};
   }
   if (h == "held") {
     IFL_TRY(Arity(call, 1, 1));

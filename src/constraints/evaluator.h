@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "constraints/constraint.h"
+#include "constraints/robot_queries.h"
 #include "constraints/world_view.h"
 #include "core/error.h"
 
@@ -54,6 +55,7 @@ struct EvaluationContext {
   const WorldView* state = nullptr;          // the state judged (required)
   const WorldView* initial = nullptr;        // the initial state (Unmoved, Moved, Displacement)
   const PlanView* plan = nullptr;            // the grounded plan (plan predicates; may be null)
+  const RobotQueries* robot = nullptr;       // the robot's reach (Reachable; may be null)
   std::map<std::string, double> parameters;  // gen_domain parameter -> sampled value
   std::map<std::string, std::string> roles;  // ?role -> object name
   // Roles not in `roles`: false -> the atom is not checkable; true -> each unbound role is

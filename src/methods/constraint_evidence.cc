@@ -4,6 +4,7 @@
 
 #include <cctype>
 
+#include "ccsp/ur5e_reach.h"
 #include "constraints/plan_view.h"
 #include "constraints/printer.h"
 #include "methods/goal_instance.h"
@@ -89,11 +90,18 @@ constraints::WorldView InitialView(const domains::TaskInstance& instance) {
   return DrawingView(Json::parse(instance.ObservedSceneJson().dump()));
 }
 
+std::shared_ptr<const constraints::RobotQueries> RobotOf(const domains::TaskInstance& instance) {
+  if (instance.ObservedTabletopScene() == nullptr) return nullptr;
+  static const auto reach = std::make_shared<const ccsp::Ur5eReach>();
+  return reach;
+}
+
 std::vector<ConstraintEvidence> CheckEvidence(const constraints::Constraint& constraint,
                                               std::string_view text, const PlanCheck& check,
                                               const domains::TaskInstance& instance,
                                               const std::map<std::string, std::string>& roles) {
   const constraints::WorldView initial = InitialView(instance);
+  const std::shared_ptr<const constraints::RobotQueries> robot = RobotOf(instance);
   const constraints::WorldView nothing;
   std::optional<constraints::WorldView> final_view;
   if (check.execution) {
@@ -121,6 +129,7 @@ std::vector<ConstraintEvidence> CheckEvidence(const constraints::Constraint& con
     constraints::EvaluationContext ctx;
     ctx.roles = roles;
     ctx.quantify_unbound_roles = true;
+    ctx.robot = robot.get();
     std::string first_unchecked;
     auto judge = [&](std::int64_t& checked, std::int64_t& holds) {
       const constraints::Verdict v = constraints::Evaluate(f, ctx);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,9 @@ std::map<std::string, std::string> RolesFromDiagnosis(std::string_view text,
 
 // The evaluator's view of the instance's observed initial state (tabletop or drawing).
 constraints::WorldView InitialView(const domains::TaskInstance& instance);
+// The robot's reach for Reachable: the UR5e's (ccsp/ur5e_reach.h) on tabletop tasks, null on
+// drawing (the pen's canvas is not the arm's workspace).
+std::shared_ptr<const constraints::RobotQueries> RobotOf(const domains::TaskInstance& instance);
 
 // Evaluates every atom of `constraint` on check.ccsp->samples (needs keep_samples) and on the
 // executed trace. Roles bind by `roles`; the others are quantified over distinct objects.

@@ -77,6 +77,7 @@ Result<EpisodeOutcome> InstructFlowMethod::RunEpisode(const EpisodeSpec& spec,
   ccsp::GuidanceOptions guidance;  // the evidence-backed constraints of earlier rounds
   std::vector<std::string> object_names;
   guidance.initial = InitialView(instance);
+  guidance.robot = RobotOf(instance);
   for (const constraints::ObjectView& o : guidance.initial.objects) object_names.push_back(o.name);
   for (int round = 0;; ++round) {
     context.round = round;

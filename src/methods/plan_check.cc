@@ -143,6 +143,7 @@ Result<PlanCheck> CheckProgram(std::string_view code, const domains::TaskInstanc
   ccsp::CcspOptions copt;
   copt.strategy = options.strategy;
   copt.guidance = options.guidance;
+  if (copt.guidance.robot == nullptr) copt.guidance.robot = RobotOf(instance);
   if (copt.guidance.initial.objects.empty() && copt.guidance.initial.lines.empty()) {
     copt.guidance.initial = InitialView(instance);
   }

@@ -29,6 +29,7 @@ Result<ccsp::CcspOptions> MakeSolveOptions(const ccsp::TaskProblem& problem,
                                  request.sampler_option));
   }
   options.guidance.initial = InitialView(problem.instance());
+  options.guidance.robot = RobotOf(problem.instance());
   options.budget = request.budget > 0 ? request.budget : problem.DefaultBudget();
   options.threads = request.threads;
   options.episode_seed = request.seed;

@@ -142,8 +142,6 @@ Pose GripperBase(const Pose& tool0) {
          Pose{Vec3(0, 0, kGripperBaseOffset), Quat(Eigen::AngleAxisd(-kPi / 2, Vec3::UnitZ()))};
 }
 
-Pose TopDownTip(const Vec3& p) { return Pose::FromXyzRpy(p.x(), p.y(), p.z(), 0.0, kPi, kPi / 2); }
-
 void AppendBowlGeoms(std::string& x, const std::string& name, const Rgba& rgba) {
   const std::string common =
       fmt::format("contype=\"1\" conaffinity=\"1\" friction=\"{} 0.005 0.0001\" rgba=\"{}\"",

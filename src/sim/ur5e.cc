@@ -291,4 +291,8 @@ std::optional<Joints> InverseKinematics(const Pose& tip, const Joints& seed) {
   return best;
 }
 
+Pose TopDownTip(const Vec3& point) {
+  return Pose::FromXyzRpy(point.x(), point.y(), point.z(), 0.0, kPi, kPi / 2);
+}
+
 }  // namespace ifl::sim

@@ -52,4 +52,8 @@ std::vector<Joints> InverseKinematicsAll(const Pose& tip, const Joints& seed = k
 // reach or every branch violates the limits.
 std::optional<Joints> InverseKinematics(const Pose& tip, const Joints& seed);
 
+// The tip pose of the protocol's top-down pick and place primitives at `point`: pointing down,
+// fingers closing along world y (roll 0, pitch pi, yaw pi/2).
+Pose TopDownTip(const Vec3& point);
+
 }  // namespace ifl::sim

@@ -14,6 +14,7 @@ ifl_add_test(NAME ccsp_test
     ccsp_drawing_test.cc
     ycb_ccsp_test.cc
     traps_ccsp_test.cc
+    ur5e_reach_test.cc
   DEPS ifl::ccsp ifl::program ifl::domains ifl::sim ifl::constraints ifl_fake_world
        ifl_ycb_standins
   DEFINES IFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

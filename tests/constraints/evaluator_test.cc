@@ -103,6 +103,62 @@ TEST(Evaluator, MeasuredFunctions) {
   EXPECT_EQ(Eval("Clearance(object_3, object_2) = 0", w), Truth::kTrue);
 }
 
+// CollisionFree on the state's boxes: interpenetration beyond the contact tolerance collides;
+// resting on a block (touching) and lying inside a bowl do not.
+TEST(Evaluator, CollisionFreeOnTheBoxes) {
+  WorldView w = Scene();
+  EXPECT_EQ(Eval("CollisionFree(object_3)", w), Truth::kTrue);  // rests on object_2
+  EXPECT_EQ(Eval("CollisionFree(object_1)", w), Truth::kTrue);  // inside the red bowl
+  EXPECT_EQ(Eval("CollisionFree(object_0, object_1)", w), Truth::kTrue);
+  w.objects[4].center = Vec3(-0.1 + 0.033, -0.4, 0.02);  // 7 mm into object_2
+  std::string reason;
+  EXPECT_EQ(Eval("CollisionFree(object_4)", w, nullptr, &reason), Truth::kFalse);
+  EXPECT_NE(reason.find("object_2 (0.0070 m deep)"), std::string::npos) << reason;
+  EXPECT_EQ(Eval("CollisionFree(object_4, object_3)", w), Truth::kTrue);  // not that one
+  w.objects[4].center.x() = -0.1 + 0.035;  // 5 mm: within the 6 mm contact tolerance
+  EXPECT_EQ(Eval("CollisionFree(object_4, object_2)", w), Truth::kTrue);
+  EXPECT_EQ(Eval("CollisionFree(object_4, object_4)", w), Truth::kNotCheckable);
+  EXPECT_EQ(Eval("CollisionFree(object_9)", w), Truth::kNotCheckable);
+}
+
+// Reachable asks the robot (EvaluationContext::robot); without one it is not checkable, never
+// guessed.
+class FarIsUnreachable final : public RobotQueries {
+ public:
+  bool Reachable(const Vec3& point, std::string& detail) const override {
+    ++queries;
+    detail = "fake reach: |xy| < 0.55";
+    return point.head<2>().norm() < 0.55;
+  }
+  mutable int queries = 0;
+};
+
+TEST(Evaluator, ReachableAsksTheRobot) {
+  WorldView w = Scene();
+  w.objects[4].center = Vec3(0.0, -0.6, 0.02);  // 0.6 m from the base
+  auto f = ParseFormula("Reachable(object_2) ∧ Reachable(object_4, gripper)", "constraint");
+  ASSERT_TRUE(f) << f.error().ToString();
+  EvaluationContext c;
+  c.state = &w;
+  Verdict none = Evaluate(*f, c);
+  EXPECT_EQ(none.truth, Truth::kNotCheckable);
+  EXPECT_NE(none.reason.find("robot's kinematics"), std::string::npos) << none.reason;
+  FarIsUnreachable robot;
+  c.robot = &robot;
+  Verdict v = Evaluate(*f, c);
+  EXPECT_EQ(v.truth, Truth::kFalse);
+  EXPECT_NE(v.reason.find("object_4"), std::string::npos) << v.reason;
+  EXPECT_EQ(robot.queries, 2);
+  auto g = ParseFormula("Reachable(object_2, object_3)", "constraint");
+  ASSERT_TRUE(g);
+  EXPECT_EQ(Evaluate(*g, c).truth, Truth::kNotCheckable);  // the second argument is the gripper
+  auto all = ParseFormula("∀ b ∈ blocks(): Reachable(b)", "goal");
+  ASSERT_TRUE(all);
+  EXPECT_EQ(Evaluate(*all, c).truth, Truth::kFalse);
+  w.objects[4].center.y() = -0.45;
+  EXPECT_EQ(Evaluate(*all, c).truth, Truth::kTrue);
+}
+
 TEST(Evaluator, QuantifiersAndCounts) {
   WorldView w = Scene();
   EXPECT_EQ(Eval("∀ b ∈ blocks(red): Distance(b, table_center) ≤ 0.2", w), Truth::kTrue);
