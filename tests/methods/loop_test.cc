@@ -190,6 +190,34 @@ TEST(InstructFlowLoop, GuidedVariantGivesTheEvidenceToThePlannerAndSamplesGuided
   EXPECT_EQ(r1["redraws"], 0);
 }
 
+// Issue 18's episode-level test: round 1's program samples its clear spots over a wide domain,
+// most of it off the table or on other objects; the constraint reply stated the narrow region
+// as intervals on those parameters (hand-written fixture). Uniform sampling needs many
+// samples; the guided variant narrows the domain with the intervals and needs far fewer.
+TEST(InstructFlowLoop, AnIntervalConstraintNarrowsTheNextRoundAndItNeedsFewerSamples) {
+  auto uniform = RunFixture("narrowing_repair.fixture.jsonl", /*covered=*/true);
+  auto guided = RunFixture("narrowing_repair.fixture.jsonl", /*covered=*/true, 5, {}, true);
+  for (const auto* e : {&uniform, &guided}) {
+    EXPECT_TRUE(e->outcome.success) << e->outcome.reason;
+    EXPECT_EQ(e->outcome.feedback_rounds, 1);
+  }
+  const Json& u1 = uniform.outcome.record["rounds"][1]["check"]["ccsp"];
+  const Json& g1 = guided.outcome.record["rounds"][1]["check"]["ccsp"];
+  EXPECT_EQ(u1["strategy"], "rejection");
+  EXPECT_EQ(g1["strategy"], "guided");
+  const auto narrowed = g1["guidance"]["narrowed"];
+  ASSERT_EQ(narrowed.size(), 2u) << g1["guidance"].dump();
+  for (const Json& n : narrowed) {
+    EXPECT_THAT(n["parameter"].get<std::string>(), ::testing::StartsWith("x_clear"));
+    EXPECT_EQ(n["to"], Json::array({0.20, 0.24}));
+  }
+  const std::int64_t u = u1["samples_used"].get<std::int64_t>();
+  const std::int64_t g = g1["samples_used"].get<std::int64_t>();
+  RecordProperty("uniform_samples", std::to_string(u));
+  RecordProperty("guided_samples", std::to_string(g));
+  EXPECT_GE(u, 5 * g) << "uniform " << u << " samples, guided " << g;
+}
+
 TEST(InstructFlowLoop, ProgramErrorGivesTracebackFeedback) {
   auto e = RunFixture("program_error.fixture.jsonl", /*covered=*/false);
   EXPECT_TRUE(e.outcome.success) << e.outcome.reason;
