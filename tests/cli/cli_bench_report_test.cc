@@ -184,9 +184,9 @@ TEST_F(CliBenchTest, BadInputIsAOneLineErrorAndStoresNothing) {
                                  "star-proc3s-1.json")
                 .code,
             0);
-  RunResult t = CliBenchReportRunCli("report tables --store " + Store("s.sqlite") + " --tables 5");
+  RunResult t = CliBenchReportRunCli("report tables --store " + Store("s.sqlite") + " --tables 8");
   EXPECT_EQ(t.code, 2);
-  EXPECT_THAT(t.err, HasSubstr("unknown table '5'"));
+  EXPECT_THAT(t.err, HasSubstr("unknown table '8'"));
   RunResult f =
       CliBenchReportRunCli("report tables --store " + Store("s.sqlite") + " --format xml");
   EXPECT_EQ(f.code, 2);

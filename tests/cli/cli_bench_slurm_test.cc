@@ -76,7 +76,7 @@ TEST_F(CliBenchSlurmTest, BadSubmissionsAreOneLineErrorsAndSubmitNothing) {
   ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --shards 0 --dir " + run + grid),
                      "--shards");
   ExpectOneLineError(
-      CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --tables 5"), "5");
+      CliBenchSlurmRunCli("bench submit --slurm --dir " + run + grid + " --tables 8"), "8");
   ExpectOneLineError(CliBenchSlurmRunCli("bench submit --slurm --dir " + run +
                                          " --tasks line --methods nosuch --llm command:true"),
                      "nosuch");
