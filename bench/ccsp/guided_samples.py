@@ -4,10 +4,11 @@
 A deterministic sample count (no timing), so the dev build is enough:
 
     python3 bench/ccsp/guided_samples.py build/src/cli/instructflow [--budget 1000]
+        [--families NAME,NAME]
 
 Each family of bench/ccsp/guided/families.txt is solved with `instructflow solve --json` on its
-seeds, once with `--sampler rejection` and once with `--sampler guided --constraint C` (the
-family's hand-written fixture constraint), on the family's scene file when it names one. A run without a feasible plan counts the whole
+seeds, once with `--sampler rejection`, once with `--sampler guided --constraint C` (the
+family's hand-written fixture constraint) and once with `--sampler cem --constraint C`, on the family's scene file when it names one. A run without a feasible plan counts the whole
 budget. Prints one Markdown row per family and the overall ratio.
 """
 import json
@@ -48,15 +49,19 @@ def main():
         sys.exit(__doc__)
     binary = sys.argv[1]
     budget = int(sys.argv[sys.argv.index("--budget") + 1]) if "--budget" in sys.argv else 1000
+    only = (set(sys.argv[sys.argv.index("--families") + 1].split(","))
+            if "--families" in sys.argv else None)
     families = []
     for line in (ROOT / "bench/ccsp/guided/families.txt").read_text().splitlines():
         if line.strip() and not line.startswith("#"):
-            families.append([f.strip() for f in line.split("|")])
+            fields = [f.strip() for f in line.split("|")]
+            if only is None or fields[0] in only:
+                families.append(fields)
     print(f"budget {budget}; samples to the first feasible plan (budget when none)\n")
-    print("| family | seeds | rejection samples | guided samples | ratio | feasible (rej / guided) "
-          "| goal met (rej / guided) | guided redraws |")
-    print("|---|---|---|---|---|---|---|---|")
-    total_r = total_g = 0
+    print("| family | seeds | rejection samples | guided samples | ratio | cem samples | ratio "
+          "| feasible (rej / guided / cem) | goal met (rej / guided / cem) | guided redraws |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    total_r = total_g = total_c = 0
     for fields in families:
         name, task, program, seed_spec, constraint = fields[:5]
         scene = fields[5] if len(fields) > 5 else ""
@@ -64,15 +69,21 @@ def main():
               for s in seeds(seed_spec)]
         gs = [solve(binary, task, s, program, budget, "guided", constraint, scene)
               for s in seeds(seed_spec)]
+        cs = [solve(binary, task, s, program, budget, "cem", constraint, scene)
+              for s in seeds(seed_spec)]
         sr = sum(r["samples"] for r in rs)
         sg = sum(g["samples"] for g in gs)
+        sc = sum(c["samples"] for c in cs)
         total_r += sr
         total_g += sg
-        print(f"| {name} | {seed_spec} | {sr} | {sg} | {sr / sg:.1f}× | "
-              f"{sum(r['feasible'] for r in rs)} / {sum(g['feasible'] for g in gs)} | "
-              f"{sum(r['goal'] for r in rs)} / {sum(g['goal'] for g in gs)} | "
-              f"{sum(g['redraws'] for g in gs)} |")
-    print(f"\nall families: {total_r} vs {total_g} samples, {total_r / total_g:.1f}× fewer with guided")
+        total_c += sc
+        print(f"| {name} | {seed_spec} | {sr} | {sg} | {sr / sg:.1f}× | {sc} | {sr / sc:.1f}× | "
+              f"{sum(r['feasible'] for r in rs)} / {sum(g['feasible'] for g in gs)} / "
+              f"{sum(c['feasible'] for c in cs)} | "
+              f"{sum(r['goal'] for r in rs)} / {sum(g['goal'] for g in gs)} / "
+              f"{sum(c['goal'] for c in cs)} | {sum(g['redraws'] for g in gs)} |")
+    print(f"\nall families: rejection {total_r}, guided {total_g} ({total_r / total_g:.1f}× fewer), "
+          f"cem {total_c} ({total_r / total_c:.1f}× fewer) samples")
 
 
 if __name__ == "__main__":
