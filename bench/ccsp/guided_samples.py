@@ -13,8 +13,10 @@ budget. Prints one Markdown row per family and the overall ratio.
 """
 import json
 import pathlib
+import re
 import subprocess
 import sys
+import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -27,8 +29,27 @@ def seeds(spec):
     return out
 
 
+def program_file(spec, tmp):
+    """A family's program: a path, or "PATH with NAME=LO,HI ..." for PATH with the
+    ContinuousSampler of each NAME widened (or narrowed) to [LO, HI], written to `tmp`."""
+    path, _, overrides = spec.partition(" with ")
+    if not overrides:
+        return ROOT / path
+    text = (ROOT / path).read_text()
+    for o in overrides.split():
+        name, _, bounds = o.partition("=")
+        lo, hi = bounds.split(",")
+        text, n = re.subn(r'"%s": ContinuousSampler\([^)]*\)' % re.escape(name),
+                          f'"{name}": ContinuousSampler({lo}, {hi})', text)
+        if n != 1:
+            sys.exit(f"{path}: no single ContinuousSampler for {name}")
+    out = pathlib.Path(tmp) / pathlib.Path(path).name
+    out.write_text(text)
+    return out
+
+
 def solve(binary, task, seed, program, budget, sampler, constraint, scene):
-    cmd = [binary, "solve", "--task", task, "--seed", str(seed), "--program", str(ROOT / program),
+    cmd = [binary, "solve", "--task", task, "--seed", str(seed), "--program", str(program),
            "--json", "--quiet", "--budget", str(budget), "--sampler", sampler]
     if scene:
         cmd += ["--scene", str(ROOT / scene)]
@@ -62,9 +83,11 @@ def main():
           "| feasible (rej / guided / cem) | goal met (rej / guided / cem) | guided redraws |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     total_r = total_g = total_c = 0
+    tmp = tempfile.mkdtemp(prefix="guided_samples_")
     for fields in families:
-        name, task, program, seed_spec, constraint = fields[:5]
+        name, task, program_spec, seed_spec, constraint = fields[:5]
         scene = fields[5] if len(fields) > 5 else ""
+        program = program_file(program_spec, tmp)
         rs = [solve(binary, task, s, program, budget, "rejection", "", scene)
               for s in seeds(seed_spec)]
         gs = [solve(binary, task, s, program, budget, "guided", constraint, scene)
