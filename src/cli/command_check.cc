@@ -13,6 +13,7 @@
 #include "cli/twin_option.h"
 #include "core/action.h"
 #include "core/json.h"
+#include "core/terminal_text.h"
 #include "domains/task_instance.h"
 
 namespace ifl::cli {
@@ -89,6 +90,20 @@ int RunCheck() {
                                       : "not met",
              goal.reason);
   if (goal.judged_by != "check") fmt::print("Judged by: {}\n", goal.judged_by);
+  // --goal-check vlm|both: the verdict that did not decide, and whether the two agree.
+  if (goal.details.is_object() && goal.details.contains("verdicts")) {
+    const Json& v = goal.details["verdicts"];
+    for (const char* who : {"programmatic", "vlm"}) {
+      if (!v.contains(who) || (*who == 'v') == (goal.judged_by == "vlm")) continue;
+      fmt::print("{} verdict: {}: {}\n", *who == 'v' ? "VLM" : "Programmatic",
+                 v[who].value("met", false) ? "met" : "not met",
+                 EscapeControl(v[who].value("reason", std::string())));
+    }
+    if (v.contains("agree")) {
+      fmt::print("The VLM {} the programmatic check\n",
+                 v["agree"].get<bool>() ? "agrees with" : "disagrees with");
+    }
+  }
   if (goal.judged_by == "none") fmt::print("Final state: {}\n", run->final_state.dump());
   if (violations > 0) {
     fmt::print("Verdict: infeasible: {} twin violation{}\n", violations,

@@ -132,7 +132,9 @@ Result<std::unique_ptr<domains::TaskInstance>> SceneSource::ResolveInstance(
     if (spec != "none") {
       IFL_ASSIGN_OR_RETURN(judge_provider, llm::MakeProvider(spec));
     }
-    return methods::MakeTaskFileInstance(file, seed, options, std::move(judge_provider), spec);
+    IFL_ASSIGN_OR_RETURN(auto instance, methods::MakeTaskFileInstance(
+                                            file, seed, options, std::move(judge_provider), spec));
+    return ApplyGoal(std::move(instance));  // --goal-check vlm|both (goal, predicates are empty)
   }
   if (task.empty() && !scene_file.empty() && (!goal.empty() || !predicates.empty())) {
     IFL_ASSIGN_OR_RETURN(std::string base, BaseTaskOfScene(scene_file));

@@ -273,5 +273,29 @@ TEST(CliGoals, BenchWithVisionAndBothGoalChecksIntoTables5AndVlm) {
   EXPECT_THAT(r.err, HasSubstr("--vision: task star has no tabletop scene"));
 }
 
+// check --goal-check both on a task file: its predicates decide, the VLM's verdict (a
+// hand-written fixture reply) is printed beside it; a drawing task has no renders for a VLM.
+TEST(CliGoals, CheckPrintsBothVerdictsAndRefusesAVlmWithoutPictures) {
+  RunResult r =
+      Cli("check --task-file examples/tasks/sort-into-bowls.toml --plan "
+          "examples/tasks/sort-into-bowls.plan.json --goal-check both --judge \"command:python3 "
+          "tests/data/fixtures/serve_bench_fixture.py "
+          "tests/data/fixtures/vision_unstack.fixture.jsonl\"");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Judged by: predicates"));
+  EXPECT_THAT(r.out, HasSubstr("VLM verdict: met: fixture verdict"));
+  EXPECT_THAT(r.out, HasSubstr("The VLM agrees with the programmatic check"));
+  r =
+      Cli("check --task star --seed 1 --plan tests/data/plans/star_seed1.json --goal-check vlm "
+          "--judge none");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("task star has none"));
+  r =
+      Cli("check --task unstack --seed 1 --plan tests/data/plans/unstack_seed1.json "
+          "--goal-check vlm");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("needs a judge model"));
+}
+
 }  // namespace
 }  // namespace ifl
