@@ -348,11 +348,23 @@ Violation MakeViolation(ViolationKind kind, std::string message, int index,
 
 }  // namespace
 
+int ConstraintJacobian(PhysicsUse use) {
+  switch (use) {
+    case PhysicsUse::kPlanning:
+      return mjJAC_SPARSE;
+    case PhysicsUse::kExecution:
+      return mjJAC_AUTO;  // what the MJCF leaves it at: the physics before sparse planning
+  }
+  IFL_CHECK(false, "unknown physics use {}", static_cast<int>(use));
+  return mjJAC_AUTO;
+}
+
 // ---------------------------------------------------------------------------------------------
 // TwinModel
 
 Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
-                                                          const TwinOptions& options) {
+                                                          const TwinOptions& options,
+                                                          PhysicsUse use) {
   InstallHandlers();
   std::map<std::string, int> seen;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -400,6 +412,9 @@ Result<std::shared_ptr<const TwinModel>> TwinModel::Build(const Scene& scene,
     return MakeError(ErrorCode::kInternal, "MuJoCo rejected the generated model: " + error);
   }
   mjModel* m = tm->model_;
+  // Set after compiling, so that the compiled constants are the same for every use.
+  tm->use_ = use;
+  m->opt.jacobian = ConstraintJacobian(use);
   for (const auto& o : scene.objects) {
     ObjectLayout l;
     l.body = mj_name2id(m, mjOBJ_BODY, o.name.c_str());
@@ -1165,6 +1180,7 @@ ExecutionResult Execute(const TwinModel& model, const Plan& plan, const Executio
   // moving gripper and wrist push whatever they hit.
   mjModel* copy = mj_copyModel(nullptr, model.model_);
   IFL_CHECK(copy != nullptr, "mj_copyModel failed");
+  copy->opt.jacobian = ConstraintJacobian(PhysicsUse::kExecution);
   for (const auto& c : model.robot_geoms_) {
     copy->geom_contype[c.geom] = 1;
     copy->geom_conaffinity[c.geom] = 1;
@@ -1212,7 +1228,7 @@ Result<SettleResult> SettleState(const Scene& scene, const WorldState& state,
   }
   TwinOptions opt = options;
   opt.settle_max_time = seconds;
-  IFL_ASSIGN_OR_RETURN(auto model, TwinModel::Build(settled, opt));
+  IFL_ASSIGN_OR_RETURN(auto model, TwinModel::Build(settled, opt, PhysicsUse::kExecution));
   Twin twin(model);
   twin.Settle();
   SettleResult r;

@@ -94,10 +94,25 @@ struct ExecutionResult {
 class Twin;
 struct SettleResult;
 
+// What a model's physics is for. This alone decides MuJoCo's constraint Jacobian
+// (ConstraintJacobian; docs/twin.md, "Sparse Jacobian in planning"):
+//   kPlanning:  the Twin that CCSP samples with. Sparse: a contact row spans only the dofs of
+//               its one or two objects, so a settle step is cheaper than with the dense one.
+//   kExecution: Execute and SettleState (the goal checks' settle). MuJoCo's default (dense
+//               below 60 dofs), the physics the recorded transcripts were run with: the two
+//               differ in round-off, and an execution that tumbles a block must replay bit for
+//               bit.
+enum class PhysicsUse { kPlanning, kExecution };
+// The mjtJacobian (mjJAC_SPARSE, mjJAC_AUTO) of a model used for `use`.
+int ConstraintJacobian(PhysicsUse use);
+
 class TwinModel {
  public:
+  // Execute runs on a copy with the kExecution Jacobian whatever `use` is; `use` decides the
+  // physics of the Twins made on this model.
   static Result<std::shared_ptr<const TwinModel>> Build(const Scene& scene,
-                                                        const TwinOptions& options = {});
+                                                        const TwinOptions& options = {},
+                                                        PhysicsUse use = PhysicsUse::kPlanning);
   ~TwinModel();
   TwinModel(const TwinModel&) = delete;
   TwinModel& operator=(const TwinModel&) = delete;
@@ -106,6 +121,7 @@ class TwinModel {
   const TwinOptions& options() const { return options_; }
   const std::string& mjcf() const { return mjcf_; }  // the generated model, for debugging
   const mjModel_* model() const { return model_; }
+  PhysicsUse use() const { return use_; }
 
  private:
   friend class Twin;
@@ -137,6 +153,7 @@ class TwinModel {
   std::vector<std::vector<std::array<double, 4>>> hull_planes_;
   Scene scene_;
   TwinOptions options_;
+  PhysicsUse use_ = PhysicsUse::kPlanning;
   std::string mjcf_;
   mjModel_* model_ = nullptr;
 };

@@ -95,15 +95,19 @@ std::map<int, Known> LoadKnown() {
 
 bool Deliberate(int klass) { return klass == 2 || klass == 3 || klass == 7; }
 
-Verdict RunOurs(const Case& c,
-                std::map<std::string, std::shared_ptr<const sim::TwinModel>>& cache) {
+using ModelCache = std::map<std::string, std::shared_ptr<const sim::TwinModel>>;
+
+// The case's plan on a Twin over a model for `use` (the planning one unless told); `final_state`
+// receives the state after the last simulated step.
+Verdict RunOurs(const Case& c, ModelCache& cache, sim::PhysicsUse use = sim::PhysicsUse::kPlanning,
+                sim::WorldState* final_state = nullptr) {
   const domains::Task* task = domains::FindTask(c.task);
   IFL_CHECK(task != nullptr, "unknown task {}", c.task);
-  auto& model = cache[c.task + "/" + c.scene];
+  auto& model = cache[fmt::format("{}/{}/{}", c.task, c.scene, static_cast<int>(use))];
   if (model == nullptr) {
     auto scene = domains::LoadSceneFile(kDir + "/" + c.scene);
     IFL_CHECK(scene.has_value(), "{}", scene.error().ToString());
-    auto built = sim::TwinModel::Build(*scene, task->twin_options);
+    auto built = sim::TwinModel::Build(*scene, task->twin_options, use);
     IFL_CHECK(built.has_value(), "{}", built.error().ToString());
     model = *built;
   }
@@ -120,6 +124,7 @@ Verdict RunOurs(const Case& c,
     }
     break;
   }
+  if (final_state != nullptr) *final_state = twin.State();
   return v;
 }
 
@@ -127,7 +132,7 @@ TEST(TwinFidelityTest, AgreesWithProc3sVerdictsExceptKnownDifferences) {
   const std::vector<Case> cases = LoadCases();
   ASSERT_EQ(cases.size(), 150u);
   const std::map<int, Known> known = LoadKnown();
-  std::map<std::string, std::shared_ptr<const sim::TwinModel>> cache;
+  ModelCache cache;
   int feas_all = 0, step_all = 0, n_rest = 0, feas_rest = 0, step_rest = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
@@ -165,6 +170,32 @@ TEST(TwinFidelityTest, AgreesWithProc3sVerdictsExceptKnownDifferences) {
       n_rest, pct(feas_rest, n_rest), pct(step_rest, n_rest));
   EXPECT_GE(pct(feas_rest, n_rest), 98.0);
   EXPECT_GE(pct(step_rest, n_rest), 95.0);
+}
+
+// The planning twin computes with MuJoCo's sparse constraint Jacobian, execution with the
+// dense one (sim::PhysicsUse): the same equations, different round-off. No verdict of the 150
+// plans may depend on which one is used, and the round-off must really differ in some of them
+// (else this compares nothing).
+TEST(TwinFidelityTest, PlanningAndExecutionJacobiansGiveTheSameVerdicts) {
+  const std::vector<Case> cases = LoadCases();
+  ModelCache cache;
+  int differing_states = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    sim::WorldState planning, execution;
+    const Verdict p = RunOurs(cases[i], cache, sim::PhysicsUse::kPlanning, &planning);
+    const Verdict e = RunOurs(cases[i], cache, sim::PhysicsUse::kExecution, &execution);
+    EXPECT_EQ(p.step, e.step) << "case " << i;
+    EXPECT_EQ(p.messages, e.messages)
+        << "case " << i << ": planning " << p.ToString() << " / execution " << e.ToString();
+    bool same = planning.objects.size() == execution.objects.size();
+    for (std::size_t k = 0; same && k < planning.objects.size(); ++k) {
+      same = planning.objects[k].pose == execution.objects[k].pose;
+    }
+    differing_states += !same;
+  }
+  fmt::print("planning vs execution Jacobian: {} of {} final states differ in round-off\n",
+             differing_states, cases.size());
+  EXPECT_GT(differing_states, 0);
 }
 
 }  // namespace

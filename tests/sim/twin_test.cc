@@ -4,6 +4,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <string>
 #include <thread>
@@ -38,8 +39,9 @@ Action Act(const std::string& name, double x, double y, double z) {
   return Action{name, {x, y, z}};
 }
 
-std::shared_ptr<const TwinModel> Build(const Scene& scene, TwinOptions options = {}) {
-  auto model = TwinModel::Build(scene, options);
+std::shared_ptr<const TwinModel> Build(const Scene& scene, TwinOptions options = {},
+                                       PhysicsUse use = PhysicsUse::kPlanning) {
+  auto model = TwinModel::Build(scene, options, use);
   EXPECT_TRUE(model.has_value()) << (model ? "" : model.error().ToString());
   return model ? *model : nullptr;
 }
@@ -390,6 +392,47 @@ TEST(TwinTest, ExecutionCarriesTheBlockAndNoiseIsSeeded) {
   const auto rc = Execute(*model, plan, noisy, c);
   ExpectIdentical(ra.final_state, rb.final_state);
   EXPECT_FALSE(ra.final_state.Find("object_1")->pose == rc.final_state.Find("object_1")->pose);
+}
+
+// One place decides the constraint Jacobian (PhysicsUse): a planning model is sparse, an
+// execution model keeps MuJoCo's default, which is the dense one at the twin's size.
+TEST(TwinTest, PlanningModelsUseTheSparseJacobianExecutionTheDense) {
+  auto planning = Build(Stack3());
+  ASSERT_NE(planning, nullptr);
+  EXPECT_EQ(planning->use(), PhysicsUse::kPlanning);
+  EXPECT_EQ(planning->model()->opt.jacobian, mjJAC_SPARSE);
+  auto execution = Build(Stack3(), {}, PhysicsUse::kExecution);
+  ASSERT_NE(execution, nullptr);
+  EXPECT_EQ(execution->use(), PhysicsUse::kExecution);
+  EXPECT_EQ(execution->model()->opt.jacobian, mjJAC_AUTO);
+  EXPECT_LT(execution->model()->nv, 60);  // MuJoCo's auto: dense below 60 dofs
+}
+
+// Execute computes with the execution Jacobian whichever model it is given: the same bits from
+// a planning and from an execution model, although Twins on the two models land the tumbling
+// block differently in round-off (with the same verdict).
+TEST(TwinTest, ExecuteUsesTheExecutionJacobianOnAnyModel) {
+  Scene scene;
+  scene.objects = {Block("object_0", -0.05, -0.5, 0.02), Block("object_1", 0.05, -0.5, 0.02),
+                   Block("object_2", 0.15, -0.3, 0.02)};
+  TwinOptions opt;
+  opt.stability_check = true;
+  auto planning = Build(scene, opt);
+  auto execution = Build(scene, opt, PhysicsUse::kExecution);
+  ASSERT_NE(planning, nullptr);
+  ASSERT_NE(execution, nullptr);
+  const Plan plan = {Act("pick", 0.15, -0.3, 0.02), Act("place", 0.0, -0.5, 0.06)};
+  Rng a(3), b(3);
+  const ExecutionResult ra = Execute(*planning, plan, {}, a);
+  const ExecutionResult rb = Execute(*execution, plan, {}, b);
+  EXPECT_EQ(ra.step_violations, rb.step_violations);
+  ExpectIdentical(ra.final_state, rb.final_state);
+
+  Twin tp(planning), te(execution);
+  const auto vp = RunPlan(tp, plan);
+  EXPECT_EQ(Messages(vp), Messages(RunPlan(te, plan)));
+  EXPECT_THAT(Messages(vp), Contains("Unstable placement"));
+  EXPECT_FALSE(tp.State().Find("object_2")->pose == te.State().Find("object_2")->pose);
 }
 
 // The drift of placing the block picked at `from` onto `target` (stability check on with a zero
