@@ -110,6 +110,7 @@ Result<eval::Grid> MakeBenchGrid(const BenchGridSpec& spec) {
         (m == "instructflow" || m == "instructflow-guided")) {
       m = methods::MethodKey(m, *sampler);
     }
+    if (spec.vision && !m.ends_with(methods::kVisionSuffix)) m += methods::kVisionSuffix;
   }
   return grid;
 }

@@ -22,6 +22,7 @@ struct BenchGridSpec {
   std::string pose_noise = "0";
   std::string feedback_noise = "none";
   std::string sampler = "rejection";  // --sampler of the InstructFlow methods
+  bool vision = false;                // --vision: every method's key gets "~vision"
 };
 
 // --tasks: "all", a suite of the catalogue (paper, hard, blocks, drawing, ycb) or a comma list

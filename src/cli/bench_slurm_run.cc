@@ -90,7 +90,8 @@ Json SlurmBenchRun::ToJson() const {
             {"seeds", grid.seeds},
             {"pose_noise", grid.pose_noise},
             {"feedback_noise", grid.feedback_noise},
-            {"sampler", grid.sampler}}},
+            {"sampler", grid.sampler},
+            {"vision", grid.vision}}},
           {"tables", tables},
           {"submissions", submitted}};
 }
@@ -127,6 +128,9 @@ Result<SlurmBenchRun> LoadSlurmBenchRun(const fs::path& dir) {
                        Field<std::string>(grid, "feedback_noise", grid_where));
   if (grid.contains("sampler")) {  // absent in submissions of earlier versions: rejection
     IFL_ASSIGN_OR_RETURN(run.grid.sampler, Field<std::string>(grid, "sampler", grid_where));
+  }
+  if (grid.contains("vision")) {  // absent in submissions of earlier versions: no vision
+    IFL_ASSIGN_OR_RETURN(run.grid.vision, Field<bool>(grid, "vision", grid_where));
   }
   IFL_ASSIGN_OR_RETURN(const Json submitted, Field<Json>(json, "submissions", where));
   if (!submitted.is_array()) return MakeError(ErrorCode::kParse, "submissions: not a list", where);

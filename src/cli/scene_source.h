@@ -32,10 +32,12 @@ struct SceneSource {
   // `default_judge` (run --resume: the provider that replays the kept transcript).
   std::shared_ptr<llm::Provider> default_judge_provider;
   std::string task_file;  // --task-file FILE: an own task in TOML (methods/task_file.h)
+  // --goal-check programmatic|vlm|both (methods::GoalCheck); the VLM is the judge model.
+  std::string goal_check = "programmatic";
 
   // Adds --task, --seed and --scene to `command`.
   void AddOptions(CLI::App& command);
-  // Adds --goal, --predicate, --judge and --task-file.
+  // Adds --goal, --predicate, --judge, --task-file and --goal-check.
   void AddGoalOptions(CLI::App& command);
   // The named task (an unknown name is an error listing the valid ones); nullptr when
   // `require_task` is false and no --task was given.
@@ -51,7 +53,10 @@ struct SceneSource {
   Result<std::unique_ptr<domains::TaskInstance>> ApplyGoal(
       std::unique_ptr<domains::TaskInstance> instance) const;
   // Whether --goal, --predicate or --task-file gives an own goal (one a judge may decide).
-  bool HasOwnGoal() const { return !goal.empty() || !predicates.empty() || !task_file.empty(); }
+  bool HasOwnGoal() const {
+    return !goal.empty() || !predicates.empty() || !task_file.empty() ||
+           goal_check != "programmatic";
+  }
   // Scene validation (domains/scene_validation.h) of a --scene file given with an own goal.
   Status ValidateLoadedScene(const domains::TaskInstance& instance) const;
 };
