@@ -4,6 +4,7 @@
 #include <graphviz/cgraph.h>
 #include <graphviz/gvc.h>
 
+#include <cstdlib>
 #include <mutex>
 
 namespace ifl::report {
@@ -57,10 +58,11 @@ Result<std::string> DotToSvg(std::string_view dot) {
   const std::string text(dot);
   Agraph_t* graph = agmemread(text.c_str());
   if (graph == nullptr) {
-    const char* last = aglasterr();
+    char* last = aglasterr();  // the caller's to free (LeakSanitizer)
+    const std::string message = last != nullptr ? std::string(": ") + last : std::string();
+    std::free(last);
     return MakeError(ErrorCode::kParse,
-                     fmt::format("Graphviz could not read the DOT text{}{}", last ? ": " : "",
-                                 last ? std::string(last) : std::string()));
+                     fmt::format("Graphviz could not read the DOT text{}", message));
   }
   GVC_t* gvc = GraphvizContext();
   std::string svg;
