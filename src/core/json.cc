@@ -37,6 +37,19 @@ Result<J> ParseAs(std::string_view text, std::string_view source) {
     // drop the "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix
     if (auto pos = what.find(": "); pos != std::string::npos) what = what.substr(pos + 2);
     return MakeError(ErrorCode::kParse, what, fmt::format("{}:{}:{}", source, line, column));
+  } catch (const nlohmann::json::exception& e) {
+    // parse() also throws out_of_range for a number beyond a double ("1e400"); located at
+    // the number, which the message quotes.
+    std::string what = e.what();
+    if (auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
+    std::size_t offset = 0;
+    if (const auto open = what.find('\''), close = what.rfind('\'');
+        open != std::string::npos && close > open) {
+      offset = text.find(std::string_view(what).substr(open + 1, close - open - 1));
+      if (offset == std::string_view::npos) offset = 0;
+    }
+    const auto [line, column] = LineColumn(text, offset);
+    return MakeError(ErrorCode::kParse, what, fmt::format("{}:{}:{}", source, line, column));
   }
 }
 

@@ -195,6 +195,16 @@ Result<BuiltGraph> ParseGraphReply(std::string_view reply, const BuildOptions& o
                              fmt::format("reply:{}:{}", line, column)};
       }
       continue;
+    } catch (const Json::exception& e) {
+      // out_of_range: a number beyond a double ("1e400"), thrown by parse() as well.
+      if (!syntax_error && c.text.find("\"type\"") != std::string_view::npos) {
+        std::string what = e.what();
+        if (auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
+        const auto [line, column] = LineColumn(reply, c.offset);
+        syntax_error = Error{ErrorCode::kParse, "the graph is not valid JSON: " + what,
+                             fmt::format("reply:{}:{}", line, column)};
+      }
+      continue;
     }
     if (!LooksLikeGraph(json)) continue;
     const auto [line, column] = LineColumn(reply, c.offset);

@@ -14,6 +14,18 @@ TEST(JsonTest, ParseErrorIsLocated) {
   EXPECT_EQ(r.error().where, "plan.json:3:14");
 }
 
+// fuzz/scene_json crash-2aba806e: nlohmann's parse() throws out_of_range, not parse_error, for
+// a number beyond a double; it terminated every reader of a scene, graph or transcript.
+TEST(JsonTest, NumberBeyondADoubleIsALocatedError) {
+  auto r = ParseJson("{\"objects\": [\n  {\"pose\": [0.34901e60784313724, 0]}]}", "scene.json");
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().code, ErrorCode::kParse);
+  EXPECT_EQ(r.error().where, "scene.json:2:13");
+  EXPECT_NE(r.error().message.find("number overflow"), std::string::npos) << r.error().message;
+  EXPECT_FALSE(ParseOrderedJson("-1e400", "t").has_value());
+  EXPECT_TRUE(ParseJson("1e308", "t").has_value());
+}
+
 TEST(JsonTest, ParsesValidText) {
   auto r = ParseJson(R"({"x": [1, 2]})", "t");
   ASSERT_TRUE(r.has_value());

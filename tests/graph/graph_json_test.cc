@@ -260,6 +260,16 @@ TEST(GraphReplyTest, SyntaxErrorIsLocatedInTheReply) {
   EXPECT_THAT(built.error().message, HasSubstr("not valid JSON"));
 }
 
+// A number beyond a double in a fenced graph: nlohmann's parse() throws out_of_range for it,
+// which the reply reader did not catch (found by fuzz/graph_reply's sibling scene_json).
+TEST(GraphReplyTest, NumberBeyondADoubleIsAnError) {
+  auto built = ParseGraphReply(
+      "Plan:\n```json\n[{\"id\": \"n1\", \"type\": \"action\", \"output\": 1e400}]\n```");
+  ASSERT_FALSE(built);
+  EXPECT_EQ(built.error().where, "reply:3:1");
+  EXPECT_THAT(built.error().message, HasSubstr("not valid JSON: number overflow"));
+}
+
 TEST(GraphReplyTest, ValidationErrorNamesTheCandidate) {
   auto built = ParseGraphReply(
       "x\n```json\n[{\"id\": \"n1\", \"type\": \"action\", \"inputs\": [\"n7\"], \"output\": "
