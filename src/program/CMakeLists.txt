@@ -4,10 +4,14 @@ include(IflEmbedText)
 
 ifl_add_module(NAME program
   SRCS code_extraction.cc ground_batch.cc process_memory.cc program_error.cc python_program.cc
-    worker_process.cc worker_zygote.cc
+    worker_process.cc worker_reply.cc worker_zygote.cc
   MODULES core domains
   LIBS fmt::fmt)
 
+# The fuzz build (IFL_BUILD_FUZZ) needs the host library only: no worker executable.
+if(IFL_BUILD_FUZZ)
+  return()
+endif()
 ifl_embed_text(helper_cc worker/runtime_helper.py ifl::program RuntimeHelperSource)
 # The worker compiles the one core file it needs (the Rng) itself, so that it can be built
 # without sanitizers: it limits its own address space, which ASan's shadow memory cannot

@@ -8,6 +8,7 @@
 
 #include "core/check.h"
 #include "program/ground_batch.h"
+#include "program/worker_reply.h"
 
 namespace ifl::program {
 
@@ -38,71 +39,6 @@ ProgramError FromWorkerFailure(const WorkerFailure& f, const SandboxLimits& limi
                               "the program corrupted the sandbox's output: " + f.message);
   }
   return MakeProgramError(ProgramErrorKind::kInternal, f.message);
-}
-
-ProgramError ErrorFromJson(const Json& j) {
-  ProgramError e;
-  if (!j.is_object()) return MakeProgramError(ProgramErrorKind::kInternal, "malformed error");
-  e.kind = ProgramErrorKindFromString(j.value("kind", "internal"));
-  e.message = j.value("message", "");
-  e.traceback = j.value("traceback", "");
-  e.line = j.value("line", 0);
-  return e;
-}
-
-// The typed domain from the worker's description, with the checks the host relies on.
-ProgramResult<ParameterDomain> DomainFromJson(const Json& entries) {
-  ParameterDomain out;
-  if (!entries.is_array()) {
-    return std::unexpected(MakeProgramError(ProgramErrorKind::kInternal, "malformed domain"));
-  }
-  for (const Json& e : entries) {
-    const std::string name = e.value("name", "");
-    const std::string kind = e.value("kind", "");
-    const std::string where = "gen_domain()['" + name + "']";
-    auto invalid = [&](std::string msg) {
-      return std::unexpected(MakeProgramError(ProgramErrorKind::kInvalid, where + ": " + msg));
-    };
-    if (kind == "continuous") {
-      if (!e.contains("min") || !e.contains("max") || !e["min"].is_number() ||
-          !e["max"].is_number()) {
-        return invalid("ContinuousSampler(min, max) needs two numbers");
-      }
-      const double lo = e["min"].get<double>();
-      const double hi = e["max"].get<double>();
-      if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) {
-        return invalid(fmt::format("ContinuousSampler({}, {}) needs min < max", lo, hi));
-      }
-      out.push_back({name, ContinuousSampler{lo, hi}});
-    } else if (kind == "discrete") {
-      if (!e.contains("values") || !e["values"].is_array() || e["values"].empty()) {
-        return invalid("DiscreteSampler(values) needs a non-empty list of numbers or strings");
-      }
-      DiscreteSampler d;
-      for (const Json& v : e["values"]) {
-        if (v.is_number()) {
-          d.values.emplace_back(v.get<double>());
-        } else if (v.is_string()) {
-          d.values.emplace_back(v.get<std::string>());
-        } else {
-          return invalid("DiscreteSampler values must be numbers or strings");
-        }
-      }
-      out.push_back({name, std::move(d)});
-    } else if (kind == "grasp") {
-      GraspSampler g;
-      if (e.contains("object") && !e["object"].is_null()) {
-        if (!e["object"].is_string() || e["object"].get<std::string>().empty()) {
-          return invalid("GraspSampler(object_name) needs an object name such as \"object_1\"");
-        }
-        g.object = e["object"].get<std::string>();
-      }
-      out.push_back({name, std::move(g)});
-    } else {
-      return invalid("unknown sampler kind '" + kind + "'");
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -203,8 +139,8 @@ ProgramResult<void> PythonProgram::Reload() {
     return std::unexpected(FromWorkerFailure(response.error(), limits_, /*loading=*/true));
   }
   const Json& r = *response;
-  load_output_ = r.value("stdout", "");
-  if (!r.value("ok", false)) {
+  load_output_ = ReplyText(r, "stdout");
+  if (!ReplyOk(r)) {
     worker_->Kill();  // a failed load leaves nothing worth keeping
     return std::unexpected(ErrorFromJson(r.contains("error") ? r["error"] : Json()));
   }
@@ -264,14 +200,16 @@ std::vector<ProgramResult<Plan>> PythonProgram::GroundBatchDetailed(
     const auto received = Clock::now();
     std::optional<WorkerFailure> failure;
     if (!response) failure = std::move(response.error());
-    if (!failure && !response->header.value("ok", false)) {
+    if (!failure && !ReplyOk(response->header)) {
       const Json& r = response->header;
-      const ProgramError e =
-          r.contains("error")
-              ? ErrorFromJson(r["error"])
-              : MakeProgramError(ProgramErrorKind::kInternal, "malformed response from the worker");
-      for (std::size_t i : pending) out[i] = std::unexpected(e);
-      return out;
+      if (r.contains("error")) {
+        const ProgramError e = ErrorFromJson(r["error"]);
+        for (std::size_t i : pending) out[i] = std::unexpected(e);
+        return out;
+      }
+      // Neither "ok": true nor an error (a line the program forged, say): the worker's output
+      // can no longer be trusted, so it is replaced like for a malformed payload.
+      failure = worker_->Breach("malformed ground response (neither ok nor an error)");
     }
     if (!failure) {
       auto decoded = DecodeGroundResponse(response->payload, pending.size());
