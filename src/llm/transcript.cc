@@ -52,8 +52,13 @@ Result<std::vector<TranscriptEntry>> ReadTranscript(const std::filesystem::path&
     }
     IFL_ASSIGN_OR_RETURN(entry.request, NormaliseRequest(*request, where + ": request"));
     IFL_ASSIGN_OR_RETURN(entry.response, ResponseFromJson(*response, where + ": response"));
-    entry.role = json->value("role", std::string());
-    entry.episode = json->value("episode", std::string());
+    // Informational tags, but a tag of another type is a malformed line, not a crash.
+    if (json->contains("role")) {
+      IFL_ASSIGN_OR_RETURN(entry.role, Field<std::string>(*json, "role", where));
+    }
+    if (json->contains("episode")) {
+      IFL_ASSIGN_OR_RETURN(entry.episode, Field<std::string>(*json, "episode", where));
+    }
     entries.push_back(std::move(entry));
   }
   return entries;

@@ -173,5 +173,68 @@ TEST(Replay, MalformedLineIsLocated) {
   EXPECT_THAT(replay.error().ToString(), HasSubstr("unknown role 'robot'"));
 }
 
+// fuzz/transcript crash-fecb11a4: a number beyond a double ("messages": 888888e888888888888888)
+// made nlohmann's parser throw out_of_range through ReadTranscript (core/json.cc now catches it).
+TEST(TranscriptRead, NumberBeyondADoubleIsALocatedError) {
+  const auto file = FreshDir("transcript") / "t.jsonl";
+  std::ofstream(file) << R"({"request":{"model":"m","messages":[]},"response":{"text":"a"}})"
+                      << "\n"
+                      << R"({"request":{"messages":888888e888888888888888},"response":{}})"
+                      << "\n";
+  auto entries = ReadTranscript(file);
+  ASSERT_FALSE(entries.has_value());
+  EXPECT_THAT(entries.error().ToString(), HasSubstr("t.jsonl:2:1:24"));
+  EXPECT_THAT(entries.error().ToString(), HasSubstr("number overflow"));
+}
+
+// Fields of the wrong type or beyond their integer's range, each one line of its own: they threw
+// nlohmann's type_error through ReadTranscript ("role", "finish_reason", "total_tokens") or
+// converted a double out of range with undefined behaviour ("max_tokens", "seed",
+// "prompt_tokens"; found while writing fuzz/transcript, confirmed by running it on them).
+TEST(TranscriptRead, MistypedAndOutOfRangeFieldsAreLocatedErrors) {
+  const std::string request = R"("request":{"model":"m","messages":[])";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"{" + request + R"(},"response":{"text":"a"},"role":5})", "'role' has the wrong type"},
+      {"{" + request + R"(},"response":{"text":"a"},"episode":[]})",
+       "'episode' has the wrong type"},
+      {"{" + request + R"(},"response":{"text":"a","finish_reason":5}})",
+       "'finish_reason' has the wrong type"},
+      {"{" + request +
+           R"(},"response":{"text":"a","usage":{"prompt_tokens":1,"completion_tokens":2,"total_tokens":"x"}}})",
+       "'total_tokens' has the wrong type"},
+      {"{" + request +
+           R"(},"response":{"text":"a","usage":{"prompt_tokens":1e30,"completion_tokens":2}}})",
+       "'prompt_tokens' is out of range (1e+30)"},
+      {"{" + request + R"(,"options":{"max_tokens":1e30}},"response":{"text":"a"}})",
+       "'max_tokens' is out of range"},
+      {"{" + request + R"(,"options":{"max_tokens":4294967296}},"response":{"text":"a"}})",
+       "'max_tokens' is out of range"},
+      {"{" + request + R"(,"options":{"seed":-1e300}},"response":{"text":"a"}})",
+       "'seed' is out of range"},
+  };
+  const auto file = FreshDir("transcript") / "t.jsonl";
+  for (const auto& [line, message] : cases) {
+    std::ofstream(file) << line << "\n";
+    auto entries = ReadTranscript(file);
+    ASSERT_FALSE(entries.has_value()) << line;
+    EXPECT_THAT(entries.error().ToString(), HasSubstr("t.jsonl:1")) << line;
+    EXPECT_THAT(entries.error().ToString(), HasSubstr(message)) << line;
+  }
+  // Well-typed values in range still read.
+  std::ofstream(file) << "{" << request
+                      << R"(,"options":{"seed":-7,"max_tokens":2.0}},"response":{"text":"a",)"
+                      << R"("finish_reason":"stop","usage":{"prompt_tokens":1,"completion_tokens":2,)"
+                      << R"("total_tokens":3}},"role":"planner","episode":"e1"})" << "\n";
+  auto entries = ReadTranscript(file);
+  ASSERT_TRUE(entries.has_value()) << entries.error().ToString();
+  ASSERT_EQ(entries->size(), 1u);
+  EXPECT_EQ((*entries)[0].role, "planner");
+  EXPECT_EQ((*entries)[0].episode, "e1");
+  EXPECT_EQ((*entries)[0].response.finish_reason, "stop");
+  EXPECT_EQ((*entries)[0].response.usage.total_tokens, 3);
+  EXPECT_EQ((*entries)[0].request["options"]["seed"], -7);
+  EXPECT_EQ((*entries)[0].request["options"]["max_tokens"], 2);
+}
+
 }  // namespace
 }  // namespace ifl::llm
