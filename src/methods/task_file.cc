@@ -242,11 +242,12 @@ Result<sim::Scene> GenerateScene(const SceneGenerator& spec, std::uint64_t seed)
   IFL_ASSIGN_OR_RETURN(sim::Scene scene, blocks::GenerateSpreadScene(specs, spec.spacing, rng));
   int index = int(scene.objects.size());
   for (std::size_t s = 0; s < stacks.size(); ++s) {
-    const sim::SceneObject& bottom = scene.objects[spec.bowls.size() + s];
+    // The bottom's position by value: push_back below may move scene.objects.
+    const Vec3 bottom = scene.objects[spec.bowls.size() + s].pose.position;
     for (std::size_t k = 1; k < stacks[s].size(); ++k) {
-      scene.objects.push_back(blocks::MakeObject(
-          index++, {stacks[s][k], sim::ObjectKind::kBlock}, bottom.pose.position.x(),
-          bottom.pose.position.y(), blocks::kBlockRestZ + sim::kBlockSize * double(k)));
+      scene.objects.push_back(blocks::MakeObject(index++, {stacks[s][k], sim::ObjectKind::kBlock},
+                                                 bottom.x(), bottom.y(),
+                                                 blocks::kBlockRestZ + sim::kBlockSize * double(k)));
     }
   }
   return scene;

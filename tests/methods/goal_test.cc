@@ -227,6 +227,28 @@ TEST(TaskFiles, GeneratedScenesAreSeeded) {
   EXPECT_NE((*a)->StateText(), (*c)->StateText());
 }
 
+// fuzz/task_file crash-a15c69ed: a stack of three blocks read the bottom block through a
+// reference into the scene's objects while appending to them (heap-use-after-free under ASan).
+TEST(TaskFiles, GeneratedStackOfThreeStandsOnItsBottomBlock) {
+  SceneGenerator spec;
+  spec.bowls = {"green"};
+  spec.blocks = {"red", "red", "blue"};
+  spec.stacks = {3};
+  spec.spacing = 0.1;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    auto scene = GenerateScene(spec, seed);
+    ASSERT_TRUE(scene.has_value()) << scene.error().ToString();
+    ASSERT_EQ(scene->objects.size(), 4u);
+    const Vec3 bottom = scene->objects[1].pose.position;
+    for (std::size_t k = 2; k < 4; ++k) {
+      const Vec3 p = scene->objects[k].pose.position;
+      EXPECT_DOUBLE_EQ(p.x(), bottom.x()) << "seed " << seed << ", block " << k;
+      EXPECT_DOUBLE_EQ(p.y(), bottom.y()) << "seed " << seed << ", block " << k;
+      EXPECT_GT(p.z(), scene->objects[k - 1].pose.position.z());
+    }
+  }
+}
+
 struct Malformed {
   std::string name;
   std::string text;
