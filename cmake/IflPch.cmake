@@ -40,8 +40,10 @@ if(IFL_PCH)
   add_compile_options(-Winvalid-pch)
   ifl_pch_flavour(lib LIBS fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen
     HEADERS ${IFL_PCH_LIB})
-  ifl_pch_flavour(cli LIBS fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen CLI11::CLI11
-    HEADERS ${IFL_PCH_LIB} <CLI/CLI.hpp>)
+  if(NOT IFL_BUILD_FUZZ)  # the fuzz build has no CLI
+    ifl_pch_flavour(cli LIBS fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen CLI11::CLI11
+      HEADERS ${IFL_PCH_LIB} <CLI/CLI.hpp>)
+  endif()
   if(IFL_BUILD_TESTS)
     ifl_pch_flavour(test LIBS fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen GTest::gtest
       GTest::gmock HEADERS ${IFL_PCH_LIB} <gtest/gtest.h> <gmock/gmock.h>)

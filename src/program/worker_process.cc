@@ -272,9 +272,9 @@ WorkerFailure WorkerProcess::Breach(std::string message) {
 std::expected<std::string, WorkerFailure> WorkerProcess::Read(
     std::chrono::steady_clock::time_point hard_deadline, bool per_item,
     std::optional<std::size_t> size) {
-  using Clock = std::chrono::steady_clock;
+  using ReadClock = std::chrono::steady_clock;
   std::uint64_t ticks = progress_ != nullptr ? progress_->ticks.load() : 0;
-  auto item_started = Clock::now();
+  auto item_started = ReadClock::now();
   for (;;) {
     if (size) {
       if (buffer_.size() == *size) return std::exchange(buffer_, {});
@@ -288,8 +288,8 @@ std::expected<std::string, WorkerFailure> WorkerProcess::Read(
       buffer_.erase(0, nl + 1);
       return line;
     }
-    const auto now = Clock::now();
-    Clock::time_point deadline = hard_deadline;
+    const auto now = ReadClock::now();
+    ReadClock::time_point deadline = hard_deadline;
     if (per_item) {
       const std::uint64_t t = progress_ != nullptr ? progress_->ticks.load() : ticks;
       if (t != ticks) {

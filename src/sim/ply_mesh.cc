@@ -67,7 +67,7 @@ bool ReadBinary(std::istream& in, const std::string& t, bool big_endian, double&
   } else if (t == "float" || t == "float32") {
     float v;
     std::memcpy(&v, b, 4);
-    out = v;
+    out = static_cast<double>(v);
   } else {
     double v;
     std::memcpy(&v, b, 8);
