@@ -4,6 +4,8 @@
 #
 #   scripts/setup.sh            # install what is missing, configure, build
 #   IFL_WERROR=ON scripts/setup.sh   # as CI does: warnings are errors
+#   IFL_FUZZ=1 scripts/setup.sh      # also clang-19 and libFuzzer for scripts/fuzz.sh
+#                                    # (docs/fuzzing.md; the fuzz build itself is not run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,6 +19,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   slurm-wlm munge
 )
+# The fuzz preset's compiler and runtimes (docs/fuzzing.md), only on request: about 200 MB.
+if [[ "${IFL_FUZZ:-0}" == 1 ]]; then
+  packages+=(clang-19 libfuzzer-19-dev libclang-rt-19-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
