@@ -30,6 +30,50 @@ Result<std::string> ReadWhenStable(const std::filesystem::path& path,
   return ReadFile(path);
 }
 
+// The offset of the first byte that is not part of well-formed UTF-8 (no overlong forms, no
+// surrogates, nothing above U+10FFFF), or npos. The answer goes into JSON (transcripts, the
+// episode record), whose writer throws on such a byte.
+std::size_t InvalidUtf8At(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t n = 0;                   // continuation bytes
+    unsigned char lo = 0x80, hi = 0xBF;  // bounds of the first of them
+    if (c >= 0xC2 && c <= 0xDF) {
+      n = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return i;
+    }
+    if (i + n >= text.size()) return i;  // cut short
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto b = static_cast<unsigned char>(text[i + k]);
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return i;
+    }
+    i += n + 1;
+  }
+  return std::string_view::npos;
+}
+
+Status CheckUtf8(std::string_view text, const std::filesystem::path& path) {
+  const std::size_t bad = InvalidUtf8At(text);
+  if (bad == std::string_view::npos) return {};
+  return MakeError(ErrorCode::kParse,
+                   fmt::format("the file is not valid UTF-8 (byte {} of {})", bad, text.size()),
+                   path.string());
+}
+
 }  // namespace
 
 std::string ExchangeProvider::Stem(int n) { return fmt::format("{:04d}", n); }
@@ -134,6 +178,7 @@ Result<ChatResponse> ExchangeProvider::Chat(const std::vector<Message>& messages
     std::error_code ec;
     if (std::filesystem::exists(response_path, ec)) {
       IFL_ASSIGN_OR_RETURN(auto text, ReadWhenStable(response_path, options_.poll_interval));
+      IFL_TRY(CheckUtf8(text, response_path));
       if (text.ends_with("\r\n")) {
         text.resize(text.size() - 2);
       } else if (text.ends_with('\n')) {
@@ -150,6 +195,7 @@ Result<ChatResponse> ExchangeProvider::Chat(const std::vector<Message>& messages
     }
     if (std::filesystem::exists(error_path, ec)) {
       IFL_ASSIGN_OR_RETURN(auto text, ReadWhenStable(error_path, options_.poll_interval));
+      IFL_TRY(CheckUtf8(text, error_path));
       return MakeError(ErrorCode::kRejected, "the exchange answered with an error: " + text,
                        error_path.string());
     }

@@ -112,6 +112,39 @@ TEST(ExchangeProvider, ErrorFileFailsTheCallAndTimeoutIsReported) {
   EXPECT_TRUE(std::filesystem::exists(dir / "0002.request.json"));
 }
 
+// fuzz/exchange_response: an answer that is not UTF-8 (a 0x92 byte) was returned as the reply,
+// and the transcript or episode record writing it as JSON threw nlohmann's type_error 316. The
+// reader now refuses it (and an error file likewise), naming the file and the byte.
+TEST(ExchangeProvider, AnswerThatIsNotUtf8IsALocatedError) {
+  const std::vector<std::pair<std::string, bool>> answers = {
+      {"plan: \x92 done", false},        {"cut \xE2\x88", false},
+      {"overlong \xC0\xAF", false},      {"surrogate \xED\xA0\x80", false},
+      {"above \xF4\x90\x80\x80", false}, {"ok \xE2\x88\xA7 \xCE\xB4 \xF0\x9F\x98\x80\n", true}};
+  for (const auto& [answer, valid] : answers) {
+    for (const char* file : {"0001.response.md", "0001.error.md"}) {
+      const auto dir = FreshDir("exchange");
+      auto provider = ExchangeProvider::Open(dir, Fast());
+      ASSERT_TRUE(provider.has_value());
+      std::ofstream(dir / file, std::ios::binary) << answer;  // there before the request
+      auto r = (*provider)->Chat({Message::User("plan")}, {});
+      const bool is_response = std::string_view(file) == "0001.response.md";
+      if (valid && is_response) {
+        ASSERT_TRUE(r.has_value()) << r.error().ToString();
+        EXPECT_EQ(r->text, answer.substr(0, answer.size() - 1));
+        continue;
+      }
+      ASSERT_FALSE(r.has_value()) << answer;
+      if (valid) {
+        EXPECT_EQ(r.error().code, ErrorCode::kRejected);
+        continue;
+      }
+      EXPECT_EQ(r.error().code, ErrorCode::kParse) << answer;
+      EXPECT_THAT(r.error().ToString(), HasSubstr(file)) << answer;
+      EXPECT_THAT(r.error().message, HasSubstr("not valid UTF-8")) << answer;
+    }
+  }
+}
+
 // Two providers opened on one directory before either asked (the planner and the judge of one
 // run both use `exchange:DIR`): every request gets its own number and each caller the answer
 // to its own request; no request file is overwritten.
