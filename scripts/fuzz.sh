@@ -92,7 +92,7 @@ finish() {  # waits for target $1 and reports it
   else
     failed+=("$t")
     echo "FAIL $t (log: $work/$t/log)"
-    grep -E 'ERROR: |SUMMARY: |runtime error:' "$work/$t/log" | head -5 | sed 's/^/  /'
+    grep -E 'ERROR: |SUMMARY: |runtime error:|what\(\):' "$work/$t/log" | head -5 | sed 's/^/  /'
     for a in "$work/$t"/artifacts/*; do
       [[ -e "$a" ]] && echo "  reproducer: $a (rerun: build-fuzz/fuzz/$t $a)"
     done

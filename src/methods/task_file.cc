@@ -245,9 +245,9 @@ Result<sim::Scene> GenerateScene(const SceneGenerator& spec, std::uint64_t seed)
     // The bottom's position by value: push_back below may move scene.objects.
     const Vec3 bottom = scene.objects[spec.bowls.size() + s].pose.position;
     for (std::size_t k = 1; k < stacks[s].size(); ++k) {
-      scene.objects.push_back(blocks::MakeObject(index++, {stacks[s][k], sim::ObjectKind::kBlock},
-                                                 bottom.x(), bottom.y(),
-                                                 blocks::kBlockRestZ + sim::kBlockSize * double(k)));
+      scene.objects.push_back(
+          blocks::MakeObject(index++, {stacks[s][k], sim::ObjectKind::kBlock}, bottom.x(),
+                             bottom.y(), blocks::kBlockRestZ + sim::kBlockSize * double(k)));
     }
   }
   return scene;
