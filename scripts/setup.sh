@@ -19,9 +19,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   slurm-wlm munge
 )
-# The fuzz preset's compiler and runtimes (docs/fuzzing.md), only on request: about 200 MB.
+# The fuzz preset's compiler and its sanitizer and libFuzzer runtimes (docs/fuzzing.md), only
+# on request: about 500 MB installed. (libclang-rt-19-dev holds -fsanitize=fuzzer's runtime;
+# it is only recommended by clang-19, and libfuzzer-19-dev's standalone libFuzzer.a is unused.)
 if [[ "${IFL_FUZZ:-0}" == 1 ]]; then
-  packages+=(clang-19 libfuzzer-19-dev libclang-rt-19-dev)
+  packages+=(clang-19 libclang-rt-19-dev)
 fi
 
 missing=()

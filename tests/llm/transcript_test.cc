@@ -221,10 +221,11 @@ TEST(TranscriptRead, MistypedAndOutOfRangeFieldsAreLocatedErrors) {
     EXPECT_THAT(entries.error().ToString(), HasSubstr(message)) << line;
   }
   // Well-typed values in range still read.
-  std::ofstream(file) << "{" << request
-                      << R"(,"options":{"seed":-7,"max_tokens":2.0}},"response":{"text":"a",)"
-                      << R"("finish_reason":"stop","usage":{"prompt_tokens":1,"completion_tokens":2,)"
-                      << R"("total_tokens":3}},"role":"planner","episode":"e1"})" << "\n";
+  std::ofstream(file)
+      << "{" << request << R"(,"options":{"seed":-7,"max_tokens":2.0}},"response":{"text":"a",)"
+      << R"("finish_reason":"stop","usage":{"prompt_tokens":1,"completion_tokens":2,)"
+      << R"("total_tokens":3}},"role":"planner","episode":"e1"})"
+      << "\n";
   auto entries = ReadTranscript(file);
   ASSERT_TRUE(entries.has_value()) << entries.error().ToString();
   ASSERT_EQ(entries->size(), 1u);
