@@ -4,6 +4,8 @@
 #
 #   scripts/setup.sh            # install what is missing, configure, build
 #   IFL_WERROR=ON scripts/setup.sh   # as CI does: warnings are errors
+#   IFL_FUZZ=1 scripts/setup.sh      # also clang-19 and libFuzzer for scripts/fuzz.sh
+#                                    # (docs/fuzzing.md; the fuzz build itself is not run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,6 +19,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   slurm-wlm munge
 )
+# The fuzz preset's compiler and its sanitizer and libFuzzer runtimes (docs/fuzzing.md), only
+# on request: about 500 MB installed. (libclang-rt-19-dev holds -fsanitize=fuzzer's runtime;
+# it is only recommended by clang-19, and libfuzzer-19-dev's standalone libFuzzer.a is unused.)
+if [[ "${IFL_FUZZ:-0}" == 1 ]]; then
+  packages+=(clang-19 libclang-rt-19-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
