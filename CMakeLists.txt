@@ -37,8 +37,9 @@ endif()
 # naming the modules it may depend on; docs/ARCHITECTURE.md explains the layering and the
 # `architecture.layering` test checks that every #include respects it.
 set(IFL_MODULE_ORDER core sim render domains program ccsp llm graph constraints agents methods eval report)
-# The fuzz build stops below the modules no fuzz target uses (render, eval, report, the CLI).
-set(IFL_FUZZ_MODULES core sim domains program ccsp llm graph constraints agents methods)
+# The fuzz build stops below the modules no fuzz target uses (eval, report, the CLI); render
+# is built because methods links it (the VLM goal check's pictures).
+set(IFL_FUZZ_MODULES core sim render domains program ccsp llm graph constraints agents methods)
 foreach(module IN LISTS IFL_MODULE_ORDER)
   if(IFL_BUILD_FUZZ AND NOT module IN_LIST IFL_FUZZ_MODULES)
     continue()
