@@ -33,6 +33,24 @@ Result<report::ReportImage> CanvasPicture(const Json& turtle_state, const std::s
   return report::ReportImage{caption, llm::EncodeBase64(png)};
 }
 
+// Calls visit(round number, final state, its location) for every executed round of a record.
+template <typename Visit>
+void ForEachExecutedRound(const Json& record, const std::string& where, Visit visit) {
+  if (!record.contains("rounds") || !record["rounds"].is_array()) return;
+  const Json& rounds = record["rounds"];
+  for (std::size_t i = 0; i < rounds.size(); ++i) {
+    const Json& r = rounds[i];
+    if (!r.is_object() || !r.contains("check") || !r["check"].is_object()) continue;
+    const Json& check = r["check"];
+    if (!check.contains("execution") || !check["execution"].is_object() ||
+        !check["execution"].contains("final_state")) {
+      continue;
+    }
+    visit(r.value("round", int(i)), check["execution"]["final_state"],
+          fmt::format("{}#/rounds/{}/check/execution/final_state", where, i));
+  }
+}
+
 // Drawing: the canvas of the scene and the drawn canvas of every executed round (cairo).
 report::EpisodeImages CanvasPictures(const Json& record, const std::string& where) {
   report::EpisodeImages images;
@@ -42,22 +60,10 @@ report::EpisodeImages CanvasPictures(const Json& record, const std::string& wher
     return images;
   }
   images.scene.push_back(std::move(*scene));
-  const Json& rounds =
-      record.contains("rounds") && record["rounds"].is_array() ? record["rounds"] : Json::array();
-  for (std::size_t i = 0; i < rounds.size(); ++i) {
-    const Json& r = rounds[i];
-    if (!r.is_object() || !r.contains("check") || !r["check"].is_object()) continue;
-    const Json& check = r["check"];
-    if (!check.contains("execution") || !check["execution"].is_object() ||
-        !check["execution"].contains("final_state")) {
-      continue;
-    }
-    const int k = r.value("round", int(i));
-    auto p = CanvasPicture(check["execution"]["final_state"],
-                           fmt::format("{}#/rounds/{}/check/execution/final_state", where, i),
-                           fmt::format("The canvas after executing round {}", k));
+  ForEachExecutedRound(record, where, [&](int k, const Json& final_state, const std::string& at) {
+    auto p = CanvasPicture(final_state, at, fmt::format("The canvas after executing round {}", k));
     if (p) images.after[k].push_back(std::move(*p));
-  }
+  });
   return images;
 }
 
@@ -88,26 +94,14 @@ report::EpisodeImages Pictures(const Json& record, const std::string& where) {
     }
     images.scene.push_back(std::move(*p));
   }
-  const Json& rounds =
-      record.contains("rounds") && record["rounds"].is_array() ? record["rounds"] : Json::array();
-  for (std::size_t i = 0; i < rounds.size(); ++i) {
-    const Json& r = rounds[i];
-    if (!r.is_object() || !r.contains("check") || !r["check"].is_object()) continue;
-    const Json& check = r["check"];
-    if (!check.contains("execution") || !check["execution"].is_object() ||
-        !check["execution"].contains("final_state")) {
-      continue;
-    }
-    const int k = r.value("round", int(i));
-    auto state = render::WorldStateFromJson(
-        check["execution"]["final_state"],
-        fmt::format("{}#/rounds/{}/check/execution/final_state", where, i));
-    if (!state) continue;
+  ForEachExecutedRound(record, where, [&](int k, const Json& final_state, const std::string& at) {
+    auto state = render::WorldStateFromJson(final_state, at);
+    if (!state) return;
     for (render::View view : render::kViews) {
       auto p = Picture(**renderer, *state, view, fmt::format("After executing round {}", k));
       if (p) images.after[k].push_back(std::move(*p));
     }
-  }
+  });
   return images;
 }
 

@@ -231,6 +231,27 @@ constraints::WorldView DrawingView(const Json& turtle_state) {
   return view;
 }
 
+namespace {
+
+// The judge's calls: the judge model at temperature 0 with the episode's judge seed, logged.
+agents::AgentContext JudgeContext(const GoalOptions& options,
+                                  std::vector<agents::ModelExchange>& log) {
+  agents::AgentContext context;
+  context.provider = options.judge.get();
+  context.options.temperature = 0.0;
+  context.options.seed = static_cast<std::int64_t>(options.judge_seed);
+  context.log = &log;
+  return context;
+}
+
+Json ExchangesJson(const std::vector<agents::ModelExchange>& log) {
+  Json exchanges = Json::array();
+  for (const agents::ModelExchange& e : log) exchanges.push_back(agents::ToJson(e));
+  return exchanges;
+}
+
+}  // namespace
+
 domains::GoalResult JudgeGoal(const GoalOptions& options, const std::string& goal,
                               const constraints::WorldView* initial,
                               const constraints::WorldView* final_view,
@@ -268,14 +289,9 @@ domains::GoalResult JudgeGoal(const GoalOptions& options, const std::string& goa
     return result;
   }
   std::vector<agents::ModelExchange> log;
-  agents::AgentContext context;
-  context.provider = options.judge.get();
-  context.options.temperature = 0.0;
-  context.options.seed = static_cast<std::int64_t>(options.judge_seed);
-  context.log = &log;
+  agents::AgentContext context = JudgeContext(options, log);
   auto verdict = agents::JudgeGoal(context, {goal, initial_text, final_text});
-  Json exchanges = Json::array();
-  for (const agents::ModelExchange& e : log) exchanges.push_back(agents::ToJson(e));
+  Json exchanges = ExchangesJson(log);
   details["judge"] = {{"spec", options.judge_spec}, {"exchanges", std::move(exchanges)}};
   result.judged_by = "judge";
   if (!verdict) {
@@ -326,14 +342,9 @@ domains::GoalResult JudgeGoalByVlm(const GoalOptions& options, const std::string
   auto pictures = RenderJudgePictures(scene, final_state);
   if (!pictures) return fail("no pictures: " + pictures.error().ToString());
   std::vector<agents::ModelExchange> log;
-  agents::AgentContext context;
-  context.provider = options.judge.get();
-  context.options.temperature = 0.0;
-  context.options.seed = static_cast<std::int64_t>(options.judge_seed);
-  context.log = &log;
+  agents::AgentContext context = JudgeContext(options, log);
   auto verdict = agents::JudgeGoalFromPictures(context, goal, blocks::BeliefText(scene), *pictures);
-  Json exchanges = Json::array();
-  for (const agents::ModelExchange& e : log) exchanges.push_back(agents::ToJson(e));
+  Json exchanges = ExchangesJson(log);
   details["exchanges"] = std::move(exchanges);
   if (!verdict) return fail(verdict.error().ToString());
   result.met = verdict->met;
